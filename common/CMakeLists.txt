@@ -1,0 +1,6 @@
+# Each area of common/ is one library with its own CMakeLists.txt.
+foreach(area config control experiment trace dds runtime)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+    add_subdirectory(${area})
+  endif()
+endforeach()

@@ -1,0 +1,7 @@
+include(GoogleTest)
+# One folder of tests an area; each folder owns its CMakeLists.txt.
+foreach(area control config experiment trace dds runtime services mcap_node)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+    add_subdirectory(${area})
+  endif()
+endforeach()
