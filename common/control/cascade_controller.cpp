@@ -1,0 +1,88 @@
+#include "control/cascade_controller.h"
+
+#include <stdexcept>
+
+#include "control/signal_math.h"
+
+namespace servo {
+
+CascadeController::CascadeController(const CascadeParameters& p, double base_period)
+    : p_(p), dt_(base_period), speed_loop_([&] {
+        PiSpeedParameters s = p.speed_loop;
+        s.current_limit = p.current_limit;
+        return s;
+      }()) {
+  if (p.position_period_cycles < 1)
+    throw std::invalid_argument("controller " + p.id + ": position period must be >= 1 cycle");
+  if (!(base_period > 0.0)) throw std::invalid_argument("controller: base period must be > 0");
+  if (p.law == PositionLaw::kDsftsc) dsftsc_ = std::make_unique<Dsftsc>(p.dsftsc, p.model);
+  if (p.law == PositionLaw::kDsc) dsc_ = std::make_unique<Dsc>(p.dsc, p.nominal);
+}
+
+double CascadeController::position_law(const ControlInputs& in, ControlOutputs& out) {
+  const double x = in.measured.load_position;
+  switch (p_.law) {
+    case PositionLaw::kDsftsc: {
+      const double ps = p_.units.position_scale;
+      const DsftscStep s = dsftsc_->step(x * ps, in.reference * ps, in.reference_next * ps);
+      const double limit_model = p_.speed_limit * p_.units.speed_scale;
+      const double applied = clamp(s.input, -limit_model, limit_model);
+      dsftsc_->applied(applied);
+      const Eigen::Vector3d& theta = dsftsc_->model().theta();
+      out.epsilon = s.epsilon;
+      out.varsigma = s.varsigma;
+      out.rho1 = theta(0);
+      out.rho2 = theta(1);
+      out.sigma0 = theta(2);
+      out.prediction_error = s.prediction_error;
+      return applied / p_.units.speed_scale;
+    }
+    case PositionLaw::kProportional: {
+      const double load_rate =
+          p_.velocity_feedforward * in.reference_rate + p_.position_gain * (in.reference - x);
+      return p_.nominal.gear_ratio * load_rate;
+    }
+    case PositionLaw::kDsc:
+      break;
+  }
+  return 0.0;
+}
+
+ControlOutputs CascadeController::step(const ControlInputs& in) {
+  ControlOutputs out = held_;
+  out.position_error = in.measured.load_position - in.reference;
+  out.compensation_current = p_.feso_compensation ? in.compensation_current : 0.0;
+  double current = 0.0;
+  if (p_.law == PositionLaw::kDsc) {
+    const DscStep s = dsc_->step(in.measured, in.reference, in.reference_rate, dt_);
+    out.speed_command = p_.nominal.gear_ratio * (in.reference_rate - p_.dsc.k1 * s.e1);
+    current = s.current + out.compensation_current;
+  } else {
+    if (in.cycle % static_cast<unsigned long long>(p_.position_period_cycles) == 0) {
+      speed_command_ = clamp(position_law(in, out), -p_.speed_limit, p_.speed_limit);
+      held_ = out;
+    }
+    out.speed_command = speed_command_;
+    current = speed_loop_.step(speed_command_, in.measured.motor_speed, dt_) +
+              out.compensation_current;
+  }
+  out.current_command = clamp(current, -p_.current_limit, p_.current_limit);
+  return out;
+}
+
+void CascadeController::seed(const ControlInputs& in, double applied_current) {
+  const double compensation = p_.feso_compensation ? in.compensation_current : 0.0;
+  speed_command_ = in.measured.motor_speed;
+  speed_loop_.seed(applied_current - compensation, 0.0);
+  if (dsftsc_) {
+    const double ps = p_.units.position_scale;
+    const double period = dt_ * p_.position_period_cycles;
+    const double x = in.measured.load_position * ps;
+    const double x_previous = (in.measured.load_position - in.measured.load_speed * period) * ps;
+    dsftsc_->reset(x, x_previous, in.reference * ps, speed_command_ * p_.units.speed_scale);
+  }
+  if (dsc_) dsc_->reset(in.measured, in.reference, in.reference_rate);
+  held_ = ControlOutputs{};
+}
+
+}  // namespace servo

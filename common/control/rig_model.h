@@ -1,0 +1,69 @@
+#pragma once
+#include "control/backlash.h"
+
+namespace servo {
+
+// Physical parameters of the two-inertia rig of eq. (1), in SI units.
+struct RigParameters {
+  double motor_inertia = 0.000323;  // J_m, kg·m^2 (motor side, reducer included)
+  double load_inertia = 10.7;       // J_d, kg·m^2
+  double motor_friction = 0.0;      // b_m, N·m·s/rad
+  double load_friction = 0.0;       // b_d, N·m·s/rad
+  double torque_constant = 1.11;    // c_t, N·m/A
+  double gear_ratio = 170.0;        // n: theta_m = n * theta_d when meshed
+  BacklashParameters backlash;
+  double current_limit = 20.0;      // A, the drive's own saturation
+  double integration_step = 1e-4;   // s, fixed RK4 step
+
+  // eq. (4) coefficients of the linearised chain x4' = b u - a1 x3 - a2 T_eq.
+  // a1 carries a plus sign: the printed minus makes the two-mass model unstable.
+  double b() const;
+  double a1() const;
+};
+
+struct RigState {
+  double motor_position = 0.0;  // theta_m, rad
+  double motor_speed = 0.0;     // omega_m, rad/s
+  double load_position = 0.0;   // theta_d, rad
+  double load_speed = 0.0;      // omega_d, rad/s
+};
+
+struct RigInputs {
+  double current = 0.0;               // i_q, A (clamped to the limit by the rig)
+  double motor_side_torque = 0.0;     // N·m opposing the motor
+  double load_side_torque = 0.0;      // tau_d, N·m opposing the load
+};
+
+struct RigDerivative {
+  double motor_position = 0.0, motor_speed = 0.0, load_position = 0.0, load_speed = 0.0;
+};
+
+class RigModel {
+ public:
+  explicit RigModel(const RigParameters& p) : p_(p), backlash_(p.backlash) {}
+
+  RigDerivative derivative(const RigState& s, const RigInputs& in) const;
+  // Advances the state by dt with fixed RK4 steps no longer than integration_step.
+  void advance(RigState& s, const RigInputs& in, double dt) const;
+
+  double transmitted_torque(const RigState& s) const;  // tau_b
+  double applied_current(double command) const;        // after the drive's limit
+  // Load-side derivatives x3 = theta_d'', x4 = theta_d''' and x4', computed
+  // analytically with the disturbances held constant over the step.
+  double load_acceleration(const RigState& s, const RigInputs& in) const;
+  double load_jerk(const RigState& s, const RigInputs& in) const;
+  double load_snap(const RigState& s, const RigInputs& in) const;
+  // The lumped disturbance of eq. (6) for a nominal b0: f = x4' - b0 u.
+  double lumped_disturbance(const RigState& s, const RigInputs& in, double b0) const;
+  // Kinetic energy plus the energy stored in the backlash spring.
+  double kinetic_energy(const RigState& s) const;
+
+  const RigParameters& parameters() const { return p_; }
+  const DeadZoneBacklash& backlash() const { return backlash_; }
+
+ private:
+  RigParameters p_;
+  DeadZoneBacklash backlash_;
+};
+
+}  // namespace servo

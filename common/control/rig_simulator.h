@@ -1,0 +1,67 @@
+#pragma once
+#include <array>
+#include <cstddef>
+
+#include "control/rig_model.h"
+
+namespace servo {
+
+// A torque disturbance active for start <= t < end.
+struct TorqueDisturbance {
+  enum class Side { kMotor, kLoad };
+  Side side = Side::kMotor;
+  double torque = 0.0;  // N·m
+  double start = 0.0;   // s
+  double end = 0.0;     // s
+};
+
+// At most a handful of scheduled disturbances; fixed storage so stepping
+// the rig never allocates.
+struct DisturbanceSchedule {
+  static constexpr std::size_t kMax = 8;
+  std::array<TorqueDisturbance, kMax> items{};
+  std::size_t count = 0;
+
+  bool add(const TorqueDisturbance& d);
+  RigInputs at(double t, double current) const;
+};
+
+// What the rig reports each cycle: the measurement, and the truth that only
+// a simulator can know.
+struct RigSample {
+  unsigned long long cycle = 0;
+  double time = 0.0;
+  RigState measured;
+  double measured_current = 0.0;      // A, applied during the previous cycle
+  double disturbance_torque = 0.0;    // N·m, motor side + load side/n
+  double lumped_disturbance = 0.0;    // f of eq. (6) for the observer's b0
+};
+
+// The simulated rig: the model, its state, the disturbance schedule, and a
+// fixed period. sample() then apply() once a cycle.
+class RigSimulator {
+ public:
+  RigSimulator(const RigParameters& p, const DisturbanceSchedule& schedule, double period,
+               double truth_b0);
+
+  void reset(const RigState& initial);
+  RigSample sample() const;
+  // Applies a current command for one period and advances the cycle.
+  void apply(double current_command);
+
+  unsigned long long cycle() const { return cycle_; }
+  double time() const { return static_cast<double>(cycle_) * period_; }
+  const RigModel& model() const { return model_; }
+  const RigState& state() const { return state_; }
+
+ private:
+  RigModel model_;
+  DisturbanceSchedule schedule_;
+  double period_;
+  double truth_b0_;
+  RigState state_;
+  double applied_current_ = 0.0;
+  unsigned long long cycle_ = 0;
+};
+
+}  // namespace servo

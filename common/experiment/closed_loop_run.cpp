@@ -1,0 +1,86 @@
+#include "experiment/closed_loop_run.h"
+
+namespace servo::experiment {
+
+RigState initial_state(const ExperimentConfig& e) {
+  RigState s;
+  if (e.start_at_reference && e.kind == ExperimentConfig::Kind::kClosedLoop) {
+    // A step starts from where the reference was before the step.
+    const bool step = e.reference.kind == ReferenceProfile::Kind::kStep;
+    s.load_position = step ? e.reference.offset : e.reference.at(0.0).position;
+    s.motor_position = e.truth.gear_ratio * s.load_position;
+  }
+  return s;
+}
+
+ClosedLoopRun::ClosedLoopRun(const ExperimentConfig& e, const CascadeParameters& controller)
+    : e_(e),
+      rig_(e.truth, e.disturbances, e.base_period, e.observer.b0),
+      observer_(e.observer),
+      controller_(controller, e.base_period),
+      limiter_(e.limits),
+      cycles_(e.cycles()),
+      lookahead_cycles_(controller.position_period_cycles) {
+  const RigState start = initial_state(e);
+  rig_.reset(start);
+  observer_.reset(start.load_position);
+  ControlInputs in;
+  in.measured = start;
+  const ReferenceSample r = e.reference.at(0.0);
+  in.reference = r.position;
+  in.reference_rate = r.velocity;
+  controller_.seed(in, 0.0);
+}
+
+TraceRow ClosedLoopRun::step() {
+  const RigSample s = rig_.sample();
+  if (s.cycle > 0) observer_.step(s.measured.load_position, s.measured_current, e_.base_period);
+
+  ControlInputs in;
+  in.cycle = s.cycle;
+  in.measured = s.measured;
+  const ReferenceSample r = e_.reference.at(s.time);
+  in.reference = r.position;
+  in.reference_rate = r.velocity;
+  in.reference_next = e_.reference.at(s.time + lookahead_cycles_ * e_.base_period).position;
+  in.compensation_current = observer_.compensation_current();
+  const ControlOutputs out = controller_.step(in);
+
+  double current = limiter_.limit(out.current_command, s.measured.motor_speed, e_.base_period);
+  if (limiter_.overspeed_time() > e_.overspeed_trip_time) tripped_ = true;
+  if (tripped_) current = 0.0;
+  rig_.apply(current);
+
+  TraceRow row;
+  row.t = s.time;
+  row.reference = r.position;
+  row.load_position = s.measured.load_position;
+  row.motor_position = s.measured.motor_position;
+  row.load_speed = s.measured.load_speed;
+  row.motor_speed = s.measured.motor_speed;
+  row.speed_command = out.speed_command;
+  row.current_command = current;
+  row.error = out.position_error;
+  row.disturbance_estimate = observer_.disturbance();
+  row.lumped_disturbance = s.lumped_disturbance;
+  row.compensation_current = out.compensation_current;
+  row.controller_current = out.current_command;
+  row.disturbance_torque = s.disturbance_torque;
+  row.rho1 = out.rho1;
+  row.rho2 = out.rho2;
+  row.sigma0 = out.sigma0;
+  row.epsilon = out.epsilon;
+  row.varsigma = out.varsigma;
+  row.prediction_error = out.prediction_error;
+  return row;
+}
+
+Trace run_closed_loop(const ExperimentConfig& e, const CascadeParameters& controller) {
+  ClosedLoopRun run(e, controller);
+  Trace trace;
+  trace.reserve(static_cast<size_t>(e.cycles()));
+  while (!run.done()) trace.push_back(run.step());
+  return trace;
+}
+
+}  // namespace servo::experiment

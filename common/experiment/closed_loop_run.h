@@ -1,0 +1,42 @@
+#pragma once
+#include "control/cascade_controller.h"
+#include "control/drive_limiter.h"
+#include "control/feso.h"
+#include "control/rig_simulator.h"
+#include "experiment/experiment_config.h"
+#include "experiment/trace_row.h"
+
+namespace servo::experiment {
+
+// The whole closed loop composed in one process, one cycle at a time, in the
+// order the services run it over DDS: the rig samples, the observer updates
+// on that sample and the current applied during the last cycle, the
+// controller computes, the limiter (supervisor side) bounds the command, and
+// the rig applies it for one period.
+class ClosedLoopRun {
+ public:
+  ClosedLoopRun(const ExperimentConfig& e, const CascadeParameters& controller);
+
+  bool done() const { return rig_.cycle() >= static_cast<unsigned long long>(cycles_); }
+  TraceRow step();
+  bool tripped() const { return tripped_; }
+  const DriveLimiter& limiter() const { return limiter_; }
+
+ private:
+  const ExperimentConfig& e_;
+  RigSimulator rig_;
+  Feso observer_;
+  CascadeController controller_;
+  DriveLimiter limiter_;
+  long cycles_;
+  int lookahead_cycles_;
+  bool tripped_ = false;
+};
+
+// Runs one controller through the whole experiment.
+Trace run_closed_loop(const ExperimentConfig& e, const CascadeParameters& controller);
+
+// The initial rig state: at rest at the reference's start when asked.
+RigState initial_state(const ExperimentConfig& e);
+
+}  // namespace servo::experiment

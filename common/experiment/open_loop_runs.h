@@ -1,0 +1,16 @@
+#pragma once
+#include "experiment/experiment_config.h"
+#include "experiment/trace_row.h"
+
+namespace servo::experiment {
+
+// Section 4.3: the speed loop follows the speed input while the
+// characteristic model is identified on (theta_d, w_md) with the adaptation
+// law (no switching surface in open loop: varsigma = 0). With `compensate`
+// the FESO's u_c is added to the current command.
+Trace run_modeling(const ExperimentConfig& e, bool compensate);
+
+// The bare rig on the experiment's current profile.
+Trace run_open_loop_current(const ExperimentConfig& e);
+
+}  // namespace servo::experiment

@@ -1,0 +1,29 @@
+#pragma once
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "experiment/experiment_config.h"
+#include "experiment/trace_row.h"
+
+namespace servo::experiment {
+
+// Named figures of one run, in the order they are reported.
+struct Score {
+  std::string id;
+  std::vector<std::pair<std::string, double>> values;
+  double get(const std::string& name) const;  // NaN when absent
+};
+
+// rmse/mae in degrees and radians, and for steps settling time, SMAE, DMAE.
+Score score_tracking(const ExperimentConfig& e, const std::string& id, const Trace& trace);
+// Characteristic model prediction error and the final estimates.
+Score score_modeling(const ExperimentConfig& e, const std::string& id, const Trace& trace);
+
+// {"experiment": NAME, "controllers": {ID: {...}}}
+void write_metrics_json(const std::string& path, const std::string& experiment,
+                        const std::vector<Score>& scores);
+// A fixed-width table for the terminal.
+std::string format_table(const std::string& experiment, const std::vector<Score>& scores);
+
+}  // namespace servo::experiment

@@ -1,0 +1,52 @@
+# The controllers of section 6.1. Every value here can be overridden.
+defaults:
+  # The position law's period. The 6.1 reaching law is near dead-beat per
+  # sample; it needs a period comparable to the closed speed loop's time
+  # constant (~10 ms here). See the README for the sweep.
+  position_period_s: 0.02
+  speed_limit_rpm: 3000          # rated speed of Table 1
+  current_limit_a: 20
+  speed_loop:                    # PI: ~100 rad/s crossover on the rigid inertia
+    kp_a_per_rad_s: 0.08
+    ki_a_per_rad: 1.6
+  # DSFTSC gains are not unit-invariant: x in degrees, u in RPM.
+  model_units: {position: deg, speed: rpm}
+dsftsc:
+  c: 0.8
+  p: 0.9
+  q: 0.45
+  mu_over_nu: 0.818181818181818   # 9/11
+  lambda0: 0.4
+  lambda1: 0.2
+  lambda2: 0.005
+  kappa1: 0.1
+  kappa2: 0.015
+characteristic_model:
+  gamma1: 0.2
+  gamma2: 0.05
+  eta: 0.95
+  dead_zone: 0.005               # iota of e_m (the "mu = 0.005" of 6.1), degrees
+  interval:                      # section 4.2, with w = 50 /s
+    varpi: 50
+    o1: 0.0
+    o2: 0.0
+    o3: 0.0
+    sigma0_min: 1.0e-6
+  # A speed loop with time constant T and an integrator give, at period dt,
+  # rho1 = 1 + a, rho2 = -a, sigma0 = (1 - a) dt * 0.0353 deg/(RPM s) with
+  # a = exp(-dt/T); T ~ 10 ms and dt = 20 ms give these.
+  initial: [1.15, -0.15, 6.0e-4]
+dsc:
+  k1: 60
+  k2: 100
+  k3: 15
+  k4: 30
+  filter_time_constant_s: 0.002
+proportional:
+  position_gain_per_s: 20
+  velocity_feedforward: 1.0
+controllers:
+  - {id: dsc, law: dsc}
+  - {id: dsftsc, law: dsftsc, feso_compensation: false}
+  - {id: dsftsc_feso, law: dsftsc, feso_compensation: true}
+  - {id: pid, law: proportional}

@@ -1,0 +1,7 @@
+# FESO gains of section 4.3: h_i are the coefficients of (s + 50)^5.
+# b0 = 3e5 is the paper's nominal input gain (the rig's b is ~1.1e6).
+feso:
+  gains: [2.5e2, 2.5e4, 1.25e6, 3.125e7, 3.125e8]
+  gamma: 0.846153846153846   # 11/13
+  b0: 3.0e5
+  substeps: 10               # explicit Euler sub-steps per observer sample
