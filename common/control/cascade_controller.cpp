@@ -16,7 +16,11 @@ CascadeController::CascadeController(const CascadeParameters& p, double base_per
     throw std::invalid_argument("controller " + p.id + ": position period must be >= 1 cycle");
   if (!(base_period > 0.0)) throw std::invalid_argument("controller: base period must be > 0");
   if (p.law == PositionLaw::kDsftsc) dsftsc_ = std::make_unique<Dsftsc>(p.dsftsc, p.model);
-  if (p.law == PositionLaw::kDsc) dsc_ = std::make_unique<Dsc>(p.dsc, p.nominal);
+  if (p.law == PositionLaw::kDsc) {
+    DscParameters dsc = p.dsc;
+    dsc.load_speed_limit = p.speed_limit / p.nominal.gear_ratio;
+    dsc_ = std::make_unique<Dsc>(dsc, p.nominal);
+  }
 }
 
 double CascadeController::position_law(const ControlInputs& in, ControlOutputs& out) {
@@ -24,9 +28,11 @@ double CascadeController::position_law(const ControlInputs& in, ControlOutputs& 
   switch (p_.law) {
     case PositionLaw::kDsftsc: {
       const double ps = p_.units.position_scale;
+      dsftsc_->model().set_adaptation(!(p_.freeze_adaptation_when_saturated && saturated_));
       const DsftscStep s = dsftsc_->step(x * ps, in.reference * ps, in.reference_next * ps);
       const double limit_model = p_.speed_limit * p_.units.speed_scale;
       const double applied = clamp(s.input, -limit_model, limit_model);
+      saturated_ = applied != s.input;
       dsftsc_->applied(applied);
       const Eigen::Vector3d& theta = dsftsc_->model().theta();
       out.epsilon = s.epsilon;
@@ -55,7 +61,8 @@ ControlOutputs CascadeController::step(const ControlInputs& in) {
   double current = 0.0;
   if (p_.law == PositionLaw::kDsc) {
     const DscStep s = dsc_->step(in.measured, in.reference, in.reference_rate, dt_);
-    out.speed_command = p_.nominal.gear_ratio * (in.reference_rate - p_.dsc.k1 * s.e1);
+    out.speed_command = clamp(p_.nominal.gear_ratio * (in.reference_rate - p_.dsc.k1 * s.e1),
+                              -p_.speed_limit, p_.speed_limit);
     current = s.current + out.compensation_current;
   } else {
     if (in.cycle % static_cast<unsigned long long>(p_.position_period_cycles) == 0) {
@@ -83,6 +90,7 @@ void CascadeController::seed(const ControlInputs& in, double applied_current) {
   }
   if (dsc_) dsc_->reset(in.measured, in.reference, in.reference_rate);
   held_ = ControlOutputs{};
+  saturated_ = false;
 }
 
 }  // namespace servo

@@ -36,6 +36,11 @@ struct CascadeParameters {
   ModelUnits units;
   DscParameters dsc;
   RigParameters nominal;            // what model-based laws believe
+  // Input saturation corrupts the regression of eq. (25): while w_md sits on
+  // the speed limit the switching-surface term drives sigma0 to its floor and
+  // the next samples come out bang-bang. Freezing the adaptation for those
+  // samples is the usual remedy (not in the paper; on by default).
+  bool freeze_adaptation_when_saturated = true;
   double position_gain = 20.0;      // 1/s, proportional law
   double velocity_feedforward = 1.0;
 };
@@ -79,6 +84,7 @@ class CascadeController {
   std::unique_ptr<Dsftsc> dsftsc_;
   std::unique_ptr<Dsc> dsc_;
   double speed_command_ = 0.0;
+  bool saturated_ = false;  // the last position sample's w_md was clamped
   double x_previous_model_ = 0.0;
   ControlOutputs held_;  // law internals held between position samples
 };

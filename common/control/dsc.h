@@ -15,6 +15,10 @@ namespace servo {
 struct DscParameters {
   double k1 = 60.0, k2 = 100.0, k3 = 15.0, k4 = 30.0;
   double filter_time_constant = 0.002;  // tau_i, s
+  // |a1| is held to this load speed (rad/s): the speed limit expressed as the
+  // virtual speed command, so that a large step slews instead of winding the
+  // chain up against the drive's overspeed limiter.
+  double load_speed_limit = 1e9;
 };
 
 struct DscStep {

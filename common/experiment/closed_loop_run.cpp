@@ -72,6 +72,7 @@ TraceRow ClosedLoopRun::step() {
   row.epsilon = out.epsilon;
   row.varsigma = out.varsigma;
   row.prediction_error = out.prediction_error;
+  row.fault = tripped_ ? 1 : 0;
   return row;
 }
 

@@ -19,6 +19,7 @@ double Score::get(const std::string& name) const {
 
 Score score_tracking(const ExperimentConfig& e, const std::string& id, const Trace& trace) {
   ErrorStatistics stats;
+  double trip_time = -1.0;
   std::vector<double> times, errors;
   times.reserve(trace.size());
   errors.reserve(trace.size());
@@ -26,6 +27,7 @@ Score score_tracking(const ExperimentConfig& e, const std::string& id, const Tra
     times.push_back(r.t);
     errors.push_back(r.error);
     if (r.t >= e.metrics_from) stats.add(r.error);
+    if (r.fault && trip_time < 0.0) trip_time = r.t;
   }
   Score s;
   s.id = id;
@@ -45,6 +47,8 @@ Score score_tracking(const ExperimentConfig& e, const std::string& id, const Tra
     s.values.push_back({"smae_rad", smae});
     s.values.push_back({"dmae_rad", dmae});
   }
+  // A run the supervisor stopped is not a tracking result: say when.
+  s.values.push_back({"fault_time_s", trip_time});
   return s;
 }
 

@@ -24,6 +24,7 @@ struct TraceRow {
   double rho1 = 0.0, rho2 = 0.0, sigma0 = 0.0;
   double epsilon = 0.0, varsigma = 0.0;
   double prediction_error = 0.0;     // characteristic model, model units
+  int fault = 0;                     // 1 once the supervisor has tripped
 };
 
 using Trace = std::vector<TraceRow>;

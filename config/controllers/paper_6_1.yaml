@@ -6,9 +6,13 @@ defaults:
   position_period_s: 0.02
   speed_limit_rpm: 3000          # rated speed of Table 1
   current_limit_a: 20
-  speed_loop:                    # PI: ~100 rad/s crossover on the rigid inertia
+  # The speed loop inside the characteristic model's "plant". Proportional
+  # only by default: with integral action the FESO's benefit disappears and
+  # DSFTSC limit-cycles after the step's slew (see README, "Ki on/off").
+  # kp gives a ~100 rad/s crossover on the rigid inertia.
+  speed_loop:
     kp_a_per_rad_s: 0.08
-    ki_a_per_rad: 1.6
+    ki_a_per_rad: 0.0
   # DSFTSC gains are not unit-invariant: x in degrees, u in RPM.
   model_units: {position: deg, speed: rpm}
 dsftsc:
@@ -49,4 +53,8 @@ controllers:
   - {id: dsc, law: dsc}
   - {id: dsftsc, law: dsftsc, feso_compensation: false}
   - {id: dsftsc_feso, law: dsftsc, feso_compensation: true}
-  - {id: pid, law: proportional}
+  # The industry cascade: P position with velocity feed-forward at the base
+  # rate, PI speed.
+  - id: pid
+    law: proportional
+    speed_loop: {kp_a_per_rad_s: 0.08, ki_a_per_rad: 1.6}
