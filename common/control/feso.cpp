@@ -22,6 +22,10 @@ std::string feso_parameter_violation(const FesoParameters& p) {
     why << "b0 must be a finite positive gain, got " << p.b0;
     return why.str();
   }
+  if (!(p.max_bandwidth >= 0.0) || !std::isfinite(p.max_bandwidth)) {
+    why << "max_bandwidth must be a finite value >= 0, got " << p.max_bandwidth;
+    return why.str();
+  }
   if (p.substeps < 1) {
     why << "substeps must be at least 1, got " << p.substeps;
     return why.str();
@@ -45,6 +49,17 @@ std::string feso_parameter_violation(const FesoParameters& p) {
 Feso::Feso(const FesoParameters& p) : p_(p) {
   const std::string violation = feso_parameter_violation(p);
   if (!violation.empty()) throw std::invalid_argument("FESO: " + violation);
+  zone_ = p.linear_zone();
+  if (zone_ > 0.0) {
+    zone_base_ = std::pow(zone_, p.gamma);
+    zone_ratio_ = zone_base_ / zone_;
+  }
+}
+
+double FesoParameters::linear_zone() const {
+  const double w0 = std::pow(gains[4], 0.2);
+  if (!(max_bandwidth > w0)) return 0.0;
+  return std::pow(max_bandwidth / w0, 1.0 / (gamma - 1.0));
 }
 
 void Feso::reset(double position) {
@@ -64,10 +79,10 @@ void Feso::step(double position, double current, double dt) {
     double inj[5] = {0, 0, 0, 0, 0};
     const double mag = std::fabs(e);
     if (mag > 0.0) {
-      const double base = std::pow(mag, p_.gamma);
-      const double ratio = base / mag;
-      const double s = e > 0.0 ? 1.0 : -1.0;
-      double term = base * s;
+      const bool linear = mag < zone_;
+      const double base = linear ? zone_base_ : std::pow(mag, p_.gamma);
+      const double ratio = linear ? zone_ratio_ : base / mag;
+      double term = linear ? base * e / zone_ : (e > 0.0 ? base : -base);
       for (int k = 0; k < 5; ++k) {
         inj[k] = g[k] * term;
         term *= ratio;

@@ -13,8 +13,18 @@ struct FesoParameters {
   std::array<double, 5> gains{250.0, 2.5e4, 1.25e6, 3.125e7, 3.125e8};  // h1..h5
   double gamma = 11.0 / 13.0;
   double b0 = 3e5;
-  // Explicit Euler sub-steps per sample (see Feso::step for why).
-  int substeps = 10;
+  // Explicit Euler sub-steps per sample, the measurement interpolated.
+  int substeps = 1;
+  // The homogeneous observer's bandwidth grows like w0 |e|^(gamma-1) as the
+  // error e = z1 - x1 shrinks (w0 = h5^(1/5), 1 rad of error being where
+  // eq. (8) and its linear counterpart agree). Sampled every millisecond, the
+  // measurement's kinks between samples then drive z5 once that bandwidth
+  // passes ~1/(5 dt). With max_bandwidth > 0 the injections turn linear below
+  // the error at which the bandwidth would exceed it, with the gains the
+  // fractional powers have there; 0 keeps eq. (8) exact at every error.
+  double max_bandwidth = 0.0;  // rad/s
+  // The error below which the injections are linear (rad), 0 when none.
+  double linear_zone() const;
 };
 
 // Empty when the parameters satisfy gamma in (4/5, 1), h_i > 0 and the three
@@ -28,12 +38,12 @@ class Feso {
   // Starts the estimate at a measured position at rest.
   void reset(double position);
   // One observer sample of length dt: the measured position moved from the
-  // previous sample to `position` while `current` was applied. The interval
-  // is integrated with `substeps` explicit Euler steps, the measurement
-  // interpolated linearly between samples. Sub-stepping is what keeps the
-  // fractional-power injection stable: its local gain h_i|e|^{gamma_i - 1}
-  // grows without bound as the error shrinks, so a single Euler step per
-  // millisecond limit-cycles where a tenth of it does not.
+  // previous sample to `position` while `current` was applied. Explicit
+  // Euler over `substeps` steps. What keeps it stable at the sample rate is
+  // the bandwidth bound (max_bandwidth), not the step: the local gain
+  // h_i |e|^(gamma_i - 1) of eq. (8) grows without bound as the error
+  // shrinks, and no step is small enough for an unbounded gain fed by a
+  // sampled measurement.
   void step(double position, double current, double dt);
 
   const std::array<double, 5>& estimate() const { return z_; }
@@ -44,6 +54,9 @@ class Feso {
  private:
   FesoParameters p_;
   std::array<double, 5> z_{};
+  double zone_ = 0.0;        // linear_zone()
+  double zone_base_ = 0.0;   // linear_zone^gamma
+  double zone_ratio_ = 0.0;  // linear_zone^(gamma - 1)
   double last_position_ = 0.0;
 };
 

@@ -62,6 +62,7 @@ FesoParameters read_feso(const ConfigNode& node) {
   p.gamma = node.number("gamma");
   p.b0 = node.positive("b0");
   p.substeps = static_cast<int>(node.integer_in("substeps", 1, 1000, p.substeps));
+  p.max_bandwidth = node.number_in("max_bandwidth_rad_s", 0.0, 1e6, 0.0);
   const std::string violation = feso_parameter_violation(p);
   if (!violation.empty()) node.fail("gains", violation);
   return p;

@@ -18,7 +18,9 @@ modeling:
   period_s: 0.01
   error_after_s: 3.0
   model_units: {position: deg, speed: rpm}
-  speed_loop: {kp_a_per_rad_s: 0.08, ki_a_per_rad: 1.6}
+  # Proportional speed loop as in the controller set: with integral action
+  # the speed loop itself rejects the torque and hides what the FESO does.
+  speed_loop: {kp_a_per_rad_s: 0.08, ki_a_per_rad: 0.0}
   characteristic_model:
     gamma1: 0.6
     gamma2: 0.3

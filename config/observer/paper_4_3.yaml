@@ -4,4 +4,8 @@ feso:
   gains: [2.5e2, 2.5e4, 1.25e6, 3.125e7, 3.125e8]
   gamma: 0.846153846153846   # 11/13
   b0: 3.0e5
-  substeps: 10               # explicit Euler sub-steps per observer sample
+  substeps: 1                # explicit Euler steps per observer sample
+  # The fractional powers' gain grows without bound as the error shrinks;
+  # above 200 rad/s (1/5 of the 1 kHz sample rate) the injections turn linear.
+  # The linear zone below this bound is ~1.2e-4 rad of z1 error.
+  max_bandwidth_rad_s: 200

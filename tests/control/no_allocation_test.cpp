@@ -1,0 +1,57 @@
+// A control step allocates no memory: count every operator new around the
+// steps of the loop (drake's LimitMalloc pattern).
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "experiment/closed_loop_run.h"
+#include "experiment/experiment_config.h"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}
+
+void* operator new(std::size_t n) {
+  ++g_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace servo::experiment {
+namespace {
+
+class AllocationCount {
+ public:
+  AllocationCount() : start_(g_allocations.load()) {}
+  long count() const { return g_allocations.load() - start_; }
+
+ private:
+  long start_;
+};
+
+TEST(NoAllocation, EveryStepOfEveryControllerAllocatesNothing) {
+  const ExperimentConfig e = load_experiment(std::string(SERVO_CONFIG_DIR) + "/experiments/step_disturbance.yaml");
+  ASSERT_EQ(e.controllers.size(), 4u);
+  for (const CascadeParameters& c : e.controllers) {
+    ClosedLoopRun run(e, c);
+    for (int k = 0; k < 10; ++k) run.step();  // warm up
+    const AllocationCount counter;
+    for (int k = 0; k < 4000 && !run.done(); ++k) run.step();  // slew, settle, disturbance
+    EXPECT_EQ(counter.count(), 0) << c.id;
+  }
+}
+
+TEST(NoAllocation, TheCounterSeesAllocations) {
+  const AllocationCount counter;
+  // A direct call: new-expressions may be elided by the optimiser.
+  void* p = ::operator new(16);
+  ::operator delete(p);
+  EXPECT_EQ(counter.count(), 1);
+}
+
+}  // namespace
+}  // namespace servo::experiment
