@@ -8,6 +8,14 @@ struct ReferenceSample {
   double acceleration = 0.0;  // rad/s^2
 };
 
+// The position the reference will have `horizon` seconds after the sample,
+// from the sample alone (second-order Taylor). Controllers that need
+// x_d(k+1) use this, in process and over DDS alike, so that both runs do
+// the same arithmetic on the same Reference sample.
+inline double preview_position(const ReferenceSample& r, double horizon) {
+  return r.position + horizon * (r.velocity + 0.5 * horizon * r.acceleration);
+}
+
 // Position setpoints of the experiments: offset + A sin(w t + phase), or a
 // step of A at t0 on top of offset. Pure function of time.
 struct ReferenceProfile {

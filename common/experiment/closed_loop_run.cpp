@@ -42,7 +42,7 @@ TraceRow ClosedLoopRun::step() {
   const ReferenceSample r = e_.reference.at(s.time);
   in.reference = r.position;
   in.reference_rate = r.velocity;
-  in.reference_next = e_.reference.at(s.time + lookahead_cycles_ * e_.base_period).position;
+  in.reference_next = preview_position(r, lookahead_cycles_ * e_.base_period);
   in.compensation_current = observer_.compensation_current();
   const ControlOutputs out = controller_.step(in);
 
