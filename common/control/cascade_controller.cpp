@@ -18,7 +18,7 @@ CascadeController::CascadeController(const CascadeParameters& p, double base_per
   if (p.law == PositionLaw::kDsftsc) dsftsc_ = std::make_unique<Dsftsc>(p.dsftsc, p.model);
   if (p.law == PositionLaw::kDsc) {
     DscParameters dsc = p.dsc;
-    dsc.load_speed_limit = p.speed_limit / p.nominal.gear_ratio;
+    if (p.dsc_speed_limited) dsc.load_speed_limit = p.speed_limit / p.nominal.gear_ratio;
     dsc_ = std::make_unique<Dsc>(dsc, p.nominal);
   }
 }

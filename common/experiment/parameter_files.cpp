@@ -160,6 +160,7 @@ ControllerSet read_controller_set(const ConfigNode& root, const RigParameters& n
   base.dsc.k3 = dsc.positive("k3");
   base.dsc.k4 = dsc.positive("k4");
   base.dsc.filter_time_constant = dsc.positive("filter_time_constant_s");
+  base.dsc_speed_limited = dsc.flag("virtual_speed_limited", true);
   const ConfigNode prop = root.child("proportional");
   base.position_gain = prop.positive("position_gain_per_s");
   base.velocity_feedforward = prop.number_in("velocity_feedforward", 0.0, 1.0);

@@ -1,0 +1,17 @@
+# MCAP trace writing: record format, compression, the real-time sample queue and the recorder.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
+
+add_library(servo_trace STATIC
+  chunk_compressor.cpp
+  crc32.cpp
+  mcap_records.cpp
+  mcap_writer.cpp
+  sample_queue.cpp
+  trace_recorder.cpp
+)
+target_include_directories(servo_trace PUBLIC ${SERVO_SOURCE_DIR}/common)
+target_link_libraries(servo_trace
+  PUBLIC Threads::Threads
+  PRIVATE PkgConfig::ZSTD PkgConfig::LZ4 spdlog::spdlog servo_warnings)

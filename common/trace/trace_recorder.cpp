@@ -1,0 +1,277 @@
+#include "trace/trace_recorder.h"
+
+#include <spdlog/spdlog.h>
+
+#include <cstdio>
+#include <utility>
+
+namespace servo::trace {
+namespace {
+
+std::string filePathFor(const std::string& stem, std::uint32_t index) {
+  char suffix[16];
+  std::snprintf(suffix, sizeof(suffix), "_%03u.mcap", index);
+  return stem + suffix;
+}
+
+}  // namespace
+
+TraceRecorder::TraceRecorder(TraceRecorderOptions options)
+    : options_(std::move(options)), queue_(options_.queue_capacity, options_.max_sample_bytes) {}
+
+TraceRecorder::~TraceRecorder() { close(); }
+
+SchemaId TraceRecorder::addSchema(const std::string& scoped_type_name,
+                                  const std::string& idl_text) {
+  if (state_.load() != State::kRegistering || schemas_.size() >= 0xFFFF) return 0;
+  schemas_.push_back({scoped_type_name, idl_text});
+  return static_cast<SchemaId>(schemas_.size());
+}
+
+ChannelId TraceRecorder::addChannel(SchemaId schema_id, const std::string& topic,
+                                    const KeyValueMap& metadata) {
+  if (state_.load() != State::kRegistering || channels_.size() >= 0xFFFF) return 0;
+  if (schema_id > schemas_.size()) return 0;
+  channels_.push_back({schema_id, topic, metadata});
+  return static_cast<ChannelId>(channels_.size());
+}
+
+void TraceRecorder::addMetadata(const std::string& name, const KeyValueMap& metadata) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  metadata_.push_back({name, metadata});
+}
+
+bool TraceRecorder::start() {
+  if (state_.load() != State::kRegistering) return false;
+  channel_count_ = channels_.size();
+  channel_drops_.reset(new std::atomic<std::uint64_t>[channel_count_ + 1]);
+  for (std::size_t index = 0; index <= channel_count_; ++index) channel_drops_[index] = 0;
+
+  if (!openNextFile()) {
+    state_.store(State::kClosed);
+    return false;
+  }
+  state_.store(State::kRunning, std::memory_order_release);
+  if (options_.threading == WriterThreading::kBackgroundThread) {
+    writer_thread_ = std::thread([this] { runWriterThread(); });
+  }
+  return true;
+}
+
+bool TraceRecorder::record(ChannelId channel_id, std::uint64_t log_time_ns,
+                           std::uint64_t publish_time_ns, std::uint32_t sequence, const void* bytes,
+                           std::size_t size) noexcept {
+  if (state_.load(std::memory_order_acquire) != State::kRunning || channel_id == 0 ||
+      channel_id > channel_count_) {
+    dropped_invalid_.fetch_add(1, std::memory_order_relaxed);
+    return false;
+  }
+  if (size > queue_.maxSampleBytes()) {
+    dropped_oversize_.fetch_add(1, std::memory_order_relaxed);
+    channel_drops_[channel_id].fetch_add(1, std::memory_order_relaxed);
+    return false;
+  }
+  const SampleHeader header{channel_id, sequence, log_time_ns, publish_time_ns,
+                            static_cast<std::uint32_t>(size)};
+  if (!queue_.tryPush(header, bytes)) {
+    dropped_queue_full_.fetch_add(1, std::memory_order_relaxed);
+    channel_drops_[channel_id].fetch_add(1, std::memory_order_relaxed);
+    return false;
+  }
+  return true;
+}
+
+std::size_t TraceRecorder::pump() {
+  if (options_.threading != WriterThreading::kCallerDriven || state_.load() != State::kRunning) {
+    return 0;
+  }
+  writePendingMetadata();
+  const std::size_t written = drainQueue();
+  flushStaleChunk();
+  return written;
+}
+
+bool TraceRecorder::close() {
+  State expected = State::kRunning;
+  if (!state_.compare_exchange_strong(expected, State::kClosed)) return false;
+  if (writer_thread_.joinable()) {
+    stop_requested_.store(true, std::memory_order_release);
+    writer_thread_.join();
+  } else {
+    writePendingMetadata();
+    drainQueue();
+  }
+  finishFile();
+  return ok();
+}
+
+void TraceRecorder::runWriterThread() {
+  while (!stop_requested_.load(std::memory_order_acquire)) {
+    writePendingMetadata();
+    const std::size_t written = drainQueue();
+    flushStaleChunk();
+    if (written == 0) std::this_thread::sleep_for(options_.idle_poll_period);
+  }
+  // close() has stopped new samples; take what is left.
+  writePendingMetadata();
+  drainQueue();
+}
+
+std::size_t TraceRecorder::drainQueue() {
+  std::size_t written = 0;
+  // Bounded by the queue size, so a producer refilling as fast as we drain cannot starve the
+  // caller's other duties (metadata, chunk flushing, stop requests).
+  const std::size_t limit = queue_.capacity();
+  while (written < limit &&
+         queue_.tryPop([this](const SampleHeader& header, const std::uint8_t* payload) {
+           writeSample(header, payload);
+         })) {
+    ++written;
+  }
+  return written;
+}
+
+void TraceRecorder::writeSample(const SampleHeader& header, const std::uint8_t* payload) {
+  if (rotationDue(header)) {
+    finishFile();
+    openNextFile();
+  }
+  if (writer_ && writer_->writeMessage(header.channel_id, header.sequence, header.log_time_ns,
+                                       header.publish_time_ns, payload, header.size)) {
+    written_.fetch_add(1, std::memory_order_relaxed);
+    return;
+  }
+  dropped_write_error_.fetch_add(1, std::memory_order_relaxed);
+  if (writer_ && !writer_->ok()) recordError(writer_->error());
+}
+
+bool TraceRecorder::rotationDue(const SampleHeader& header) const {
+  if (!writer_ || !writer_->ok() || writer_->messageCount() == 0) return false;
+  if (options_.max_file_bytes > 0) {
+    const std::uint64_t data_bytes = writer_->fileBytes() + writer_->openChunkBytes() +
+                                     kRecordPrefixBytes + kMessageFieldsBytes + header.size;
+    if (data_bytes > options_.max_file_bytes) return true;
+  }
+  if (options_.max_file_duration_ns > 0 && header.log_time_ns >= writer_->messageStartTime() &&
+      header.log_time_ns - writer_->messageStartTime() >= options_.max_file_duration_ns) {
+    return true;
+  }
+  return false;
+}
+
+bool TraceRecorder::openNextFile() {
+  const std::string path = filePathFor(options_.output_stem, file_index_);
+  writer_.emplace(options_.writer);
+  bool opened = writer_->open(path);
+  for (const SchemaDefinition& schema : schemas_) {
+    opened = opened && writer_->addSchema(schema.name, kSchemaEncodingOmgIdl, schema.idl) != 0;
+  }
+  for (const ChannelDefinition& channel : channels_) {
+    opened = opened && writer_->addChannel(channel.schema_id, channel.topic, kMessageEncodingCdr,
+                                           channel.metadata) != 0;
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    files_.push_back(path);
+    for (const MetadataDefinition& metadata : metadata_) {
+      opened = opened && writer_->writeMetadata(metadata.name, metadata.metadata);
+    }
+    metadata_written_ = metadata_.size();
+  }
+  ++file_index_;
+  drops_at_file_open_ = counters().droppedTotal();
+  last_chunk_count_ = 0;
+  last_chunk_time_ = std::chrono::steady_clock::now();
+  if (!opened) {
+    recordError(writer_->error());
+    return false;
+  }
+  spdlog::info("trace: recording to {}", path);
+  return true;
+}
+
+void TraceRecorder::finishFile() {
+  if (!writer_ || !writer_->isOpen()) return;
+  if (writer_->ok()) writer_->writeMetadata(kDropsMetadataName, dropsMetadata());
+  if (!writer_->close()) recordError(writer_->error());
+}
+
+void TraceRecorder::writePendingMetadata() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!writer_) return;
+  for (; metadata_written_ < metadata_.size(); ++metadata_written_) {
+    const MetadataDefinition& metadata = metadata_[metadata_written_];
+    writer_->writeMetadata(metadata.name, metadata.metadata);
+  }
+}
+
+void TraceRecorder::flushStaleChunk() {
+  if (!writer_ || options_.chunk_flush_interval.count() <= 0) return;
+  const auto now = std::chrono::steady_clock::now();
+  if (writer_->chunkCount() != last_chunk_count_) {
+    last_chunk_count_ = writer_->chunkCount();
+    last_chunk_time_ = now;
+    return;
+  }
+  if (writer_->openChunkBytes() > 0 && now - last_chunk_time_ >= options_.chunk_flush_interval) {
+    writer_->flushChunk();
+    last_chunk_count_ = writer_->chunkCount();
+    last_chunk_time_ = now;
+  }
+}
+
+KeyValueMap TraceRecorder::dropsMetadata() const {
+  const TraceCounters now = counters();
+  KeyValueMap drops{
+      {"dropped_total", std::to_string(now.droppedTotal())},
+      {"dropped_in_file", std::to_string(now.droppedTotal() - drops_at_file_open_)},
+      {"queue_full", std::to_string(now.dropped_queue_full)},
+      {"oversize", std::to_string(now.dropped_oversize)},
+      {"invalid", std::to_string(now.dropped_invalid)},
+      {"write_error", std::to_string(now.dropped_write_error)},
+      {"written_total", std::to_string(now.written)},
+      {"queue_capacity", std::to_string(queue_.capacity())},
+      {"max_sample_bytes", std::to_string(queue_.maxSampleBytes())},
+  };
+  for (std::size_t index = 0; index < channels_.size(); ++index) {
+    drops["channel:" + channels_[index].topic] =
+        std::to_string(channel_drops_[index + 1].load(std::memory_order_relaxed));
+  }
+  return drops;
+}
+
+void TraceRecorder::recordError(const std::string& error) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!error_.empty()) return;
+  error_ = error;
+  spdlog::error("trace: {}", error);
+}
+
+TraceCounters TraceRecorder::counters() const {
+  TraceCounters counters;
+  counters.written = written_.load(std::memory_order_relaxed);
+  counters.dropped_queue_full = dropped_queue_full_.load(std::memory_order_relaxed);
+  counters.dropped_oversize = dropped_oversize_.load(std::memory_order_relaxed);
+  counters.dropped_invalid = dropped_invalid_.load(std::memory_order_relaxed);
+  counters.dropped_write_error = dropped_write_error_.load(std::memory_order_relaxed);
+  std::lock_guard<std::mutex> lock(mutex_);
+  counters.files = files_.size();
+  return counters;
+}
+
+bool TraceRecorder::ok() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return error_.empty();
+}
+
+std::string TraceRecorder::error() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return error_;
+}
+
+std::vector<std::string> TraceRecorder::files() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return files_;
+}
+
+}  // namespace servo::trace
