@@ -50,6 +50,13 @@ TraceRow ClosedLoopRun::step() {
   if (limiter_.overspeed_time() > e_.overspeed_trip_time) tripped_ = true;
   if (tripped_) current = 0.0;
   rig_.apply(current);
+  last_.rig = s;
+  last_.estimate = observer_.estimate();
+  last_.compensation_current = observer_.compensation_current();
+  last_.reference = r;
+  last_.controller = out;
+  last_.drive_current = current;
+  last_.fault = tripped_;
 
   TraceRow row;
   row.t = s.time;

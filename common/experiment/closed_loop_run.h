@@ -1,4 +1,6 @@
 #pragma once
+#include <array>
+
 #include "control/cascade_controller.h"
 #include "control/drive_limiter.h"
 #include "control/feso.h"
@@ -7,6 +9,18 @@
 #include "experiment/trace_row.h"
 
 namespace servo::experiment {
+
+// Everything the loop exchanged in one cycle, as the services publish it:
+// RigState, DisturbanceEstimate, Reference, ControllerOutput, DriveCommand.
+struct CycleSamples {
+  RigSample rig;
+  std::array<double, 5> estimate{};   // z1..z5
+  double compensation_current = 0.0;  // -z5/b0
+  ReferenceSample reference;
+  ControlOutputs controller;
+  double drive_current = 0.0;         // after the supervisor's limits
+  bool fault = false;
+};
 
 // The whole closed loop composed in one process, one cycle at a time, in the
 // order the services run it over DDS: the rig samples, the observer updates
@@ -19,6 +33,8 @@ class ClosedLoopRun {
 
   bool done() const { return rig_.cycle() >= static_cast<unsigned long long>(cycles_); }
   TraceRow step();
+  // The samples of the cycle step() just ran.
+  const CycleSamples& last_cycle() const { return last_; }
   bool tripped() const { return tripped_; }
   const DriveLimiter& limiter() const { return limiter_; }
 
@@ -31,6 +47,7 @@ class ClosedLoopRun {
   long cycles_;
   int lookahead_cycles_;
   bool tripped_ = false;
+  CycleSamples last_;
 };
 
 // Runs one controller through the whole experiment.
