@@ -58,7 +58,7 @@ BENCHMARK(BM_DsftscStep);
 
 void BM_DscStep(benchmark::State& state) {
   Dsc dsc(controller("dsc").dsc, sine().nominal);
-  RigState s{1.0, 10.0, 0.0058, 0.05};
+  PlantState s{1.0, 10.0, 0.0058, 0.05};
   dsc.reset(s, 0.0, 0.0);
   double t = 0.0;
   for (auto _ : state) {
@@ -104,7 +104,7 @@ BENCHMARK_CAPTURE(BM_CascadeStep, pid, "pid");
 // One 1 ms period of the rig: ten RK4 steps of eq. (1-2).
 void BM_RigPeriod(benchmark::State& state) {
   const RigModel rig(sine().truth);
-  RigState s;
+  PlantState s;
   double t = 0.0;
   for (auto _ : state) {
     t += 1e-3;

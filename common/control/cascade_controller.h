@@ -48,7 +48,7 @@ struct CascadeParameters {
 
 struct ControlInputs {
   unsigned long long cycle = 0;
-  RigState measured;
+  PlantState measured;
   double reference = 0.0;        // x_d(k), rad
   double reference_rate = 0.0;   // x_d'(k), rad/s
   double reference_next = 0.0;   // x_d one position period ahead, rad

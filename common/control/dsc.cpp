@@ -13,14 +13,14 @@ Dsc::Dsc(const DscParameters& p, const RigParameters& nominal)
   if (!(p.filter_time_constant > 0)) throw std::invalid_argument("DSC: tau must be > 0");
 }
 
-Dsc::Chain Dsc::reconstruct(const RigState& s) const {
+Dsc::Chain Dsc::reconstruct(const PlantState& s) const {
   const RigInputs unforced{};
   return {nominal_.load_acceleration(s, unforced), nominal_.load_jerk(s, unforced),
           nominal_.load_snap(s, unforced)};
 }
 
 // Fills alpha with a1..a3 using the filter outputs as the derivatives.
-void Dsc::virtual_controls(const RigState& s, double reference, double reference_rate,
+void Dsc::virtual_controls(const PlantState& s, double reference, double reference_rate,
                            const Chain& chain, double (&alpha)[3], DscStep& out) const {
   const double tau = p_.filter_time_constant;
   out.e1 = s.load_position - reference;
@@ -32,7 +32,7 @@ void Dsc::virtual_controls(const RigState& s, double reference, double reference
   out.e4 = chain.x4 - alpha[2];
 }
 
-void Dsc::reset(const RigState& measured, double reference, double reference_rate) {
+void Dsc::reset(const PlantState& measured, double reference, double reference_rate) {
   // Settle the filters on the current virtual controls: zero derivative.
   const Chain chain = reconstruct(measured);
   double alpha[3];
@@ -43,7 +43,7 @@ void Dsc::reset(const RigState& measured, double reference, double reference_rat
   }
 }
 
-DscStep Dsc::step(const RigState& measured, double reference, double reference_rate,
+DscStep Dsc::step(const PlantState& measured, double reference, double reference_rate,
                   double dt) {
   const Chain chain = reconstruct(measured);
   double alpha[3];

@@ -31,8 +31,8 @@ class Dsc {
   Dsc(const DscParameters& p, const RigParameters& nominal);
 
   // Seeds the filters so that a start or a switch sees no derivative kick.
-  void reset(const RigState& measured, double reference, double reference_rate);
-  DscStep step(const RigState& measured, double reference, double reference_rate, double dt);
+  void reset(const PlantState& measured, double reference, double reference_rate);
+  DscStep step(const PlantState& measured, double reference, double reference_rate, double dt);
 
   const DscParameters& parameters() const { return p_; }
 
@@ -40,8 +40,8 @@ class Dsc {
   struct Chain {
     double x3, x4, snap_unforced;
   };
-  Chain reconstruct(const RigState& s) const;
-  void virtual_controls(const RigState& s, double reference, double reference_rate,
+  Chain reconstruct(const PlantState& s) const;
+  void virtual_controls(const PlantState& s, double reference, double reference_rate,
                         const Chain& chain, double (&alpha)[3], DscStep& out) const;
 
   DscParameters p_;

@@ -19,11 +19,11 @@ double RigModel::applied_current(double command) const {
   return clamp(command, -p_.current_limit, p_.current_limit);
 }
 
-double RigModel::transmitted_torque(const RigState& s) const {
+double RigModel::transmitted_torque(const PlantState& s) const {
   return backlash_.torque(s.motor_position - p_.gear_ratio * s.load_position);
 }
 
-RigDerivative RigModel::derivative(const RigState& s, const RigInputs& in) const {
+RigDerivative RigModel::derivative(const PlantState& s, const RigInputs& in) const {
   const double tau_b = transmitted_torque(s);
   const double tau_em = p_.torque_constant * applied_current(in.current);
   RigDerivative d;
@@ -37,13 +37,13 @@ RigDerivative RigModel::derivative(const RigState& s, const RigInputs& in) const
 }
 
 namespace {
-RigState offset(const RigState& s, const RigDerivative& d, double h) {
+PlantState offset(const PlantState& s, const RigDerivative& d, double h) {
   return {s.motor_position + h * d.motor_position, s.motor_speed + h * d.motor_speed,
           s.load_position + h * d.load_position, s.load_speed + h * d.load_speed};
 }
 }  // namespace
 
-void RigModel::advance(RigState& s, const RigInputs& in, double dt) const {
+void RigModel::advance(PlantState& s, const RigInputs& in, double dt) const {
   const int steps = std::max(1, static_cast<int>(std::ceil(dt / p_.integration_step - 1e-9)));
   const double h = dt / steps;
   for (int i = 0; i < steps; ++i) {
@@ -62,11 +62,11 @@ void RigModel::advance(RigState& s, const RigInputs& in, double dt) const {
   }
 }
 
-double RigModel::load_acceleration(const RigState& s, const RigInputs& in) const {
+double RigModel::load_acceleration(const PlantState& s, const RigInputs& in) const {
   return derivative(s, in).load_speed;
 }
 
-double RigModel::load_jerk(const RigState& s, const RigInputs& in) const {
+double RigModel::load_jerk(const PlantState& s, const RigInputs& in) const {
   const double gap = s.motor_position - p_.gear_ratio * s.load_position;
   const double gap_rate = s.motor_speed - p_.gear_ratio * s.load_speed;
   const double tau_b_rate = p_.backlash.stiffness * backlash_.dphi(gap) * gap_rate;
@@ -74,7 +74,7 @@ double RigModel::load_jerk(const RigState& s, const RigInputs& in) const {
          p_.load_inertia;
 }
 
-double RigModel::load_snap(const RigState& s, const RigInputs& in) const {
+double RigModel::load_snap(const PlantState& s, const RigInputs& in) const {
   const RigDerivative d = derivative(s, in);
   const double gap = s.motor_position - p_.gear_ratio * s.load_position;
   const double gap_rate = s.motor_speed - p_.gear_ratio * s.load_speed;
@@ -85,11 +85,11 @@ double RigModel::load_snap(const RigState& s, const RigInputs& in) const {
   return (p_.gear_ratio * tau_b_accel - p_.load_friction * load_jerk(s, in)) / p_.load_inertia;
 }
 
-double RigModel::lumped_disturbance(const RigState& s, const RigInputs& in, double b0) const {
+double RigModel::lumped_disturbance(const PlantState& s, const RigInputs& in, double b0) const {
   return load_snap(s, in) - b0 * applied_current(in.current);
 }
 
-double RigModel::kinetic_energy(const RigState& s) const {
+double RigModel::kinetic_energy(const PlantState& s) const {
   return 0.5 * p_.motor_inertia * s.motor_speed * s.motor_speed +
          0.5 * p_.load_inertia * s.load_speed * s.load_speed;
 }

@@ -21,7 +21,7 @@ struct RigParameters {
   double a1() const;
 };
 
-struct RigState {
+struct PlantState {
   double motor_position = 0.0;  // theta_m, rad
   double motor_speed = 0.0;     // omega_m, rad/s
   double load_position = 0.0;   // theta_d, rad
@@ -42,21 +42,21 @@ class RigModel {
  public:
   explicit RigModel(const RigParameters& p) : p_(p), backlash_(p.backlash) {}
 
-  RigDerivative derivative(const RigState& s, const RigInputs& in) const;
+  RigDerivative derivative(const PlantState& s, const RigInputs& in) const;
   // Advances the state by dt with fixed RK4 steps no longer than integration_step.
-  void advance(RigState& s, const RigInputs& in, double dt) const;
+  void advance(PlantState& s, const RigInputs& in, double dt) const;
 
-  double transmitted_torque(const RigState& s) const;  // tau_b
+  double transmitted_torque(const PlantState& s) const;  // tau_b
   double applied_current(double command) const;        // after the drive's limit
   // Load-side derivatives x3 = theta_d'', x4 = theta_d''' and x4', computed
   // analytically with the disturbances held constant over the step.
-  double load_acceleration(const RigState& s, const RigInputs& in) const;
-  double load_jerk(const RigState& s, const RigInputs& in) const;
-  double load_snap(const RigState& s, const RigInputs& in) const;
+  double load_acceleration(const PlantState& s, const RigInputs& in) const;
+  double load_jerk(const PlantState& s, const RigInputs& in) const;
+  double load_snap(const PlantState& s, const RigInputs& in) const;
   // The lumped disturbance of eq. (6) for a nominal b0: f = x4' - b0 u.
-  double lumped_disturbance(const RigState& s, const RigInputs& in, double b0) const;
+  double lumped_disturbance(const PlantState& s, const RigInputs& in, double b0) const;
   // Kinetic energy plus the energy stored in the backlash spring.
-  double kinetic_energy(const RigState& s) const;
+  double kinetic_energy(const PlantState& s) const;
 
   const RigParameters& parameters() const { return p_; }
   const DeadZoneBacklash& backlash() const { return backlash_; }

@@ -30,7 +30,7 @@ RigSimulator::RigSimulator(const RigParameters& p, const DisturbanceSchedule& sc
   if (!(period > 0.0)) throw std::invalid_argument("rig simulator: period must be > 0");
 }
 
-void RigSimulator::reset(const RigState& initial) {
+void RigSimulator::reset(const PlantState& initial) {
   state_ = initial;
   applied_current_ = 0.0;
   cycle_ = 0;

@@ -31,7 +31,7 @@ struct DisturbanceSchedule {
 struct RigSample {
   unsigned long long cycle = 0;
   double time = 0.0;
-  RigState measured;
+  PlantState measured;
   double measured_current = 0.0;      // A, applied during the previous cycle
   double disturbance_torque = 0.0;    // N·m, motor side + load side/n
   double lumped_disturbance = 0.0;    // f of eq. (6) for the observer's b0
@@ -44,7 +44,7 @@ class RigSimulator {
   RigSimulator(const RigParameters& p, const DisturbanceSchedule& schedule, double period,
                double truth_b0);
 
-  void reset(const RigState& initial);
+  void reset(const PlantState& initial);
   RigSample sample() const;
   // Applies a current command for one period and advances the cycle.
   void apply(double current_command);
@@ -52,14 +52,14 @@ class RigSimulator {
   unsigned long long cycle() const { return cycle_; }
   double time() const { return static_cast<double>(cycle_) * period_; }
   const RigModel& model() const { return model_; }
-  const RigState& state() const { return state_; }
+  const PlantState& state() const { return state_; }
 
  private:
   RigModel model_;
   DisturbanceSchedule schedule_;
   double period_;
   double truth_b0_;
-  RigState state_;
+  PlantState state_;
   double applied_current_ = 0.0;
   unsigned long long cycle_ = 0;
 };

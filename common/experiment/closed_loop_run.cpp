@@ -2,8 +2,8 @@
 
 namespace servo::experiment {
 
-RigState initial_state(const ExperimentConfig& e) {
-  RigState s;
+PlantState initial_state(const ExperimentConfig& e) {
+  PlantState s;
   if (e.start_at_reference && e.kind == ExperimentConfig::Kind::kClosedLoop) {
     // A step starts from where the reference was before the step.
     const bool step = e.reference.kind == ReferenceProfile::Kind::kStep;
@@ -21,7 +21,7 @@ ClosedLoopRun::ClosedLoopRun(const ExperimentConfig& e, const CascadeParameters&
       limiter_(e.limits),
       cycles_(e.cycles()),
       lookahead_cycles_(controller.position_period_cycles) {
-  const RigState start = initial_state(e);
+  const PlantState start = initial_state(e);
   rig_.reset(start);
   observer_.reset(start.load_position);
   ControlInputs in;

@@ -54,6 +54,6 @@ class ClosedLoopRun {
 Trace run_closed_loop(const ExperimentConfig& e, const CascadeParameters& controller);
 
 // The initial rig state: at rest at the reference's start when asked.
-RigState initial_state(const ExperimentConfig& e);
+PlantState initial_state(const ExperimentConfig& e);
 
 }  // namespace servo::experiment

@@ -11,7 +11,7 @@ namespace servo::experiment {
 Trace run_modeling(const ExperimentConfig& e, bool compensate) {
   const ModelingSetup& m = e.modeling;
   RigSimulator rig(e.truth, e.disturbances, e.base_period, e.observer.b0);
-  rig.reset(RigState{});
+  rig.reset(PlantState{});
   Feso observer(e.observer);
   observer.reset(0.0);
   PiSpeedLoop speed_loop(m.speed_loop);
@@ -61,7 +61,7 @@ Trace run_modeling(const ExperimentConfig& e, bool compensate) {
 
 Trace run_open_loop_current(const ExperimentConfig& e) {
   RigSimulator rig(e.truth, e.disturbances, e.base_period, 0.0);
-  rig.reset(RigState{});
+  rig.reset(PlantState{});
   DriveLimiter limiter(e.limits);
   Trace trace;
   trace.reserve(static_cast<size_t>(e.cycles()));

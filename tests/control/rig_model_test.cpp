@@ -16,7 +16,7 @@ RigParameters paper_rig() {
 
 TEST(RigModel, AtRestStaysAtRest) {
   const RigModel rig(paper_rig());
-  RigState s;
+  PlantState s;
   s.load_position = 0.3;
   s.motor_position = 170 * 0.3;
   for (int i = 0; i < 1000; ++i) rig.advance(s, RigInputs{}, 1e-3);
@@ -35,7 +35,7 @@ double spring_energy(const RigModel& rig, double gap) {
   return rig.parameters().backlash.stiffness * sum * h / 3.0;
 }
 
-double total_energy(const RigModel& rig, const RigState& s) {
+double total_energy(const RigModel& rig, const PlantState& s) {
   return rig.kinetic_energy(s) +
          spring_energy(rig, s.motor_position - rig.parameters().gear_ratio * s.load_position);
 }
@@ -45,7 +45,7 @@ TEST(RigModel, ConservesEnergyWithoutFrictionOrInput) {
   p.motor_friction = 0.0;
   p.load_friction = 0.0;
   const RigModel rig(p);
-  RigState s;
+  PlantState s;
   s.motor_speed = 50.0;  // wound up against the load, through the gap
   const double e0 = total_energy(rig, s);
   for (int i = 0; i < 500; ++i) rig.advance(s, RigInputs{}, 1e-3);
@@ -56,7 +56,7 @@ TEST(RigModel, ConservesEnergyWithoutFrictionOrInput) {
 
 TEST(RigModel, FrictionDissipatesWhatItShould) {
   const RigModel rig(paper_rig());
-  RigState s;
+  PlantState s;
   s.motor_speed = 50.0;
   const double e0 = total_energy(rig, s);
   // dE/dt = -b_m w_m^2 - b_d w_d^2: integrate the dissipation alongside.
@@ -83,12 +83,12 @@ TEST(RigModel, CurrentIsLimitedByTheDrive) {
 
 TEST(RigModel, LoadDerivativesMatchFiniteDifferences) {
   const RigModel rig(paper_rig());
-  RigState s{1.0, 20.0, 0.004, 0.1};  // meshed: gap = 1.0 - 0.68 rad
+  PlantState s{1.0, 20.0, 0.004, 0.1};  // meshed: gap = 1.0 - 0.68 rad
   const RigInputs in{2.0, 0.5, 0.0};
   const double h = 1e-6;
-  RigState ahead = s;
+  PlantState ahead = s;
   rig.advance(ahead, in, h);
-  RigState behind = s;
+  PlantState behind = s;
   rig.advance(behind, in, -h);
   EXPECT_NEAR(rig.load_jerk(s, in),
               (rig.load_acceleration(ahead, in) - rig.load_acceleration(behind, in)) / (2 * h),
