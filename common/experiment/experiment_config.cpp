@@ -112,6 +112,18 @@ ExperimentConfig load_experiment(const std::string& path) {
       if (!c) root.fail("controllers", "'" + id + "' is not defined in " + e.controller_set_file);
       e.controllers.push_back(*c);
     }
+    if (root.has("switches")) {
+      for (const ConfigNode& sw : root.children("switches")) {
+        ExperimentConfig::ScriptedSwitch entry;
+        entry.cycle = std::lround(sw.number_in("time_s", 0.0, e.duration) / e.base_period);
+        entry.controller = sw.text("controller");
+        if (!set.find(entry.controller))
+          sw.fail("controller", "'" + entry.controller + "' is not defined in " + e.controller_set_file);
+        if (!e.switches.empty() && entry.cycle < e.switches.back().cycle)
+          sw.fail("time_s", "switches must be listed in time order");
+        e.switches.push_back(entry);
+      }
+    }
     const ConfigNode metrics = root.child("metrics");
     e.metrics_from = metrics.number_in("from_s", 0.0, e.duration, 0.0);
     if (metrics.has("step")) {

@@ -63,6 +63,14 @@ struct ExperimentConfig {
   double metrics_from = 0.0;
   StepScoring step;
 
+  // Scripted controller switches (closed loop, applied by the supervisor
+  // service; an in-process run has one controller and ignores them).
+  struct ScriptedSwitch {
+    long cycle = 0;
+    std::string controller;
+  };
+  std::vector<ScriptedSwitch> switches;
+
   ModelingSetup modeling;
   CurrentProfile current_profile;
 

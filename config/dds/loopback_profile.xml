@@ -1,12 +1,14 @@
 <?xml version="1.0" encoding="UTF-8" ?>
 <!--
-  The project's default DDS participant profile: all traffic stays on this
-  machine. Shared memory carries data between local participants; UDPv4 is
-  bound to 127.0.0.1 only and carries discovery (unicast initial peers, no
-  multicast anywhere). Every locator is written out because, with the
-  interface whitelist, Fast DDS 2.9 creates no UDP locator on its own, and
-  any list left empty would be filled with its multicast defaults.
-  The domain id is chosen by the code (SERVO_DDS_DOMAIN or a parameter).
+  DDS participant profiles of the project. All traffic stays on this machine:
+  no multicast locator anywhere, UDPv4 bound to 127.0.0.1, discovery through
+  unicast initial peers on 127.0.0.1. servo::dds refuses a profile that breaks
+  this (see common/dds/locality.cpp), and a file that fails to load.
+
+  Domain id: <domainId> below, overridden by $SERVO_DDS_DOMAIN, overridden by
+  ParticipantOptions::domain_id. Ports: Fast DDS's well-known ports for that
+  domain (port 0 below), 7400 + 250 * domain + 10 + 2 * participant (+1 for
+  user data).
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
@@ -27,7 +29,17 @@
       </transport_descriptor>
     </transport_descriptors>
 
+    <!--
+      Default: discovery over UDPv4 on 127.0.0.1, user data over shared memory.
+      The metatraffic list is explicit (left empty, Fast DDS would add its
+      multicast defaults). The default unicast list is deliberately left to
+      Fast DDS: it then creates one unicast locator a transport, SHM and
+      UDPv4 127.0.0.1, and local peers prefer SHM. Listing a UDPv4 locator
+      here would make SHM carry nothing at all (Fast DDS 2.9 has no XML form
+      for an SHM locator). Readers check the locators Fast DDS made.
+    -->
     <participant profile_name="servo_loopback">
+      <domainId>0</domainId>
       <rtps>
         <name>servo</name>
         <useBuiltinTransports>false</useBuiltinTransports>
@@ -35,7 +47,38 @@
           <transport_id>servo_loopback_shm</transport_id>
           <transport_id>servo_loopback_udp</transport_id>
         </userTransports>
-        <!-- Port 0: Fast DDS computes the well-known port from domain and participant id. -->
+        <builtin>
+          <metatrafficUnicastLocatorList>
+            <locator>
+              <udpv4>
+                <address>127.0.0.1</address>
+                <port>0</port>
+              </udpv4>
+            </locator>
+          </metatrafficUnicastLocatorList>
+          <initialPeersList>
+            <locator>
+              <udpv4>
+                <address>127.0.0.1</address>
+              </udpv4>
+            </locator>
+          </initialPeersList>
+        </builtin>
+      </rtps>
+    </participant>
+
+    <!--
+      UDPv4 only, every locator explicit: for hosts where shared memory is
+      unavailable, and as the benchmark's comparison.
+    -->
+    <participant profile_name="servo_loopback_udp">
+      <domainId>0</domainId>
+      <rtps>
+        <name>servo</name>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports>
+          <transport_id>servo_loopback_udp</transport_id>
+        </userTransports>
         <defaultUnicastLocatorList>
           <locator>
             <udpv4>

@@ -1,0 +1,32 @@
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+
+namespace servo::dds {
+
+enum class Reliability { kReliable, kBestEffort };
+
+// Fast DDS data-sharing delivers through shared memory pools between
+// endpoints on this host; kAuto lets it decide per type (bounded types only).
+enum class DataSharing { kOff, kAuto };
+
+// The QoS every project endpoint states explicitly, so no Fast DDS default
+// (TRANSIENT_LOCAL writers, for one) applies by accident. A best-effort
+// writer does not match a reliable reader.
+struct EndpointQos {
+  Reliability reliability = Reliability::kReliable;
+  int32_t depth = 1;  // keep-last history depth
+  DataSharing data_sharing = DataSharing::kOff;
+  // How long a reliable write may block on a full history.
+  std::chrono::nanoseconds max_blocking_time = std::chrono::milliseconds(1);
+};
+
+// Volatile, keep-last, resource limits sized to depth, preallocated memory.
+eprosima::fastdds::dds::DataWriterQos make_writer_qos(const EndpointQos& qos);
+eprosima::fastdds::dds::DataReaderQos make_reader_qos(const EndpointQos& qos);
+
+}  // namespace servo::dds

@@ -1,0 +1,22 @@
+#pragma once
+#include <string>
+
+namespace servo::service {
+
+// The command line every service takes:
+//   --system FILE      the system file (mode, period, service configs, DDS profile)
+//   --experiment FILE  the experiment being run (rig truth, reference, controllers, limits)
+//   --config FILE      this service's own YAML, instead of the one the system file names
+//   --id ID            the controller instance (servo-controller only)
+//   --wait-for NAME    one more service the rig waits for before cycle 0 (servo-launch)
+//   --help
+struct ServiceArgs {
+  std::string system, experiment, config, id;
+  std::string wait_for;
+};
+
+// Exits 0 after printing `usage` on --help, exits 2 with a message on a bad
+// command line; `needs_id` makes --id required.
+ServiceArgs parse_service_args(int argc, char** argv, const char* usage, bool needs_id = false);
+
+}  // namespace servo::service

@@ -1,0 +1,42 @@
+#include "service/system_config.h"
+
+#include "config/config_node.h"
+
+namespace servo::service {
+
+std::vector<std::string> SystemConfig::service_names() const {
+  std::vector<std::string> names{"rig", "observer", "supervisor"};
+  for (const auto& id : controllers) names.push_back(controller_service_name(id));
+  return names;
+}
+
+SystemConfig load_system(const std::string& path) {
+  const config::ConfigNode root = config::ConfigNode::load(path);
+  SystemConfig s;
+  s.file = path;
+  s.mode = root.choice("mode", {"lockstep", "realtime"}) == "lockstep" ? SystemConfig::Mode::kLockstep
+                                                                      : SystemConfig::Mode::kRealtime;
+  s.period = root.number_in("period_s", 1e-5, 1.0);
+  s.rig_program = root.choice("rig_program", {"servo-rig-sim"}, s.rig_program);
+  s.controllers = root.texts("controllers");
+  if (s.controllers.empty() || s.controllers.size() > 8)
+    root.fail("controllers", "must list 1 to 8 controller ids");
+  const config::ConfigNode services = root.child("services");
+  s.rig_config = services.path("rig");
+  s.observer_config = services.path("observer");
+  s.controller_config = services.path("controller");
+  s.supervisor_config = services.path("supervisor");
+  s.dds_profile = root.path("dds_profile");
+  s.startup_timeout = root.number_in("startup_timeout_s", 0.1, 600.0, s.startup_timeout);
+  s.lockstep_timeout = root.number_in("lockstep_timeout_s", 0.01, 600.0, s.lockstep_timeout);
+  if (root.has("realtime")) {
+    const config::ConfigNode rt = root.child("realtime");
+    s.realtime.fifo_priority = static_cast<int>(rt.integer_in("fifo_priority", 0, 99));
+    s.realtime.lock_memory = rt.flag("lock_memory", true);
+    s.realtime.minimal_timer_slack = rt.flag("minimal_timer_slack", true);
+  }
+  root.finish();
+  return s;
+}
+
+}  // namespace servo::service

@@ -1,0 +1,37 @@
+#pragma once
+#include <string>
+#include <vector>
+
+#include "runtime/realtime.h"
+
+namespace servo::service {
+
+// A system file (config/system/NAME.yaml): which processes make up the
+// system, how time advances, and each service's own config file.
+struct SystemConfig {
+  enum class Mode { kLockstep, kRealtime };
+  std::string file;
+  Mode mode = Mode::kLockstep;
+  double period = 0.001;                 // s, the bus cycle
+  std::string rig_program = "servo-rig-sim";
+  std::vector<std::string> controllers;  // one servo-controller process each
+  std::string rig_config, observer_config, controller_config, supervisor_config;
+  std::string dds_profile;               // resolved path
+  double startup_timeout = 15.0;         // s, until every service is ready
+  double lockstep_timeout = 2.0;         // s, a lockstep sample missing this long is an error
+  runtime::RealtimeOptions realtime;
+
+  // The names the services announce, e.g. "rig", "controller/dsc".
+  std::vector<std::string> service_names() const;
+};
+
+SystemConfig load_system(const std::string& path);
+
+inline std::string controller_service_name(const std::string& id) { return "controller/" + id; }
+
+// Topic of one controller instance's output.
+inline std::string controller_output_topic(const std::string& id) {
+  return "servo/controller_output/" + id;
+}
+
+}  // namespace servo::service

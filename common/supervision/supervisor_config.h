@@ -1,0 +1,44 @@
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "control/drive_limiter.h"
+
+namespace servo::supervision {
+
+inline constexpr int kMaxControllers = 8;
+inline constexpr int kMaxScriptedSwitches = 16;
+
+// From the experiment file: from `cycle` on, `controller` drives.
+struct ScriptedSwitch {
+  unsigned long long cycle = 0;
+  std::string controller;
+};
+
+// Read once at construction (strings and vectors are fine here); the
+// supervisor copies what it needs into fixed storage.
+struct SupervisorConfig {
+  DriveLimits limits;
+  double period = 0.001;                 // s, one step() per period
+  double overspeed_trip_time = 0.05;     // s over the speed limit before FAULT
+  int watchdog_periods = 5;              // N consecutive bad periods before acting
+  std::vector<std::string> controllers;  // known ids, at most kMaxControllers, <= 31 chars
+  std::string initial_controller;        // must be one of `controllers`
+  std::string fallback_controller;       // empty: a watchdog event is a safe stop
+  // Beyond these a command is garbage (like NaN), not merely too large.
+  double reject_current = 1000.0;                 // A
+  std::optional<double> reject_speed;             // rad/s; unset: 10 x limits.speed_limit
+  std::vector<ScriptedSwitch> scripted_switches;  // non-decreasing cycles, at most 16
+  // Lockstep experiments: RUNNING from cycle 0 without operator commands.
+  bool auto_run = false;
+
+  double effective_reject_speed() const {
+    return reject_speed ? *reject_speed : 10.0 * limits.speed_limit;
+  }
+};
+
+// Throws std::invalid_argument naming the offending field.
+void validate(const SupervisorConfig& config);
+
+}  // namespace servo::supervision

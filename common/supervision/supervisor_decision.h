@@ -1,0 +1,68 @@
+#pragma once
+#include <cstddef>
+
+#include "supervision/controller_id.h"
+#include "supervision/supervisor_state.h"
+
+namespace servo::supervision {
+
+enum class OperatorOutcome {
+  kNone,  // no request this cycle
+  kAccepted,
+  kRefusedInThisState,  // e.g. start while IDLE, disarm while FAULT
+  kRefusedCauseActive,  // reset_fault while the fault's cause persists
+  kUnknownController,
+};
+
+inline const char* to_string(OperatorOutcome outcome) {
+  switch (outcome) {
+    case OperatorOutcome::kNone:
+      return "none";
+    case OperatorOutcome::kAccepted:
+      return "accepted";
+    case OperatorOutcome::kRefusedInThisState:
+      return "refused in this state";
+    case OperatorOutcome::kRefusedCauseActive:
+      return "refused: fault cause still present";
+    case OperatorOutcome::kUnknownController:
+      return "refused: unknown controller";
+  }
+  return "?";
+}
+
+inline constexpr std::size_t kFaultReasonCapacity = 128;  // the IDL's string<128>
+
+// The fields of the IDL SupervisorStatus the supervisor decides (loop timing
+// is the service's), plus the watchdog count.
+struct SupervisorStatusSnapshot {
+  unsigned long long cycle = 0;
+  double time_s = 0.0;
+  SupervisorState state = SupervisorState::kIdle;
+  ControllerId active_controller;  // the one that drove this cycle
+  unsigned long current_limit_hits = 0;
+  unsigned long speed_limit_hits = 0;
+  unsigned long rejected_samples = 0;
+  unsigned long trips = 0;  // entries into FAULT, whatever the cause
+  unsigned long switches = 0;
+  unsigned long watchdog_events = 0;
+  char fault_reason[kFaultReasonCapacity] = {};  // empty unless FAULT
+};
+
+// One cycle's outcome. A change of controller (switch, fallback) or a start
+// takes effect at the next cycle; the incoming controller must first be
+// seeded from the measured state of that cycle and last_applied_current.
+struct SupervisorDecision {
+  double current = 0.0;  // A, to the drive; 0 unless RUNNING
+  bool enable = false;   // drive enabled: ARMED or RUNNING
+  int active_controller = 0;
+  bool switch_scheduled = false;  // next_controller differs from active_controller
+  int next_controller = 0;        // the controller that drives at cycle + 1
+  int seed_controller = -1;       // -1: nobody to seed
+  unsigned long long seed_cycle = 0;
+  double last_applied_current = 0.0;  // == current
+  bool fault_entered = false;
+  OperatorOutcome operator_outcome = OperatorOutcome::kNone;
+  SupervisorStatusSnapshot status;
+};
+
+}  // namespace servo::supervision

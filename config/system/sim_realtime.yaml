@@ -1,0 +1,19 @@
+# The simulated rig with every service in real time: the rig releases every
+# 1 ms on absolute-time periodic waits; a DriveCommand that misses its
+# release is counted. Control threads go SCHED_FIFO where permitted.
+mode: realtime
+period_s: 0.001
+rig_program: servo-rig-sim
+controllers: [dsftsc_feso, dsftsc, dsc, pid]
+services:
+  rig: ../services/rig_sim.yaml
+  observer: ../services/observer.yaml
+  controller: ../services/controller.yaml
+  supervisor: ../services/supervisor.yaml
+dds_profile: ../dds/loopback_profile.xml
+startup_timeout_s: 20
+lockstep_timeout_s: 5
+realtime:
+  fifo_priority: 80
+  lock_memory: true
+  minimal_timer_slack: true

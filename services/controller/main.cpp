@@ -1,0 +1,224 @@
+// servo-controller: one controller instance (the cascade of the paper: a
+// position law, a PI speed loop, the FESO compensation) on its own topic.
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "idl/ControllerOutput.h"
+#include "idl/DisturbanceEstimate.h"
+#include "idl/Reference.h"
+#include "idl/RigState.h"
+#include "idl/SupervisorStatus.h"
+#include "config/config_node.h"
+#include "control/cascade_controller.h"
+#include "control/reference.h"
+#include "dds/participant.h"
+#include "dds/reader.h"
+#include "dds/topics.h"
+#include "dds/writer.h"
+#include "experiment/experiment_config.h"
+#include "experiment/parameter_files.h"
+#include "runtime/monotonic_clock.h"
+#include "runtime/realtime.h"
+#include "runtime/stop_signals.h"
+#include "service/heartbeat.h"
+#include "service/service_args.h"
+#include "service/system_config.h"
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: servo-controller --system SYSTEM.yaml --experiment EXPERIMENT.yaml --id ID\n"
+    "                        [--config CONTROLLER.yaml]\n"
+    "One controller instance of the experiment's controller set (dsftsc_feso, dsftsc, dsc,\n"
+    "pid, ...). Reads servo/rig_state, servo/reference, servo/disturbance_estimate and\n"
+    "servo/supervisor_status; publishes servo::ControllerOutput on\n"
+    "servo/controller_output/ID every cycle. When the supervisor makes it the active\n"
+    "controller it seeds itself from the measured state and the last applied current.\n";
+
+enum class FaultInjection { kNone, kHugeCurrent, kNan };
+
+struct ControllerServiceConfig {
+  double input_wait_fraction = 0.5;
+  FaultInjection fault = FaultInjection::kNone;
+  unsigned long long fault_from_cycle = 0;
+  double fault_current = 0.0;
+};
+
+ControllerServiceConfig load_own(const std::string& path) {
+  const servo::config::ConfigNode root = servo::config::ConfigNode::load(path);
+  ControllerServiceConfig c;
+  c.input_wait_fraction = root.number_in("input_wait_fraction_of_period", 0.0, 1.0);
+  const std::string f = root.choice("fault_injection", {"none", "huge_current", "nan"});
+  c.fault = f == "none" ? FaultInjection::kNone
+                        : (f == "nan" ? FaultInjection::kNan : FaultInjection::kHugeCurrent);
+  c.fault_from_cycle = static_cast<unsigned long long>(root.integer_in("fault_from_cycle", 0, 1L << 40));
+  c.fault_current = root.number("fault_current_a");
+  root.finish();
+  return c;
+}
+
+servo::dds::EndpointQos bus_qos() {
+  servo::dds::EndpointQos q;
+  q.depth = 8;
+  return q;
+}
+
+// Takes samples until one of `cycle` (or, with `newer_ok`, a later one)
+// arrives or the deadline passes; older ones are skipped.
+template <class Reader, class Sample>
+bool take_cycle(Reader& reader, Sample& out, unsigned long long cycle,
+                std::chrono::steady_clock::time_point deadline) {
+  while (true) {
+    if (out.cycle() == cycle) return true;
+    const auto now = std::chrono::steady_clock::now();
+    if (now >= deadline) return false;
+    Sample s;
+    if (reader.wait_take(s, std::min<std::chrono::nanoseconds>(deadline - now, std::chrono::milliseconds(20)))) {
+      if (s.cycle() <= cycle) out = s;
+      if (s.cycle() > cycle) {  // we are behind: take it and give up on this cycle
+        out = s;
+        return false;
+      }
+    }
+  }
+}
+
+}  // namespace
+
+namespace servo {
+
+int run_controller(int argc, char** argv) {
+  using namespace std::chrono;
+  const service::ServiceArgs args = service::parse_service_args(argc, argv, kUsage, true);
+  service::SystemConfig system;
+  experiment::ExperimentConfig e;
+  ControllerServiceConfig own;
+  CascadeParameters params;
+  try {
+    system = service::load_system(args.system);
+    own = load_own(args.config.empty() ? system.controller_config : args.config);
+    e = experiment::load_experiment(args.experiment);
+    const experiment::ControllerSet set =
+        experiment::load_controller_set(e.controller_set_file, e.nominal, e.base_period);
+    const CascadeParameters* found = set.find(args.id);
+    if (!found)
+      throw config::ConfigError(e.controller_set_file, "controllers",
+                                "no controller with id '" + args.id + "'");
+    params = *found;
+  } catch (const std::exception& ex) {
+    spdlog::error("servo-controller: refused configuration: {}", ex.what());
+    return 2;
+  }
+  runtime::install_stop_signal_handlers();
+  const std::string name = service::controller_service_name(args.id);
+  try {
+    dds::ParticipantOptions po;
+    po.name = name;
+    po.profile_file = system.dds_profile;
+    dds::Participant participant(po);
+    dds::Reader<RigState> state_reader(participant, dds::topics::kRigState, bus_qos());
+    dds::Reader<Reference> reference_reader(participant, dds::topics::kReference, bus_qos());
+    dds::Reader<DisturbanceEstimate> estimate_reader(participant, dds::topics::kDisturbanceEstimate,
+                                                     bus_qos());
+    dds::Reader<SupervisorStatus> status_reader(participant, dds::topics::kSupervisorStatus,
+                                                bus_qos());
+    dds::Writer<ControllerOutput> output_writer(
+        participant, service::controller_output_topic(args.id), bus_qos());
+    service::Heartbeat heartbeat(participant, name);
+    const auto startup = duration_cast<nanoseconds>(duration<double>(system.startup_timeout));
+    if (!state_reader.wait_for_matched(1, startup) || !reference_reader.wait_for_matched(1, startup) ||
+        !estimate_reader.wait_for_matched(1, startup) || !status_reader.wait_for_matched(1, startup) ||
+        !output_writer.wait_for_matched(1, startup)) {
+      spdlog::error("{}: endpoints not matched within {} s", name, system.startup_timeout);
+      return 1;
+    }
+    heartbeat.set_ready(true);
+    const bool lockstep = system.mode == service::SystemConfig::Mode::kLockstep;
+    if (!lockstep) runtime::make_current_thread_realtime(system.realtime);
+
+    CascadeController controller(params, e.base_period);
+    RigState state;
+    Reference reference;
+    DisturbanceEstimate estimate;
+    SupervisorStatus status;
+    reference.cycle(std::numeric_limits<unsigned long long>::max());
+    estimate.cycle(std::numeric_limits<unsigned long long>::max());
+    status.cycle(std::numeric_limits<unsigned long long>::max());
+    ControllerOutput output;
+    output.controller_id(args.id);
+    bool started = false;
+    std::string last_active;  // the active controller after the previous cycle
+    const auto wait = lockstep ? duration_cast<steady_clock::duration>(duration<double>(system.lockstep_timeout))
+                               : duration_cast<steady_clock::duration>(duration<double>(
+                                     own.input_wait_fraction * e.base_period));
+    while (!runtime::stop_requested()) {
+      if (!state_reader.wait_take(state, milliseconds(50))) continue;
+      const unsigned long long k = state.cycle();
+      const auto deadline = steady_clock::now() + wait;
+      take_cycle(reference_reader, reference, k, deadline);
+      take_cycle(estimate_reader, estimate, k, deadline);
+      // The supervisor's word after the previous cycle says who is active now.
+      if (k > 0) take_cycle(status_reader, status, k - 1, deadline);
+      if (lockstep && (reference.cycle() != k || estimate.cycle() != k ||
+                       (k > 0 && status.cycle() != k - 1))) {
+        spdlog::error("{}: inputs of cycle {} missing after {} s", name, k, system.lockstep_timeout);
+        return 1;
+      }
+      ControlInputs in;
+      in.cycle = k;
+      in.measured = {state.motor_position(), state.motor_speed(), state.load_position(),
+                     state.load_speed()};
+      ReferenceSample r{reference.position(), reference.velocity(), reference.acceleration()};
+      in.reference = r.position;
+      in.reference_rate = r.velocity;
+      in.reference_next = preview_position(r, params.position_period_cycles * e.base_period);
+      const std::string active_now =
+          (k > 0 && status.cycle() == k - 1) ? std::string(status.active_controller()) : "";
+      if (!started) {
+        // Cycle 0: every instance starts from the measured state at rest.
+        ControlInputs seed = in;
+        seed.compensation_current = 0.0;
+        controller.seed(seed, 0.0);
+        started = true;
+      } else if (active_now == args.id && !last_active.empty() && last_active != args.id) {
+        // Switched to: continue from the current the motor has now.
+        in.compensation_current = estimate.compensation_current();
+        controller.seed(in, state.measured_current());
+        spdlog::info("{}: active from cycle {}, seeded with {:.4f} A", name, k,
+                     state.measured_current());
+      }
+      if (!active_now.empty()) last_active = active_now;
+      in.compensation_current = estimate.compensation_current();
+      const ControlOutputs out = controller.step(in);
+      double current = out.current_command;
+      if (own.fault != FaultInjection::kNone && k >= own.fault_from_cycle)
+        current = own.fault == FaultInjection::kNan ? std::numeric_limits<double>::quiet_NaN()
+                                                    : own.fault_current;
+      output.cycle(k);
+      output.time_s(state.time_s());
+      output.speed_command(out.speed_command);
+      output.current_command(current);
+      output.position_error(out.position_error);
+      output.epsilon(out.epsilon);
+      output.varsigma(out.varsigma);
+      output.rho1(out.rho1);
+      output.rho2(out.rho2);
+      output.sigma0(out.sigma0);
+      output.compensation_current(out.compensation_current);
+      output.valid(true);
+      output_writer.write(output);
+      heartbeat.set_cycle(k);
+    }
+  } catch (const std::exception& ex) {
+    spdlog::error("{}: {}", name, ex.what());
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace servo
+
+int main(int argc, char** argv) { return servo::run_controller(argc, argv); }

@@ -1,0 +1,271 @@
+// servo-launch: starts the processes of a system file, waits until every one
+// is ready, runs an experiment once per controller, writes the same
+// metrics.json and CSV as servo-experiment, and stops what it started.
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cmath>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <thread>
+
+#include "dds/participant.h"
+#include "experiment/experiment_config.h"
+#include "experiment/scores.h"
+#include "launch/child_process.h"
+#include "launch/run_collector.h"
+#include "runtime/stop_signals.h"
+#include "service/heartbeat.h"
+#include "service/service_roster.h"
+#include "service/system_config.h"
+
+namespace servo::launch {
+namespace {
+
+constexpr const char* kUsage =
+    "usage: servo-launch --system config/system/NAME.yaml\n"
+    "                    [--experiment config/experiments/NAME.yaml] [--out DIR]\n"
+    "                    [--controllers id,id,...]\n"
+    "Starts the services of the system file (servo-rig-sim, servo-observer, one\n"
+    "servo-controller a controller, servo-supervisor), waits until every one is ready,\n"
+    "runs the experiment once for each of its controllers (that controller active),\n"
+    "writes DIR/metrics.json and DIR/<controller>.csv like servo-experiment, and stops\n"
+    "every process it started. A process that dies or never becomes ready ends the\n"
+    "run with a non-zero status and a message naming it.\n";
+
+struct Options {
+  std::string system, experiment = "config/experiments/sine.yaml", out = "out/launch";
+  std::vector<std::string> only;
+};
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::string part;
+  for (char ch : s) {
+    if (ch == ',') {
+      if (!part.empty()) out.push_back(part);
+      part.clear();
+    } else {
+      part += ch;
+    }
+  }
+  if (!part.empty()) out.push_back(part);
+  return out;
+}
+
+Options parse(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--help" || a == "-h") {
+      std::fputs(kUsage, stdout);
+      std::exit(0);
+    }
+    if (i + 1 >= argc) {
+      std::fprintf(stderr, "servo-launch: %s needs a value\n%s", a.c_str(), kUsage);
+      std::exit(2);
+    }
+    const std::string v = argv[++i];
+    if (a == "--system") o.system = v;
+    else if (a == "--experiment") o.experiment = v;
+    else if (a == "--out") o.out = v;
+    else if (a == "--controllers") o.only = split(v);
+    else {
+      std::fprintf(stderr, "servo-launch: unknown option %s\n%s", a.c_str(), kUsage);
+      std::exit(2);
+    }
+  }
+  if (o.system.empty()) {
+    std::fprintf(stderr, "servo-launch: --system is required\n%s", kUsage);
+    std::exit(2);
+  }
+  return o;
+}
+
+struct RunResult {
+  bool ok = false;
+  std::string error;
+  experiment::Trace trace;
+  unsigned long deadline_misses = 0;
+  std::vector<double> latencies_us;
+  std::string fault_reason;
+};
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const size_t rank = static_cast<size_t>(std::ceil(p * static_cast<double>(v.size())));
+  return v[std::min(v.size() - 1, rank == 0 ? 0 : rank - 1)];
+}
+
+// One run of the experiment with `active` driving.
+RunResult run_once(const service::SystemConfig& system, const experiment::ExperimentConfig& e,
+                   const Options& opt, const std::string& active) {
+  using namespace std::chrono;
+  RunResult result;
+  const std::string bin = executable_dir();
+  const std::vector<std::string> common{"--system", system.file, "--experiment", opt.experiment};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> a = common;
+    a.insert(a.end(), extra.begin(), extra.end());
+    return a;
+  };
+
+  dds::ParticipantOptions po;
+  po.name = "launch";
+  po.profile_file = system.dds_profile;
+  dds::Participant participant(po);
+  RunCollector collector(participant, system.controllers, e.cycles());
+  service::Heartbeat heartbeat(participant, "launch");
+  service::ServiceRoster roster(participant);
+
+  std::vector<std::unique_ptr<ChildProcess>> children;
+  children.push_back(std::make_unique<ChildProcess>("servo-supervisor", bin + "/servo-supervisor",
+                                                    with({"--id", active})));
+  children.push_back(
+      std::make_unique<ChildProcess>("servo-observer", bin + "/servo-observer", with({})));
+  for (const auto& id : system.controllers)
+    children.push_back(std::make_unique<ChildProcess>("servo-controller --id " + id,
+                                                      bin + "/servo-controller", with({"--id", id})));
+  children.push_back(std::make_unique<ChildProcess>(
+      system.rig_program, bin + "/" + system.rig_program, with({"--wait-for", "launch"})));
+  ChildProcess& rig = *children.back();
+
+  auto fail = [&](const std::string& why) {
+    result.error = why;
+    for (auto& c : children) c->stop(2.0);
+    return result;
+  };
+  auto dead_child = [&]() -> ChildProcess* {
+    for (auto& c : children)
+      if (c.get() != &rig && !c->running()) return c.get();
+    return nullptr;
+  };
+
+  // Ready: every service announced itself ready and every reader here matched.
+  const auto startup_deadline = steady_clock::now() + duration<double>(system.startup_timeout);
+  std::vector<std::string> missing;
+  while (true) {
+    if (ChildProcess* d = dead_child())
+      return fail(d->label() + " (pid " + std::to_string(d->pid()) + ") " + d->describe_end() +
+                  " before the run started");
+    if (!rig.running())
+      return fail(rig.label() + " (pid " + std::to_string(rig.pid()) + ") " + rig.describe_end() +
+                  " before the run started");
+    if (collector.matched() &&
+        roster.wait_ready(system.service_names(), milliseconds(0), &missing))
+      break;
+    if (steady_clock::now() > startup_deadline) {
+      std::string list;
+      for (const auto& m : missing) list += " " + m;
+      return fail("not ready within " + std::to_string(system.startup_timeout) + " s:" +
+                  (list.empty() ? " (topics not matched)" : list));
+    }
+    roster.wait_ready(system.service_names(), milliseconds(50), &missing);
+  }
+  heartbeat.set_ready(true);
+
+  // Run until the rig has stepped every cycle and every sample is in.
+  while (!runtime::stop_requested()) {
+    collector.poll();
+    if (collector.complete_cycles() >= e.cycles()) break;
+    if (ChildProcess* d = dead_child())
+      return fail(d->label() + " (pid " + std::to_string(d->pid()) + ") " + d->describe_end() +
+                  " during the run, at cycle " + std::to_string(collector.complete_cycles()));
+    if (!rig.running()) {
+      std::this_thread::sleep_for(milliseconds(200));
+      collector.poll();
+      if (collector.complete_cycles() >= e.cycles()) break;
+      return fail(rig.label() + " (pid " + std::to_string(rig.pid()) + ") " + rig.describe_end() +
+                  " at cycle " + std::to_string(collector.complete_cycles()));
+    }
+    std::this_thread::sleep_for(milliseconds(2));
+  }
+  if (runtime::stop_requested()) return fail("interrupted");
+  for (auto& c : children) c->stop(3.0);
+  std::string absent;
+  result.trace = collector.rows(&absent);
+  if (!absent.empty()) {
+    result.error = absent;
+    return result;
+  }
+  result.deadline_misses = collector.last_state().deadline_misses();
+  result.latencies_us = collector.latencies_us();
+  result.fault_reason = collector.last_status().fault_reason().to_string();
+  result.ok = true;
+  return result;
+}
+
+}  // namespace
+
+int run(int argc, char** argv) {
+  const Options opt = parse(argc, argv);
+  service::SystemConfig system;
+  experiment::ExperimentConfig e;
+  try {
+    system = service::load_system(opt.system);
+    e = experiment::load_experiment(opt.experiment);
+  } catch (const std::exception& ex) {
+    spdlog::error("servo-launch: refused configuration: {}", ex.what());
+    return 2;
+  }
+  runtime::install_stop_signal_handlers();
+  std::filesystem::create_directories(opt.out);
+  std::vector<experiment::Score> scores;
+  const bool realtime = system.mode == service::SystemConfig::Mode::kRealtime;
+  std::FILE* timing = std::fopen((opt.out + "/timing.json").c_str(), "w");
+  if (timing) std::fprintf(timing, "{\"mode\": \"%s\", \"runs\": {", realtime ? "realtime" : "lockstep");
+  bool first = true;
+  for (const auto& c : e.controllers) {
+    if (!opt.only.empty() && std::find(opt.only.begin(), opt.only.end(), c.id) == opt.only.end())
+      continue;
+    if (std::find(system.controllers.begin(), system.controllers.end(), c.id) ==
+        system.controllers.end()) {
+      spdlog::error("servo-launch: controller {} of {} is not in {}", c.id, opt.experiment,
+                    system.file);
+      return 2;
+    }
+    spdlog::info("servo-launch: {} with {} active ({} mode)", e.name, c.id,
+                 realtime ? "real-time" : "lockstep");
+    RunResult r;
+    try {
+      r = run_once(system, e, opt, c.id);
+    } catch (const std::exception& ex) {
+      r.error = ex.what();
+    }
+    if (!r.ok) {
+      spdlog::error("servo-launch: run of {} failed: {}", c.id, r.error);
+      if (timing) std::fclose(timing);
+      return 1;
+    }
+    experiment::write_csv(opt.out + "/" + c.id + ".csv", r.trace);
+    scores.push_back(experiment::score_tracking(e, c.id, r.trace));
+    const double p50 = percentile(r.latencies_us, 0.5), p99 = percentile(r.latencies_us, 0.99);
+    const double lo = r.latencies_us.empty() ? 0.0 : *std::min_element(r.latencies_us.begin(), r.latencies_us.end());
+    const double hi = r.latencies_us.empty() ? 0.0 : *std::max_element(r.latencies_us.begin(), r.latencies_us.end());
+    if (realtime)
+      std::printf("%s: deadline misses %lu, release-to-command latency us: min %.1f median %.1f p99 %.1f max %.1f\n",
+                  c.id.c_str(), r.deadline_misses, lo, p50, p99, hi);
+    if (timing)
+      std::fprintf(timing,
+                   "%s\n  \"%s\": {\"deadline_misses\": %lu, \"latency_min_us\": %.3f, "
+                   "\"latency_median_us\": %.3f, \"latency_p99_us\": %.3f, \"latency_max_us\": %.3f, "
+                   "\"cycles\": %zu}",
+                   first ? "" : ",", c.id.c_str(), r.deadline_misses, lo, p50, p99, hi,
+                   r.trace.size());
+    first = false;
+  }
+  if (timing) {
+    std::fputs("\n}}\n", timing);
+    std::fclose(timing);
+  }
+  experiment::write_metrics_json(opt.out + "/metrics.json", e.name, scores);
+  std::fputs(experiment::format_table(e.name, scores).c_str(), stdout);
+  return 0;
+}
+
+}  // namespace servo::launch
+
+int main(int argc, char** argv) { return servo::launch::run(argc, argv); }

@@ -1,0 +1,145 @@
+#include "launch/run_collector.h"
+
+#include "dds/topics.h"
+#include "service/system_config.h"
+
+namespace servo::launch {
+
+namespace {
+dds::EndpointQos collector_qos() {
+  dds::EndpointQos q;
+  q.depth = 1000;  // the collector may lag the 1 kHz loop by a second
+  return q;
+}
+}  // namespace
+
+RunCollector::RunCollector(dds::Participant& participant,
+                           const std::vector<std::string>& controllers, long cycles)
+    : cycles_(cycles),
+      data_(static_cast<size_t>(cycles)),
+      rig_(participant, dds::topics::kRigState, collector_qos()),
+      reference_(participant, dds::topics::kReference, collector_qos()),
+      estimate_(participant, dds::topics::kDisturbanceEstimate, collector_qos()),
+      command_(participant, dds::topics::kDriveCommand, collector_qos()),
+      status_(participant, dds::topics::kSupervisorStatus, collector_qos()) {
+  for (const auto& id : controllers) {
+    outputs_.emplace_back(id, std::make_unique<dds::Reader<ControllerOutput>>(
+                                  participant, service::controller_output_topic(id),
+                                  collector_qos()));
+  }
+  latencies_us_.reserve(static_cast<size_t>(cycles));
+}
+
+bool RunCollector::matched() const {
+  bool ok = rig_.matched_writers() > 0 && reference_.matched_writers() > 0 &&
+            estimate_.matched_writers() > 0 && command_.matched_writers() > 0 &&
+            status_.matched_writers() > 0;
+  for (const auto& o : outputs_) ok = ok && o.second->matched_writers() > 0;
+  return ok;
+}
+
+RunCollector::Cycle* RunCollector::at(unsigned long long cycle) {
+  return cycle < data_.size() ? &data_[cycle] : nullptr;
+}
+
+void RunCollector::poll() {
+  RigState s;
+  while (rig_.take(s)) {
+    last_state_ = s;
+    if (s.command_latency_us() > 0.0) latencies_us_.push_back(s.command_latency_us());
+    if (Cycle* c = at(s.cycle())) {
+      c->rig = true;
+      c->row.t = s.time_s();
+      c->row.load_position = s.load_position();
+      c->row.motor_position = s.motor_position();
+      c->row.load_speed = s.load_speed();
+      c->row.motor_speed = s.motor_speed();
+      c->row.lumped_disturbance = s.true_lumped_disturbance();
+      c->row.disturbance_torque = s.true_disturbance_torque();
+    }
+  }
+  Reference r;
+  while (reference_.take(r)) {
+    if (Cycle* c = at(r.cycle())) {
+      c->reference = true;
+      c->row.reference = r.position();
+    }
+  }
+  DisturbanceEstimate d;
+  while (estimate_.take(d)) {
+    if (Cycle* c = at(d.cycle())) {
+      c->estimate = true;
+      c->row.disturbance_estimate = d.z5();
+    }
+  }
+  DriveCommand cmd;
+  while (command_.take(cmd)) {
+    if (Cycle* c = at(cmd.cycle())) {
+      c->command = true;
+      c->row.current_command = cmd.current_command();
+    }
+  }
+  SupervisorStatus st;
+  while (status_.take(st)) {
+    last_status_ = st;
+    if (Cycle* c = at(st.cycle())) {
+      c->status = true;
+      c->row.fault = st.state() == SUPERVISOR_FAULT ? 1 : 0;
+    }
+    // The status after cycle k names who drives cycle k + 1.
+    if (Cycle* next = at(st.cycle() + 1)) next->active = st.active_controller().to_string();
+  }
+  for (auto& [id, reader] : outputs_) {
+    ControllerOutput o;
+    while (reader->take(o))
+      if (Cycle* c = at(o.cycle())) c->outputs[id] = o;
+  }
+}
+
+long RunCollector::complete_cycles() const {
+  long n = 0;
+  for (const Cycle& c : data_) {
+    if (!(c.rig && c.reference && c.estimate && c.command && c.status)) break;
+    ++n;
+  }
+  return n;
+}
+
+experiment::Trace RunCollector::rows(std::string* missing) const {
+  experiment::Trace trace;
+  trace.reserve(data_.size());
+  for (size_t k = 0; k < data_.size(); ++k) {
+    const Cycle& c = data_[k];
+    const char* absent = !c.rig ? "servo/rig_state"
+                         : !c.reference ? "servo/reference"
+                         : !c.estimate ? "servo/disturbance_estimate"
+                         : !c.command ? "servo/drive_command"
+                         : !c.status ? "servo/supervisor_status"
+                                     : nullptr;
+    if (absent) {
+      if (missing) *missing = "cycle " + std::to_string(k) + ": nothing on " + absent;
+      return trace;
+    }
+    experiment::TraceRow row = c.row;
+    row.error = row.load_position - row.reference;
+    // Cycle 0's driver is the one the first status names.
+    const std::string& driver = k == 0 && data_.size() > 1 ? data_[1].active : c.active;
+    const auto it = c.outputs.find(driver);
+    if (it != c.outputs.end()) {
+      const ControllerOutput& o = it->second;
+      row.error = o.position_error();
+      row.speed_command = o.speed_command();
+      row.controller_current = o.current_command();
+      row.compensation_current = o.compensation_current();
+      row.rho1 = o.rho1();
+      row.rho2 = o.rho2();
+      row.sigma0 = o.sigma0();
+      row.epsilon = o.epsilon();
+      row.varsigma = o.varsigma();
+    }
+    trace.push_back(row);
+  }
+  return trace;
+}
+
+}  // namespace servo::launch

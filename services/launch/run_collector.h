@@ -1,0 +1,64 @@
+#pragma once
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "dds/participant.h"
+#include "dds/reader.h"
+#include "experiment/trace_row.h"
+#include "idl/ControllerOutput.h"
+#include "idl/DisturbanceEstimate.h"
+#include "idl/DriveCommand.h"
+#include "idl/Reference.h"
+#include "idl/RigState.h"
+#include "idl/SupervisorStatus.h"
+
+namespace servo::launch {
+
+// Listens to every topic of a run and assembles one TraceRow a cycle, the
+// same rows servo-experiment writes: the row of cycle k holds RigState(k),
+// Reference(k), DisturbanceEstimate(k), the output of the controller that
+// drove cycle k, DriveCommand(k) and SupervisorStatus(k).
+class RunCollector {
+ public:
+  RunCollector(dds::Participant& participant, const std::vector<std::string>& controllers,
+               long cycles);
+
+  // True once every reader is matched to its writer.
+  bool matched() const;
+  // Takes everything received so far.
+  void poll();
+  // Cycles whose every sample has arrived.
+  long complete_cycles() const;
+  // The rows, or an error naming the first cycle and topic that is missing.
+  experiment::Trace rows(std::string* missing) const;
+
+  const SupervisorStatus& last_status() const { return last_status_; }
+  const RigState& last_state() const { return last_state_; }
+  // Release-to-command latency of every cycle that reported one (us).
+  const std::vector<double>& latencies_us() const { return latencies_us_; }
+
+ private:
+  struct Cycle {
+    bool rig = false, reference = false, estimate = false, command = false, status = false;
+    std::string active;  // from SupervisorStatus(k - 1): who drove cycle k
+    std::map<std::string, ControllerOutput> outputs;
+    experiment::TraceRow row;
+  };
+  Cycle* at(unsigned long long cycle);
+
+  long cycles_;
+  std::vector<Cycle> data_;
+  dds::Reader<RigState> rig_;
+  dds::Reader<Reference> reference_;
+  dds::Reader<DisturbanceEstimate> estimate_;
+  dds::Reader<DriveCommand> command_;
+  dds::Reader<SupervisorStatus> status_;
+  std::vector<std::pair<std::string, std::unique_ptr<dds::Reader<ControllerOutput>>>> outputs_;
+  SupervisorStatus last_status_;
+  RigState last_state_;
+  std::vector<double> latencies_us_;
+};
+
+}  // namespace servo::launch

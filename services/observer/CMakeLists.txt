@@ -1,0 +1,2 @@
+add_executable(servo-observer main.cpp)
+target_link_libraries(servo-observer PRIVATE servo_service servo_warnings)

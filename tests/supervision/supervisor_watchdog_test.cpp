@@ -1,0 +1,210 @@
+// Missing or rejected samples: hold through jitter, then fall back or stop.
+#include <gtest/gtest.h>
+
+#include <limits>
+
+#include "supervisor_test_support.h"
+
+namespace servo::supervision {
+namespace {
+
+using test::arm_and_start;
+using test::healthy;
+using test::kDsc;
+using test::kPid;
+using test::sample;
+using test::test_config;
+
+SupervisorConfig with_fallback() {
+  SupervisorConfig c = test_config();
+  c.fallback_controller = "pid";
+  return c;
+}
+
+// Cycle k with the dsc sample missing (dsc would command 4 A, pid 6 A).
+SupervisorInputs dsc_missing(unsigned long long k) {
+  SupervisorInputs in = healthy(k, 0.0, 4.0);
+  sample(in, kDsc).present = false;
+  return in;
+}
+
+TEST(SupervisorWatchdog, HoldsTheLastCurrentThenFallsBackAfterExactlyNMissingPeriods) {
+  SupervisorCore core(with_fallback());
+  unsigned long long k = arm_and_start(core);
+  ASSERT_EQ(core.step(healthy(k++, 0.0, 3.0)).current, 3.0);
+  for (int missing = 1; missing < 5; ++missing) {
+    const SupervisorDecision d = core.step(dsc_missing(k++));
+    EXPECT_EQ(d.current, 3.0) << missing;  // held, not the 4 A nobody sent
+    EXPECT_FALSE(d.switch_scheduled) << missing;
+    EXPECT_EQ(d.status.watchdog_events, 0u);
+  }
+  const unsigned long long fifth = k;
+  SupervisorDecision d = core.step(dsc_missing(k++));
+  EXPECT_EQ(d.status.state, SupervisorState::kRunning);
+  EXPECT_EQ(d.current, 0.0);
+  EXPECT_EQ(d.status.watchdog_events, 1u);
+  EXPECT_TRUE(d.switch_scheduled);
+  EXPECT_EQ(d.next_controller, kPid);
+  EXPECT_EQ(d.seed_controller, kPid);
+  EXPECT_EQ(d.seed_cycle, fifth + 1);
+  EXPECT_EQ(d.last_applied_current, 0.0);
+  ASSERT_EQ(core.switch_log().size(), 1);
+  const SwitchRecord& r = core.switch_log()[0];
+  EXPECT_EQ(r.cycle, fifth + 1);
+  EXPECT_EQ(r.from, kDsc);
+  EXPECT_EQ(r.to, kPid);
+  EXPECT_EQ(r.cause, SwitchCause::kWatchdog);
+
+  d = core.step(dsc_missing(k++));
+  EXPECT_EQ(d.active_controller, kPid);
+  EXPECT_EQ(d.status.active_controller.view(), "pid");
+  EXPECT_EQ(d.current, 6.0);
+  EXPECT_EQ(d.status.switches, 1u);
+}
+
+TEST(SupervisorWatchdog, WithoutAFallbackTheNthMissingPeriodIsASafeStop) {
+  SupervisorCore core(test_config());
+  unsigned long long k = arm_and_start(core);
+  core.step(healthy(k++, 0.0, 3.0));
+  for (int missing = 1; missing < 5; ++missing)
+    ASSERT_EQ(core.step(dsc_missing(k++)).status.state, SupervisorState::kRunning) << missing;
+  const SupervisorDecision d = core.step(dsc_missing(k++));
+  EXPECT_EQ(d.status.state, SupervisorState::kFault);
+  EXPECT_TRUE(d.fault_entered);
+  EXPECT_EQ(d.current, 0.0);
+  EXPECT_FALSE(d.enable);
+  EXPECT_FALSE(d.switch_scheduled);
+  EXPECT_EQ(d.status.trips, 1u);
+  EXPECT_STREQ(d.status.fault_reason,
+               "watchdog: no sample from controller dsc for 5 periods, no fallback");
+}
+
+TEST(SupervisorWatchdog, RejectedSamplesCountTowardTheWatchdog) {
+  SupervisorCore core(test_config());
+  unsigned long long k = arm_and_start(core);
+  for (int i = 0; i < 5; ++i) {
+    SupervisorInputs in = healthy(k++);
+    sample(in, kDsc).current_command = std::numeric_limits<double>::quiet_NaN();
+    const SupervisorDecision d = core.step(in);
+    EXPECT_EQ(d.current, 0.0);
+  }
+  EXPECT_EQ(core.state(), SupervisorState::kFault);
+  EXPECT_EQ(core.status().rejected_samples, 5u);
+  EXPECT_STREQ(core.status().fault_reason,
+               "watchdog: no valid sample from controller dsc for 5 periods, no fallback");
+}
+
+TEST(SupervisorWatchdog, AUsableSampleRestartsTheCount) {
+  SupervisorCore core(test_config());
+  unsigned long long k = arm_and_start(core);
+  for (int round = 0; round < 3; ++round) {
+    for (int missing = 0; missing < 4; ++missing) core.step(dsc_missing(k++));
+    core.step(healthy(k++));
+  }
+  EXPECT_EQ(core.state(), SupervisorState::kRunning);
+  EXPECT_EQ(core.status().watchdog_events, 0u);
+}
+
+TEST(SupervisorWatchdog, AStaleSampleCountsAsMissing) {
+  SupervisorCore core(test_config());
+  unsigned long long k = arm_and_start(core);
+  core.step(healthy(k++, 0.0, 3.0));
+  for (int i = 0; i < 5; ++i) {
+    SupervisorInputs in = healthy(k, 0.0, 9.0);
+    sample(in, kDsc).cycle = k - 1;  // last cycle's sample, arrived late
+    const SupervisorDecision d = core.step(in);
+    if (i < 4) {
+      EXPECT_EQ(d.current, 3.0);
+    }
+    ++k;
+  }
+  EXPECT_EQ(core.state(), SupervisorState::kFault);
+}
+
+TEST(SupervisorWatchdog, AnUnavailableFallbackIsASafeStop) {
+  SupervisorCore core(with_fallback());
+  unsigned long long k = arm_and_start(core);
+  for (int i = 0; i < 5; ++i) {
+    SupervisorInputs in = dsc_missing(k++);
+    sample(in, kPid).valid = false;
+    core.step(in);
+  }
+  EXPECT_EQ(core.state(), SupervisorState::kFault);
+  EXPECT_STREQ(core.status().fault_reason,
+               "watchdog: no sample from controller dsc for 5 periods, fallback pid unavailable");
+}
+
+TEST(SupervisorWatchdog, TheFallbackFailingInTurnIsASafeStop) {
+  SupervisorCore core(with_fallback());
+  unsigned long long k = arm_and_start(core);
+  for (int i = 0; i < 6; ++i) core.step(dsc_missing(k++));
+  ASSERT_EQ(core.active_controller(), kPid);
+  for (int i = 0; i < 5; ++i) {
+    SupervisorInputs in = healthy(k++);
+    sample(in, kPid).present = false;
+    core.step(in);
+  }
+  EXPECT_EQ(core.state(), SupervisorState::kFault);
+  EXPECT_STREQ(core.status().fault_reason,
+               "watchdog: no sample from controller pid for 5 periods, fallback pid unavailable");
+}
+
+TEST(SupervisorWatchdog, ResetAfterAWatchdogFaultNeedsAUsableSample) {
+  SupervisorCore core(test_config());
+  unsigned long long k = arm_and_start(core);
+  for (int i = 0; i < 5; ++i) core.step(dsc_missing(k++));
+  ASSERT_EQ(core.state(), SupervisorState::kFault);
+  SupervisorDecision d =
+      core.step(test::with_request(dsc_missing(k++), OperatorAction::kResetFault));
+  EXPECT_EQ(d.operator_outcome, OperatorOutcome::kRefusedCauseActive);
+  d = core.step(test::with_request(healthy(k++), OperatorAction::kResetFault));
+  EXPECT_EQ(d.operator_outcome, OperatorOutcome::kAccepted);
+  EXPECT_EQ(d.status.state, SupervisorState::kIdle);
+}
+
+TEST(SupervisorWatchdog, AMissingRigSampleForNPeriodsIsAFault) {
+  SupervisorCore core(test_config());
+  unsigned long long k = arm_and_start(core);
+  for (int missing = 1; missing < 5; ++missing) {
+    SupervisorInputs in = healthy(k++, 0.0, 2.0);
+    in.rig.present = false;
+    const SupervisorDecision d = core.step(in);
+    EXPECT_EQ(d.status.state, SupervisorState::kRunning);
+    EXPECT_EQ(d.current, 2.0);  // the controller's fresh command still applies
+  }
+  SupervisorInputs in = healthy(k++, 0.0, 2.0);
+  in.rig.present = false;
+  const SupervisorDecision d = core.step(in);
+  EXPECT_EQ(d.status.state, SupervisorState::kFault);
+  EXPECT_EQ(d.current, 0.0);
+  EXPECT_STREQ(d.status.fault_reason, "rig sample missing for 5 periods");
+}
+
+TEST(SupervisorWatchdog, ARigSampleWithANonFiniteSpeedIsRejected) {
+  SupervisorCore core(test_config());
+  unsigned long long k = arm_and_start(core);
+  const SupervisorDecision d =
+      core.step(healthy(k++, std::numeric_limits<double>::quiet_NaN(), 2.0));
+  EXPECT_EQ(d.current, 0.0);
+  EXPECT_EQ(d.status.rejected_samples, 1u);
+  EXPECT_EQ(core.step(healthy(k++, 0.0, 2.0)).current, 2.0);
+}
+
+TEST(SupervisorWatchdog, ARigDropoutDoesNotResetTheOverspeedTimer) {
+  SupervisorConfig c = test_config();
+  c.watchdog_periods = 1000;  // only the overspeed may act here
+  SupervisorCore core(c);
+  unsigned long long k = arm_and_start(core);
+  int cycles = 0;
+  while (core.state() != SupervisorState::kFault && cycles < 1000) {
+    SupervisorInputs in = healthy(k++, 350.0);
+    in.rig.present = cycles % 2 == 0;  // every other rig sample lost
+    core.step(in);
+    ++cycles;
+  }
+  EXPECT_EQ(core.state(), SupervisorState::kFault);
+  EXPECT_LE(cycles, 201);
+}
+
+}  // namespace
+}  // namespace servo::supervision
