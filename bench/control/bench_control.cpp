@@ -59,7 +59,7 @@ BENCHMARK(BM_DsftscStep);
 void BM_DscStep(benchmark::State& state) {
   Dsc dsc(controller("dsc").dsc, sine().nominal);
   PlantState s{1.0, 10.0, 0.0058, 0.05};
-  dsc.reset(s, 0.0, 0.0);
+  dsc.reset(s, 0.0, 0.0, 0.0);
   double t = 0.0;
   for (auto _ : state) {
     t += 1e-3;

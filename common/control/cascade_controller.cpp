@@ -28,7 +28,8 @@ double CascadeController::position_law(const ControlInputs& in, ControlOutputs& 
   switch (p_.law) {
     case PositionLaw::kDsftsc: {
       const double ps = p_.units.position_scale;
-      dsftsc_->model().set_adaptation(!(p_.freeze_adaptation_when_saturated && saturated_));
+      dsftsc_->model().set_adaptation(driving_ &&
+                                      !(p_.freeze_adaptation_when_saturated && saturated_));
       const DsftscStep s = dsftsc_->step(x * ps, in.reference * ps, in.reference_next * ps);
       const double limit_model = p_.speed_limit * p_.units.speed_scale;
       const double applied = clamp(s.input, -limit_model, limit_model);
@@ -82,13 +83,17 @@ void CascadeController::seed(const ControlInputs& in, double applied_current) {
   speed_command_ = in.measured.motor_speed;
   speed_loop_.seed(applied_current - compensation, 0.0);
   if (dsftsc_) {
+    // The history the law would have had one and two position samples ago,
+    // moving at the measured speed, so its first sample continues the motion.
     const double ps = p_.units.position_scale;
     const double period = dt_ * p_.position_period_cycles;
-    const double x = in.measured.load_position * ps;
-    const double x_previous = (in.measured.load_position - in.measured.load_speed * period) * ps;
-    dsftsc_->reset(x, x_previous, in.reference * ps, speed_command_ * p_.units.speed_scale);
+    const double x = in.measured.load_position;
+    const double v = in.measured.load_speed;
+    dsftsc_->reset((x - v * period) * ps, (x - 2.0 * v * period) * ps,
+                   (in.reference - in.reference_rate * period) * ps,
+                   speed_command_ * p_.units.speed_scale);
   }
-  if (dsc_) dsc_->reset(in.measured, in.reference, in.reference_rate);
+  if (dsc_) dsc_->reset(in.measured, in.reference, in.reference_rate, in.reference_acceleration);
   held_ = ControlOutputs{};
   saturated_ = false;
 }

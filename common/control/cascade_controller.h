@@ -52,6 +52,7 @@ struct ControlInputs {
   double reference = 0.0;        // x_d(k), rad
   double reference_rate = 0.0;   // x_d'(k), rad/s
   double reference_next = 0.0;   // x_d one position period ahead, rad
+  double reference_acceleration = 0.0;  // x_d''(k), rad/s^2
   double compensation_current = 0.0;  // -z5/b0 from the observer, A
 };
 
@@ -73,6 +74,10 @@ class CascadeController {
   // Bumpless start or switch: the laws are seeded from the measured state
   // and the last applied current, so the next command continues from it.
   void seed(const ControlInputs& in, double applied_current);
+  // A controller that runs in the shadow of another one sees a plant driven
+  // by someone else's input: its characteristic model must not learn from
+  // that. Driving (the default) adapts; shadowing freezes the estimates.
+  void set_driving(bool driving) { driving_ = driving; }
 
   const CascadeParameters& parameters() const { return p_; }
 
@@ -86,6 +91,7 @@ class CascadeController {
   std::unique_ptr<Dsc> dsc_;
   double speed_command_ = 0.0;
   bool saturated_ = false;  // the last position sample's w_md was clamped
+  bool driving_ = true;
   double x_previous_model_ = 0.0;
   ControlOutputs held_;  // law internals held between position samples
 };

@@ -32,14 +32,16 @@ void Dsc::virtual_controls(const PlantState& s, double reference, double referen
   out.e4 = chain.x4 - alpha[2];
 }
 
-void Dsc::reset(const PlantState& measured, double reference, double reference_rate) {
-  // Settle the filters on the current virtual controls: zero derivative.
+void Dsc::reset(const PlantState& measured, double reference, double reference_rate,
+                double reference_acceleration) {
   const Chain chain = reconstruct(measured);
   double alpha[3];
   DscStep scratch;
+  const double alpha1_rate =
+      reference_acceleration - p_.k1 * (measured.load_speed - reference_rate);
   for (int i = 0; i < 3; ++i) {
     virtual_controls(measured, reference, reference_rate, chain, alpha, scratch);
-    filtered_[i] = alpha[i];
+    filtered_[i] = alpha[i] - (i == 0 ? p_.filter_time_constant * alpha1_rate : 0.0);
   }
 }
 

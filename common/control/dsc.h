@@ -30,8 +30,11 @@ class Dsc {
  public:
   Dsc(const DscParameters& p, const RigParameters& nominal);
 
-  // Seeds the filters so that a start or a switch sees no derivative kick.
-  void reset(const PlantState& measured, double reference, double reference_rate);
+  // Seeds the filters so that a start or a switch sees no derivative kick:
+  // a1's filter lags a1 by what its derivative x_d'' - k1 (x2 - x_d') makes
+  // it lag in steady tracking; a2 and a3 start with zero derivative.
+  void reset(const PlantState& measured, double reference, double reference_rate,
+             double reference_acceleration);
   DscStep step(const PlantState& measured, double reference, double reference_rate, double dt);
 
   const DscParameters& parameters() const { return p_; }

@@ -16,9 +16,10 @@ Dsftsc::Dsftsc(const DsftscParameters& p, const CharacteristicModelParameters& m
     throw std::invalid_argument("DSFTSC: mu/nu must lie in (0, 1)");
 }
 
-void Dsftsc::reset(double x, double x_previous, double reference, double last_input) {
-  model_.reset(x, x_previous, last_input);
-  epsilon_previous_ = p_.c * (x - reference);
+void Dsftsc::reset(double x_previous, double x_before, double reference_previous,
+                   double last_input) {
+  model_.reset(x_previous, x_before, last_input);
+  epsilon_previous_ = p_.c * (x_previous - reference_previous);
 }
 
 double Dsftsc::reaching(double varsigma) const {

@@ -29,9 +29,10 @@ class Dsftsc {
  public:
   Dsftsc(const DsftscParameters& p, const CharacteristicModelParameters& model);
 
-  // Seeds the memories from a measured position so that a (re)start or a
-  // bumpless switch sees no spurious eps(k-1) step.
-  void reset(double x, double x_previous, double reference, double last_input);
+  // Seeds the memories so that a (re)start or a bumpless switch sees no
+  // spurious step: the previous sample's output, the one before, the input
+  // that was applied, and the previous sample's reference.
+  void reset(double x_previous, double x_before, double reference_previous, double last_input);
   // One position sample: the output x(k), the reference x_d(k) and x_d(k+1).
   // The caller clamps u and reports what was applied through applied().
   DsftscStep step(double x, double reference, double reference_next);

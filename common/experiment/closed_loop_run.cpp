@@ -29,6 +29,7 @@ ClosedLoopRun::ClosedLoopRun(const ExperimentConfig& e, const CascadeParameters&
   const ReferenceSample r = e.reference.at(0.0);
   in.reference = r.position;
   in.reference_rate = r.velocity;
+  in.reference_acceleration = r.acceleration;
   controller_.seed(in, 0.0);
 }
 
@@ -43,6 +44,7 @@ TraceRow ClosedLoopRun::step() {
   in.reference = r.position;
   in.reference_rate = r.velocity;
   in.reference_next = preview_position(r, lookahead_cycles_ * e_.base_period);
+  in.reference_acceleration = r.acceleration;
   in.compensation_current = observer_.compensation_current();
   const ControlOutputs out = controller_.step(in);
 

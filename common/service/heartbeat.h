@@ -6,11 +6,12 @@
 
 #include "idl/ServiceStatus.h"
 #include "dds/participant.h"
+#include "dds/topics.h"
 #include "dds/writer.h"
 
 namespace servo::service {
 
-inline constexpr char kServiceStatusTopic[] = "servo/service_status";
+inline constexpr const char* kServiceStatusTopic = dds::topics::kServiceStatus;
 
 // Publishes this process's ServiceStatus every 200 ms from its own thread,
 // so a service announces itself while it waits and while it runs. The

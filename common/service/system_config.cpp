@@ -10,6 +10,11 @@ std::vector<std::string> SystemConfig::service_names() const {
   return names;
 }
 
+std::string SystemConfig::controller_config_for(const std::string& id) const {
+  const auto it = controller_configs.find(id);
+  return it == controller_configs.end() ? controller_config : it->second;
+}
+
 SystemConfig load_system(const std::string& path) {
   const config::ConfigNode root = config::ConfigNode::load(path);
   SystemConfig s;
@@ -26,6 +31,11 @@ SystemConfig load_system(const std::string& path) {
   s.observer_config = services.path("observer");
   s.controller_config = services.path("controller");
   s.supervisor_config = services.path("supervisor");
+  if (services.has("controller_overrides")) {
+    const config::ConfigNode overrides = services.child("controller_overrides");
+    for (const auto& id : s.controllers)
+      if (overrides.has(id)) s.controller_configs[id] = overrides.path(id);
+  }
   s.dds_profile = root.path("dds_profile");
   s.startup_timeout = root.number_in("startup_timeout_s", 0.1, 600.0, s.startup_timeout);
   s.lockstep_timeout = root.number_in("lockstep_timeout_s", 0.01, 600.0, s.lockstep_timeout);

@@ -1,4 +1,5 @@
 #pragma once
+#include <map>
 #include <string>
 #include <vector>
 
@@ -16,9 +17,15 @@ struct SystemConfig {
   std::string rig_program = "servo-rig-sim";
   std::vector<std::string> controllers;  // one servo-controller process each
   std::string rig_config, observer_config, controller_config, supervisor_config;
+  // A controller whose own config differs from controller_config (tests use
+  // it to make one instance misbehave).
+  std::map<std::string, std::string> controller_configs;
+  std::string controller_config_for(const std::string& id) const;
   std::string dds_profile;               // resolved path
   double startup_timeout = 15.0;         // s, until every service is ready
-  double lockstep_timeout = 2.0;         // s, a lockstep sample missing this long is an error
+  // s: how long one lockstep stage waits for its inputs; the rig, waiting for
+  // the whole chain, waits four times as long before it gives up.
+  double lockstep_timeout = 2.0;
   runtime::RealtimeOptions realtime;
 
   // The names the services announce, e.g. "rig", "controller/dsc".
@@ -29,9 +36,5 @@ SystemConfig load_system(const std::string& path);
 
 inline std::string controller_service_name(const std::string& id) { return "controller/" + id; }
 
-// Topic of one controller instance's output.
-inline std::string controller_output_topic(const std::string& id) {
-  return "servo/controller_output/" + id;
-}
 
 }  // namespace servo::service

@@ -15,3 +15,10 @@ target_include_directories(servo_trace PUBLIC ${SERVO_SOURCE_DIR}/common)
 target_link_libraries(servo_trace
   PUBLIC Threads::Threads
   PRIVATE PkgConfig::ZSTD PkgConfig::LZ4 spdlog::spdlog servo_warnings)
+
+# Reading traces back (servo-plot, tests).
+add_library(servo_mcap_reader STATIC mcap_reader.cpp)
+target_include_directories(servo_mcap_reader PUBLIC ${SERVO_SOURCE_DIR}/common)
+target_link_libraries(servo_mcap_reader
+  PUBLIC servo_trace
+  PRIVATE PkgConfig::ZSTD PkgConfig::LZ4 servo_warnings)

@@ -4,7 +4,7 @@
 mode: realtime
 period_s: 0.001
 rig_program: servo-rig-sim
-controllers: [dsftsc_feso, dsftsc, dsc, pid]
+controllers: [dsftsc_feso, pid]
 services:
   rig: ../services/rig_sim.yaml
   observer: ../services/observer.yaml

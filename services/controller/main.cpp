@@ -23,6 +23,7 @@
 #include "runtime/monotonic_clock.h"
 #include "runtime/realtime.h"
 #include "runtime/stop_signals.h"
+#include "service/bus_qos.h"
 #include "service/heartbeat.h"
 #include "service/service_args.h"
 #include "service/system_config.h"
@@ -33,9 +34,9 @@ constexpr const char* kUsage =
     "usage: servo-controller --system SYSTEM.yaml --experiment EXPERIMENT.yaml --id ID\n"
     "                        [--config CONTROLLER.yaml]\n"
     "One controller instance of the experiment's controller set (dsftsc_feso, dsftsc, dsc,\n"
-    "pid, ...). Reads servo/rig_state, servo/reference, servo/disturbance_estimate and\n"
-    "servo/supervisor_status; publishes servo::ControllerOutput on\n"
-    "servo/controller_output/ID every cycle. When the supervisor makes it the active\n"
+    "pid, ...). Reads servo/rig/state, servo/reference, servo/observer/estimate and\n"
+    "servo/supervisor/status; publishes servo::ControllerOutput on\n"
+    "servo/controller/ID/output every cycle. When the supervisor makes it the active\n"
     "controller it seeds itself from the measured state and the last applied current.\n";
 
 enum class FaultInjection { kNone, kHugeCurrent, kNan };
@@ -60,11 +61,6 @@ ControllerServiceConfig load_own(const std::string& path) {
   return c;
 }
 
-servo::dds::EndpointQos bus_qos() {
-  servo::dds::EndpointQos q;
-  q.depth = 8;
-  return q;
-}
 
 // Takes samples until one of `cycle` (or, with `newer_ok`, a later one)
 // arrives or the deadline passes; older ones are skipped.
@@ -99,7 +95,7 @@ int run_controller(int argc, char** argv) {
   CascadeParameters params;
   try {
     system = service::load_system(args.system);
-    own = load_own(args.config.empty() ? system.controller_config : args.config);
+    own = load_own(args.config.empty() ? system.controller_config_for(args.id) : args.config);
     e = experiment::load_experiment(args.experiment);
     const experiment::ControllerSet set =
         experiment::load_controller_set(e.controller_set_file, e.nominal, e.base_period);
@@ -119,14 +115,14 @@ int run_controller(int argc, char** argv) {
     po.name = name;
     po.profile_file = system.dds_profile;
     dds::Participant participant(po);
-    dds::Reader<RigState> state_reader(participant, dds::topics::kRigState, bus_qos());
-    dds::Reader<Reference> reference_reader(participant, dds::topics::kReference, bus_qos());
+    dds::Reader<RigState> state_reader(participant, dds::topics::kRigState, service::bus_qos(system.mode));
+    dds::Reader<Reference> reference_reader(participant, dds::topics::kReference, service::bus_qos(system.mode));
     dds::Reader<DisturbanceEstimate> estimate_reader(participant, dds::topics::kDisturbanceEstimate,
-                                                     bus_qos());
+                                                     service::bus_qos(system.mode));
     dds::Reader<SupervisorStatus> status_reader(participant, dds::topics::kSupervisorStatus,
-                                                bus_qos());
+                                                service::bus_qos(system.mode));
     dds::Writer<ControllerOutput> output_writer(
-        participant, service::controller_output_topic(args.id), bus_qos());
+        participant, dds::topics::controller_output(args.id), service::bus_qos(system.mode));
     service::Heartbeat heartbeat(participant, name);
     const auto startup = duration_cast<nanoseconds>(duration<double>(system.startup_timeout));
     if (!state_reader.wait_for_matched(1, startup) || !reference_reader.wait_for_matched(1, startup) ||
@@ -175,6 +171,7 @@ int run_controller(int argc, char** argv) {
       in.reference = r.position;
       in.reference_rate = r.velocity;
       in.reference_next = preview_position(r, params.position_period_cycles * e.base_period);
+      in.reference_acceleration = r.acceleration;
       const std::string active_now =
           (k > 0 && status.cycle() == k - 1) ? std::string(status.active_controller()) : "";
       if (!started) {
@@ -191,6 +188,9 @@ int run_controller(int argc, char** argv) {
                      state.measured_current());
       }
       if (!active_now.empty()) last_active = active_now;
+      // Cycle 0 has no status yet: every instance adapts on its first sample,
+      // as the in-process run does; from then on only the driving one.
+      controller.set_driving(k == 0 || active_now == args.id);
       in.compensation_current = estimate.compensation_current();
       const ControlOutputs out = controller.step(in);
       double current = out.current_command;

@@ -1,5 +1,6 @@
 // servo-experiment: runs every controller of an experiment file in one
-// process and writes DIR/metrics.json and DIR/<id>.csv.
+// process and writes DIR/metrics.json and DIR/<id>.csv; --trace records each closed-loop run to
+// MCAP, --plots draws the traces with servo-plot's library.
 #include <spdlog/spdlog.h>
 
 #include <cstdio>
@@ -7,27 +8,34 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "bridge/experiment_trace.h"
 #include "config/config_node.h"
 #include "experiment/closed_loop_run.h"
 #include "experiment/experiment_config.h"
 #include "experiment/open_loop_runs.h"
 #include "experiment/scores.h"
+#include "plot/trace_plots.h"
 
 namespace {
 
 constexpr const char* kUsage =
     "usage: servo-experiment --config config/experiments/NAME.yaml --out DIR\n"
     "                        [--controllers id,id,...] [--position-period SECONDS]\n"
-    "                        [--speed-ki A_PER_RAD] [--quiet]\n"
+    "                        [--speed-ki A_PER_RAD] [--trace FILE.mcap [--plots DIR]]\n"
+    "                        [--quiet]\n"
     "Runs every controller listed in the experiment file in one process and writes\n"
     "DIR/metrics.json and DIR/<controller>.csv (SI units), then prints a table.\n"
-    "--position-period and --speed-ki override every controller of the file.\n";
+    "--position-period and --speed-ki override every controller of the file.\n"
+    "--trace FILE.mcap records every cycle of each closed-loop run (the servo topics, in\n"
+    "simulated time from 0) to one MCAP file a controller: FILE_<controller>.mcap.\n"
+    "--plots DIR then writes servo-plot's PNGs of each trace to DIR.\n";
 
 struct Options {
-  std::string config, out;
+  std::string config, out, trace, plots;
   std::vector<std::string> only;
   double position_period = 0.0;
   double speed_ki = -1.0;
@@ -67,13 +75,36 @@ bool parse(int argc, char** argv, Options& o) {
       o.position_period = std::stod(value("--position-period"));
     } else if (a == "--speed-ki") {
       o.speed_ki = std::stod(value("--speed-ki"));
+    } else if (a == "--trace") {
+      o.trace = value("--trace");
+    } else if (a == "--plots") {
+      o.plots = value("--plots");
     } else if (a == "--quiet") {
       o.quiet = true;
     } else {
       throw std::invalid_argument("unknown option " + a);
     }
   }
+  if (!o.plots.empty() && o.trace.empty()) throw std::invalid_argument("--plots needs --trace");
   return !o.config.empty() && !o.out.empty();
+}
+
+// run_closed_loop, recording every cycle to `path`.
+servo::experiment::Trace run_traced(const servo::experiment::ExperimentConfig& e,
+                                    const servo::CascadeParameters& c, const std::string& path) {
+  servo::bridge::ControllerRunTrace recording(path, e, c);
+  servo::experiment::ClosedLoopRun run(e, c);
+  servo::experiment::Trace trace;
+  trace.reserve(static_cast<size_t>(e.cycles()));
+  while (!run.done()) {
+    trace.push_back(run.step());
+    recording.record(run.last_cycle(), run.limiter().counters());
+  }
+  if (!recording.close()) throw std::runtime_error(recording.error());
+  if (recording.counters().droppedTotal() > 0) {
+    spdlog::warn("{}: {} samples dropped", path, recording.counters().droppedTotal());
+  }
+  return trace;
 }
 
 }  // namespace
@@ -94,6 +125,10 @@ int main(int argc, char** argv) {
     ExperimentConfig e = load_experiment(opt.config);
     std::filesystem::create_directories(opt.out);
     std::vector<Score> scores;
+    std::vector<std::string> traces;
+    if (!opt.trace.empty() && e.kind != ExperimentConfig::Kind::kClosedLoop) {
+      spdlog::warn("--trace records closed-loop experiments only: nothing traced");
+    }
     if (e.kind == ExperimentConfig::Kind::kClosedLoop) {
       for (servo::CascadeParameters c : e.controllers) {
         if (!opt.only.empty() && std::find(opt.only.begin(), opt.only.end(), c.id) == opt.only.end())
@@ -103,7 +138,13 @@ int main(int argc, char** argv) {
               std::max(1, static_cast<int>(std::lround(opt.position_period / e.base_period)));
         }
         if (opt.speed_ki >= 0.0) c.speed_loop.ki = opt.speed_ki;
-        const Trace trace = run_closed_loop(e, c);
+        Trace trace;
+        if (opt.trace.empty()) {
+          trace = run_closed_loop(e, c);
+        } else {
+          traces.push_back(servo::bridge::controller_trace_path(opt.trace, c.id));
+          trace = run_traced(e, c, traces.back());
+        }
         write_csv(opt.out + "/" + c.id + ".csv", trace);
         scores.push_back(score_tracking(e, c.id, trace));
       }
@@ -120,6 +161,15 @@ int main(int argc, char** argv) {
     }
     write_metrics_json(opt.out + "/metrics.json", e.name, scores);
     if (!opt.quiet) std::fputs(format_table(e.name, scores).c_str(), stdout);
+    for (const std::string& path : traces) {
+      spdlog::info("trace {}", path);
+      if (opt.plots.empty()) continue;
+      servo::plot::PlotOptions plots;
+      plots.out_dir = opt.plots;
+      for (const std::string& png : servo::plot::plot_trace(path, plots)) {
+        spdlog::info("plot {}", png);
+      }
+    }
   } catch (const servo::config::ConfigError& e) {
     spdlog::error("refused configuration: {}", e.what());
     return 2;

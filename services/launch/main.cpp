@@ -27,17 +27,20 @@ namespace {
 constexpr const char* kUsage =
     "usage: servo-launch --system config/system/NAME.yaml\n"
     "                    [--experiment config/experiments/NAME.yaml] [--out DIR]\n"
-    "                    [--controllers id,id,...]\n"
+    "                    [--controllers id,id,...] [--allow-controller-loss]\n"
     "Starts the services of the system file (servo-rig-sim, servo-observer, one\n"
     "servo-controller a controller, servo-supervisor), waits until every one is ready,\n"
     "runs the experiment once for each of its controllers (that controller active),\n"
     "writes DIR/metrics.json and DIR/<controller>.csv like servo-experiment, and stops\n"
     "every process it started. A process that dies or never becomes ready ends the\n"
-    "run with a non-zero status and a message naming it.\n";
+    "run with a non-zero status and a message naming it; with --allow-controller-loss a\n"
+    "controller process may die (the supervisor's watchdog is then what is tested).\n"
+    "DIR/<controller>_status.json holds the last SupervisorStatus and the switches.\n";
 
 struct Options {
   std::string system, experiment = "config/experiments/sine.yaml", out = "out/launch";
   std::vector<std::string> only;
+  bool allow_controller_loss = false;
 };
 
 std::vector<std::string> split(const std::string& s) {
@@ -62,6 +65,10 @@ Options parse(int argc, char** argv) {
     if (a == "--help" || a == "-h") {
       std::fputs(kUsage, stdout);
       std::exit(0);
+    }
+    if (a == "--allow-controller-loss") {
+      o.allow_controller_loss = true;
+      continue;
     }
     if (i + 1 >= argc) {
       std::fprintf(stderr, "servo-launch: %s needs a value\n%s", a.c_str(), kUsage);
@@ -91,7 +98,50 @@ struct RunResult {
   unsigned long deadline_misses = 0;
   std::vector<double> latencies_us;
   std::string fault_reason;
+  std::string status_json;
 };
+
+std::string json_text(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string status_json(const RunCollector& c, const std::vector<std::string>& controllers) {
+  const SupervisorStatus& s = c.last_status();
+  std::string j = "{\n  \"cycle\": " + std::to_string(s.cycle()) +
+                  ",\n  \"state\": " + std::to_string(static_cast<int>(s.state())) +
+                  ",\n  \"state_name\": " +
+                  json_text(s.state() == SUPERVISOR_FAULT     ? "FAULT"
+                            : s.state() == SUPERVISOR_RUNNING ? "RUNNING"
+                            : s.state() == SUPERVISOR_ARMED   ? "ARMED"
+                                                              : "IDLE") +
+                  ",\n  \"active_controller\": " + json_text(s.active_controller().to_string()) +
+                  ",\n  \"current_limit_hits\": " + std::to_string(s.current_limit_hits()) +
+                  ",\n  \"speed_limit_hits\": " + std::to_string(s.speed_limit_hits()) +
+                  ",\n  \"rejected_samples\": " + std::to_string(s.rejected_samples()) +
+                  ",\n  \"trips\": " + std::to_string(s.trips()) +
+                  ",\n  \"switch_count\": " + std::to_string(s.switches()) +
+                  ",\n  \"fault_reason\": " + json_text(s.fault_reason().to_string()) +
+                  ",\n  \"switches\": [";
+  bool first = true;
+  for (const auto& sw : c.switches()) {
+    j += std::string(first ? "" : ", ") + "{\"cycle\": " + std::to_string(sw.cycle) +
+         ", \"from\": " + json_text(sw.from) + ", \"to\": " + json_text(sw.to) + "}";
+    first = false;
+  }
+  j += "],\n  \"last_output_cycle\": {";
+  first = true;
+  for (const auto& id : controllers) {
+    j += std::string(first ? "" : ", ") + json_text(id) + ": " +
+         std::to_string(c.last_output_cycle(id));
+    first = false;
+  }
+  return j + "}\n}\n";
+}
 
 double percentile(std::vector<double> v, double p) {
   if (v.empty()) return 0.0;
@@ -117,11 +167,14 @@ RunResult run_once(const service::SystemConfig& system, const experiment::Experi
   po.name = "launch";
   po.profile_file = system.dds_profile;
   dds::Participant participant(po);
-  RunCollector collector(participant, system.controllers, e.cycles());
+  RunCollector collector(participant, system.controllers, e.cycles(), system.mode);
   service::Heartbeat heartbeat(participant, "launch");
   service::ServiceRoster roster(participant);
 
   std::vector<std::unique_ptr<ChildProcess>> children;
+  bool run_started = false;
+  // A controller may be lost only once the run has started.
+  auto heartbeat_ready = [&](const ChildProcess*) { return run_started; };
   children.push_back(std::make_unique<ChildProcess>("servo-supervisor", bin + "/servo-supervisor",
                                                     with({"--id", active})));
   children.push_back(
@@ -138,9 +191,21 @@ RunResult run_once(const service::SystemConfig& system, const experiment::Experi
     for (auto& c : children) c->stop(2.0);
     return result;
   };
+  std::vector<const ChildProcess*> lost;
   auto dead_child = [&]() -> ChildProcess* {
-    for (auto& c : children)
-      if (c.get() != &rig && !c->running()) return c.get();
+    for (auto& c : children) {
+      if (c.get() == &rig || c->running()) continue;
+      const bool is_controller = c->label().rfind("servo-controller", 0) == 0;
+      if (opt.allow_controller_loss && is_controller && heartbeat_ready(c.get())) {
+        if (std::find(lost.begin(), lost.end(), c.get()) == lost.end()) {
+          spdlog::warn("servo-launch: {} (pid {}) {} during the run; carrying on", c->label(),
+                       c->pid(), c->describe_end());
+          lost.push_back(c.get());
+        }
+        continue;
+      }
+      return c.get();
+    }
     return nullptr;
   };
 
@@ -166,6 +231,7 @@ RunResult run_once(const service::SystemConfig& system, const experiment::Experi
     roster.wait_ready(system.service_names(), milliseconds(50), &missing);
   }
   heartbeat.set_ready(true);
+  run_started = true;
 
   // Run until the rig has stepped every cycle and every sample is in.
   while (!runtime::stop_requested()) {
@@ -194,6 +260,7 @@ RunResult run_once(const service::SystemConfig& system, const experiment::Experi
   result.deadline_misses = collector.last_state().deadline_misses();
   result.latencies_us = collector.latencies_us();
   result.fault_reason = collector.last_status().fault_reason().to_string();
+  result.status_json = status_json(collector, system.controllers);
   result.ok = true;
   return result;
 }
@@ -241,6 +308,12 @@ int run(int argc, char** argv) {
       return 1;
     }
     experiment::write_csv(opt.out + "/" + c.id + ".csv", r.trace);
+    if (std::FILE* f = std::fopen((opt.out + "/" + c.id + "_status.json").c_str(), "w")) {
+      std::fputs(r.status_json.c_str(), f);
+      std::fclose(f);
+    }
+    if (!r.fault_reason.empty())
+      spdlog::warn("servo-launch: {} ended in FAULT: {}", c.id, r.fault_reason);
     scores.push_back(experiment::score_tracking(e, c.id, r.trace));
     const double p50 = percentile(r.latencies_us, 0.5), p99 = percentile(r.latencies_us, 0.99);
     const double lo = r.latencies_us.empty() ? 0.0 : *std::min_element(r.latencies_us.begin(), r.latencies_us.end());

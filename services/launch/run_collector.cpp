@@ -1,31 +1,26 @@
 #include "launch/run_collector.h"
 
 #include "dds/topics.h"
-#include "service/system_config.h"
+#include "service/bus_qos.h"
 
 namespace servo::launch {
 
-namespace {
-dds::EndpointQos collector_qos() {
-  dds::EndpointQos q;
-  q.depth = 1000;  // the collector may lag the 1 kHz loop by a second
-  return q;
-}
-}  // namespace
-
 RunCollector::RunCollector(dds::Participant& participant,
-                           const std::vector<std::string>& controllers, long cycles)
+                           const std::vector<std::string>& controllers, long cycles,
+                           service::SystemConfig::Mode mode)
     : cycles_(cycles),
+      // Deep: the collector may lag the 1 kHz loop by a second.
+      qos_(service::bus_qos(mode, 1000)),
       data_(static_cast<size_t>(cycles)),
-      rig_(participant, dds::topics::kRigState, collector_qos()),
-      reference_(participant, dds::topics::kReference, collector_qos()),
-      estimate_(participant, dds::topics::kDisturbanceEstimate, collector_qos()),
-      command_(participant, dds::topics::kDriveCommand, collector_qos()),
-      status_(participant, dds::topics::kSupervisorStatus, collector_qos()) {
+      rig_(participant, dds::topics::kRigState, qos_),
+      reference_(participant, dds::topics::kReference, qos_),
+      estimate_(participant, dds::topics::kDisturbanceEstimate, qos_),
+      command_(participant, dds::topics::kDriveCommand, qos_),
+      status_(participant, dds::topics::kSupervisorStatus, qos_) {
   for (const auto& id : controllers) {
     outputs_.emplace_back(id, std::make_unique<dds::Reader<ControllerOutput>>(
-                                  participant, service::controller_output_topic(id),
-                                  collector_qos()));
+                                  participant, dds::topics::controller_output(id),
+                                  qos_));
   }
   latencies_us_.reserve(static_cast<size_t>(cycles));
 }
@@ -87,13 +82,24 @@ void RunCollector::poll() {
       c->row.fault = st.state() == SUPERVISOR_FAULT ? 1 : 0;
     }
     // The status after cycle k names who drives cycle k + 1.
-    if (Cycle* next = at(st.cycle() + 1)) next->active = st.active_controller().to_string();
+    const std::string next_driver = st.active_controller().to_string();
+    if (Cycle* next = at(st.cycle() + 1)) next->active = next_driver;
+    if (!driver_.empty() && next_driver != driver_)
+      switches_.push_back({st.cycle() + 1, driver_, next_driver});
+    driver_ = next_driver;
   }
   for (auto& [id, reader] : outputs_) {
     ControllerOutput o;
-    while (reader->take(o))
+    while (reader->take(o)) {
+      last_output_[id] = static_cast<long long>(o.cycle());
       if (Cycle* c = at(o.cycle())) c->outputs[id] = o;
+    }
   }
+}
+
+long long RunCollector::last_output_cycle(const std::string& id) const {
+  const auto it = last_output_.find(id);
+  return it == last_output_.end() ? -1 : it->second;
 }
 
 long RunCollector::complete_cycles() const {
@@ -110,11 +116,11 @@ experiment::Trace RunCollector::rows(std::string* missing) const {
   trace.reserve(data_.size());
   for (size_t k = 0; k < data_.size(); ++k) {
     const Cycle& c = data_[k];
-    const char* absent = !c.rig ? "servo/rig_state"
-                         : !c.reference ? "servo/reference"
-                         : !c.estimate ? "servo/disturbance_estimate"
-                         : !c.command ? "servo/drive_command"
-                         : !c.status ? "servo/supervisor_status"
+    const char* absent = !c.rig ? dds::topics::kRigState
+                         : !c.reference ? dds::topics::kReference
+                         : !c.estimate ? dds::topics::kDisturbanceEstimate
+                         : !c.command ? dds::topics::kDriveCommand
+                         : !c.status ? dds::topics::kSupervisorStatus
                                      : nullptr;
     if (absent) {
       if (missing) *missing = "cycle " + std::to_string(k) + ": nothing on " + absent;

@@ -7,6 +7,7 @@
 #include "dds/participant.h"
 #include "dds/reader.h"
 #include "experiment/trace_row.h"
+#include "service/system_config.h"
 #include "idl/ControllerOutput.h"
 #include "idl/DisturbanceEstimate.h"
 #include "idl/DriveCommand.h"
@@ -23,7 +24,7 @@ namespace servo::launch {
 class RunCollector {
  public:
   RunCollector(dds::Participant& participant, const std::vector<std::string>& controllers,
-               long cycles);
+               long cycles, service::SystemConfig::Mode mode);
 
   // True once every reader is matched to its writer.
   bool matched() const;
@@ -36,6 +37,14 @@ class RunCollector {
 
   const SupervisorStatus& last_status() const { return last_status_; }
   const RigState& last_state() const { return last_state_; }
+  struct Switch {
+    unsigned long long cycle;  // the first cycle the new controller drives
+    std::string from, to;
+  };
+  // Changes of the driving controller, from SupervisorStatus.
+  const std::vector<Switch>& switches() const { return switches_; }
+  // The last cycle each controller published, -1 when none.
+  long long last_output_cycle(const std::string& id) const;
   // Release-to-command latency of every cycle that reported one (us).
   const std::vector<double>& latencies_us() const { return latencies_us_; }
 
@@ -49,6 +58,7 @@ class RunCollector {
   Cycle* at(unsigned long long cycle);
 
   long cycles_;
+  dds::EndpointQos qos_;
   std::vector<Cycle> data_;
   dds::Reader<RigState> rig_;
   dds::Reader<Reference> reference_;
@@ -59,6 +69,9 @@ class RunCollector {
   SupervisorStatus last_status_;
   RigState last_state_;
   std::vector<double> latencies_us_;
+  std::vector<Switch> switches_;
+  std::string driver_;
+  std::map<std::string, long long> last_output_;
 };
 
 }  // namespace servo::launch

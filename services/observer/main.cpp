@@ -16,6 +16,7 @@
 #include "experiment/experiment_config.h"
 #include "runtime/realtime.h"
 #include "runtime/stop_signals.h"
+#include "service/bus_qos.h"
 #include "service/heartbeat.h"
 #include "service/service_args.h"
 #include "service/system_config.h"
@@ -24,14 +25,9 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: servo-observer --system SYSTEM.yaml --experiment EXPERIMENT.yaml [--config OBSERVER.yaml]\n"
-    "The FESO (eq. 8 of the paper) on servo/rig_state: publishes servo::DisturbanceEstimate\n"
-    "(z1..z5 and the compensation current -z5/b0) on servo/disturbance_estimate every cycle.\n";
+    "The FESO (eq. 8 of the paper) on servo/rig/state: publishes servo::DisturbanceEstimate\n"
+    "(z1..z5 and the compensation current -z5/b0) on servo/observer/estimate every cycle.\n";
 
-servo::dds::EndpointQos bus_qos() {
-  servo::dds::EndpointQos q;
-  q.depth = 8;
-  return q;
-}
 
 }  // namespace
 
@@ -60,9 +56,9 @@ int run_observer(int argc, char** argv) {
     po.name = "observer";
     po.profile_file = system.dds_profile;
     dds::Participant participant(po);
-    dds::Reader<RigState> state_reader(participant, dds::topics::kRigState, bus_qos());
+    dds::Reader<RigState> state_reader(participant, dds::topics::kRigState, service::bus_qos(system.mode));
     dds::Writer<DisturbanceEstimate> estimate_writer(participant, dds::topics::kDisturbanceEstimate,
-                                                     bus_qos());
+                                                     service::bus_qos(system.mode));
     service::Heartbeat heartbeat(participant, "observer");
     const auto startup = duration_cast<nanoseconds>(duration<double>(system.startup_timeout));
     if (!state_reader.wait_for_matched(1, startup) ||

@@ -22,6 +22,7 @@
 #include "runtime/periodic_loop.h"
 #include "runtime/realtime.h"
 #include "runtime/stop_signals.h"
+#include "service/bus_qos.h"
 #include "service/heartbeat.h"
 #include "service/service_args.h"
 #include "service/service_roster.h"
@@ -32,8 +33,8 @@ namespace {
 constexpr const char* kUsage =
     "usage: servo-rig-sim --system SYSTEM.yaml --experiment EXPERIMENT.yaml [--config RIG_SIM.yaml]\n"
     "                     [--wait-for SERVICE]\n"
-    "The simulated rig (eq. 1-2 of the paper): publishes servo::RigState on servo/rig_state\n"
-    "every cycle and applies servo::DriveCommand from servo/drive_command. It is the clock:\n"
+    "The simulated rig (eq. 1-2 of the paper): publishes servo::RigState on servo/rig/state\n"
+    "every cycle and applies servo::DriveCommand from servo/rig/command. It is the clock:\n"
     "lockstep steps once every service has answered the cycle; real-time releases on\n"
     "absolute-time periodic waits and counts DriveCommands that miss their release.\n";
 
@@ -51,11 +52,6 @@ RigSimConfig load_rig_sim_config(const std::string& path) {
   return c;
 }
 
-servo::dds::EndpointQos bus_qos() {
-  servo::dds::EndpointQos q;
-  q.depth = 8;
-  return q;
-}
 
 void to_idl(const servo::RigSample& s, unsigned long rejected, unsigned long misses,
             double latency_us, servo::RigState& out) {
@@ -125,8 +121,8 @@ int run_rig_sim(int argc, char** argv) {
     po.name = "rig";
     po.profile_file = system.dds_profile;
     dds::Participant participant(po);
-    dds::Writer<RigState> state_writer(participant, dds::topics::kRigState, bus_qos());
-    dds::Reader<DriveCommand> command_reader(participant, dds::topics::kDriveCommand, bus_qos());
+    dds::Writer<RigState> state_writer(participant, dds::topics::kRigState, service::bus_qos(system.mode));
+    dds::Reader<DriveCommand> command_reader(participant, dds::topics::kDriveCommand, service::bus_qos(system.mode));
     service::Heartbeat heartbeat(participant, "rig");
     service::ServiceRoster roster(participant);
 
@@ -162,7 +158,9 @@ int run_rig_sim(int argc, char** argv) {
                  system.mode == service::SystemConfig::Mode::kLockstep ? "lockstep" : "real-time");
 
     if (system.mode == service::SystemConfig::Mode::kLockstep) {
-      const auto timeout = duration_cast<nanoseconds>(duration<double>(system.lockstep_timeout));
+      // The command comes back through up to four stages (observer,
+      // controllers, supervisor, each bounded by lockstep_timeout).
+      const auto timeout = duration_cast<nanoseconds>(duration<double>(4 * system.lockstep_timeout));
       for (long k = 0; k < cycles && !runtime::stop_requested(); ++k) {
         const RigSample s = rig.sample();
         to_idl(s, drive.rejected(), 0, 0.0, state);
@@ -177,7 +175,7 @@ int run_rig_sim(int argc, char** argv) {
         if (!got) {
           if (runtime::stop_requested()) break;
           spdlog::error("servo-rig-sim: no DriveCommand for cycle {} within {} s", s.cycle,
-                        system.lockstep_timeout);
+                        4 * system.lockstep_timeout);
           return 1;
         }
         rig.apply(drive.accept(command, s.measured.motor_speed, e.base_period));

@@ -23,6 +23,7 @@
 #include "runtime/latency_statistics.h"
 #include "runtime/realtime.h"
 #include "runtime/stop_signals.h"
+#include "service/bus_qos.h"
 #include "service/heartbeat.h"
 #include "service/service_args.h"
 #include "service/system_config.h"
@@ -36,9 +37,9 @@ constexpr const char* kUsage =
     "                        [--config SUPERVISOR.yaml]\n"
     "Publishes servo::Reference (from the experiment) on servo/reference, takes every\n"
     "controller's servo::ControllerOutput, applies the active one within the limits and\n"
-    "publishes servo::DriveCommand on servo/drive_command and servo::SupervisorStatus on\n"
-    "servo/supervisor_status every cycle. States IDLE, ARMED, RUNNING, FAULT; operator\n"
-    "commands on servo/operator_command (servoctl). --id names the controller that starts.\n";
+    "publishes servo::DriveCommand on servo/rig/command and servo::SupervisorStatus on\n"
+    "servo/supervisor/status every cycle. States IDLE, ARMED, RUNNING, FAULT; operator\n"
+    "commands on servo/operator/command (servoctl). --id names the controller that starts.\n";
 
 struct SupervisorServiceConfig {
   int watchdog_periods = 5;
@@ -60,11 +61,6 @@ SupervisorServiceConfig load_own(const std::string& path) {
   return c;
 }
 
-dds::EndpointQos bus_qos() {
-  dds::EndpointQos q;
-  q.depth = 8;
-  return q;
-}
 
 SupervisorState to_idl(supervision::SupervisorState s) {
   switch (s) {
@@ -128,17 +124,17 @@ int run_supervisor(int argc, char** argv) {
     po.name = "supervisor";
     po.profile_file = system.dds_profile;
     dds::Participant participant(po);
-    dds::Reader<RigState> state_reader(participant, dds::topics::kRigState, bus_qos());
+    dds::Reader<RigState> state_reader(participant, dds::topics::kRigState, service::bus_qos(system.mode));
     dds::Reader<OperatorCommand> operator_reader(participant, dds::topics::kOperatorCommand,
-                                                 bus_qos());
+                                                 service::bus_qos(system.mode));
     std::vector<std::unique_ptr<dds::Reader<ControllerOutput>>> outputs;
     for (const auto& id : system.controllers)
       outputs.push_back(std::make_unique<dds::Reader<ControllerOutput>>(
-          participant, service::controller_output_topic(id), bus_qos()));
-    dds::Writer<Reference> reference_writer(participant, dds::topics::kReference, bus_qos());
-    dds::Writer<DriveCommand> command_writer(participant, dds::topics::kDriveCommand, bus_qos());
+          participant, dds::topics::controller_output(id), service::bus_qos(system.mode)));
+    dds::Writer<Reference> reference_writer(participant, dds::topics::kReference, service::bus_qos(system.mode));
+    dds::Writer<DriveCommand> command_writer(participant, dds::topics::kDriveCommand, service::bus_qos(system.mode));
     dds::Writer<SupervisorStatus> status_writer(participant, dds::topics::kSupervisorStatus,
-                                                bus_qos());
+                                                service::bus_qos(system.mode));
     service::Heartbeat heartbeat(participant, "supervisor");
     const auto startup = duration_cast<nanoseconds>(duration<double>(system.startup_timeout));
     const int n = static_cast<int>(system.controllers.size());
@@ -173,6 +169,10 @@ int run_supervisor(int argc, char** argv) {
                                                             duration<double>(e.base_period * 2));
     unsigned long long cycle = 0;
     unsigned long switches_logged = 0;
+    // Lockstep waits for every controller each cycle; one that has been
+    // silent for the watchdog's N periods is only polled after that, so a
+    // dead process costs the run N timeouts, not one a cycle.
+    std::vector<int> silent(outputs.size(), 0);
     bool have_state = false;
     while (!runtime::stop_requested()) {
       const bool got_state = state_reader.wait_take(state, rig_wait);
@@ -205,9 +205,15 @@ int run_supervisor(int argc, char** argv) {
       // Every controller's output for this cycle, until the deadline.
       const auto deadline = steady_clock::now() + wait;
       for (size_t i = 0; i < outputs.size(); ++i) {
-        while (latest[i].cycle() != cycle || latest[i].cycle() == std::numeric_limits<unsigned long long>::max()) {
+        const bool poll_only = silent[i] >= own.watchdog_periods;
+        while (latest[i].cycle() != cycle) {
           const auto now = steady_clock::now();
-          if (now >= deadline) break;
+          if (now >= deadline || poll_only) {
+            ControllerOutput o;
+            while (outputs[i]->take(o))
+              if (o.cycle() <= cycle) latest[i] = o;
+            break;
+          }
           ControllerOutput o;
           if (outputs[i]->wait_take(o, std::min<steady_clock::duration>(deadline - now, milliseconds(20)))) {
             if (o.cycle() <= cycle) latest[i] = o;
@@ -216,6 +222,7 @@ int run_supervisor(int argc, char** argv) {
         }
         auto& c = in.controllers[i];
         c.present = latest[i].cycle() == cycle;
+        silent[i] = c.present ? 0 : silent[i] + 1;
         c.cycle = latest[i].cycle();
         c.current_command = latest[i].current_command();
         c.speed_command = latest[i].speed_command();

@@ -1,0 +1,13 @@
+# Conversions between the control/experiment structs and the generated IDL messages, and
+# TraceSession: servo topics recorded to MCAP as their wire CDR.
+add_library(servo_bridge STATIC
+  control_conversions.cpp
+  experiment_trace.cpp
+  git_revision.cpp
+  trace_session.cpp
+)
+target_include_directories(servo_bridge PUBLIC ${SERVO_SOURCE_DIR}/common)
+target_link_libraries(servo_bridge
+  PUBLIC servo_idl servo_trace servo_experiment servo_control
+  PRIVATE servo_warnings)
+target_compile_definitions(servo_bridge PRIVATE SERVO_VERSION="${PROJECT_VERSION}")

@@ -1,0 +1,185 @@
+#include "bridge/trace_session.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+
+#include "bridge/cdr_codec.h"
+#include "bridge/topic_names.h"
+#include "idl/pubsub_traits.h"
+#include "idl/schema_text.h"
+
+namespace servo::bridge {
+namespace {
+
+// The IDL's string<32>.
+constexpr std::size_t kControllerIdCapacity = 32;
+
+std::size_t largest_message() {
+  return std::max({CdrCodec<servo::RigState>::max_size(), CdrCodec<servo::Reference>::max_size(),
+                   CdrCodec<servo::DisturbanceEstimate>::max_size(),
+                   CdrCodec<servo::ControllerOutput>::max_size(),
+                   CdrCodec<servo::DriveCommand>::max_size(),
+                   CdrCodec<servo::SupervisorStatus>::max_size(),
+                   CdrCodec<servo::OperatorCommand>::max_size()});
+}
+
+trace::SchemaId add_schema(trace::TraceRecorder& recorder, const char* type_name) {
+  const char* text = servo::idl::schema_text(type_name);
+  if (text == nullptr) throw std::logic_error(std::string("no IDL text for ") + type_name);
+  const trace::SchemaId id = recorder.addSchema(type_name, text);
+  if (id == 0) {
+    throw std::logic_error(std::string("TraceSession: recorder refused schema ") + type_name +
+                           " (already started?)");
+  }
+  return id;
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) return "<unreadable>";
+  std::ostringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
+}  // namespace
+
+std::uint64_t to_nanoseconds(double seconds) noexcept {
+  if (!std::isfinite(seconds) || seconds <= 0.0) return 0;
+  const double ns = seconds * 1e9;
+  if (ns >= 1.8e19) return UINT64_MAX;
+  return static_cast<std::uint64_t>(std::llround(ns));
+}
+
+TraceSession::TraceSession(trace::TraceRecorder& recorder, std::vector<std::string> controller_ids)
+    : recorder_(recorder), controller_ids_(std::move(controller_ids)) {
+  for (std::size_t i = 0; i < controller_ids_.size(); ++i) {
+    const std::string& id = controller_ids_[i];
+    if (id.empty() || id.size() > kControllerIdCapacity || id.find('/') != std::string::npos) {
+      throw std::invalid_argument("TraceSession: controller id '" + id +
+                                  "' must be 1..32 characters without '/'");
+    }
+    if (std::find(controller_ids_.begin(), controller_ids_.begin() + i, id) !=
+        controller_ids_.begin() + i) {
+      throw std::invalid_argument("TraceSession: duplicate controller id '" + id + "'");
+    }
+  }
+
+  auto add_channel = [this](trace::SchemaId schema, const std::string& topic) {
+    const trace::ChannelId id = recorder_.addChannel(schema, topic);
+    if (id == 0) throw std::logic_error("TraceSession: recorder refused channel " + topic);
+    topics_.emplace_back(topic, id);
+    return id;
+  };
+  channels_.rig_state =
+      add_channel(add_schema(recorder_, type_names::kRigState), topics::kRigState);
+  channels_.drive_command =
+      add_channel(add_schema(recorder_, type_names::kDriveCommand), topics::kDriveCommand);
+  channels_.estimate = add_channel(add_schema(recorder_, type_names::kDisturbanceEstimate),
+                                   topics::kDisturbanceEstimate);
+  channels_.reference =
+      add_channel(add_schema(recorder_, type_names::kReference), topics::kReference);
+  const trace::SchemaId output = add_schema(recorder_, type_names::kControllerOutput);
+  for (const std::string& id : controller_ids_) {
+    controller_channels_.push_back(add_channel(output, topics::controller_output(id)));
+  }
+  channels_.status =
+      add_channel(add_schema(recorder_, type_names::kSupervisorStatus), topics::kSupervisorStatus);
+  channels_.operator_command =
+      add_channel(add_schema(recorder_, type_names::kOperatorCommand), topics::kOperatorCommand);
+
+  buffer_.resize(largest_message());
+}
+
+TraceSession::~TraceSession() = default;
+
+void TraceSession::add_run_metadata(const RunMetadata& metadata) {
+  trace::KeyValueMap run = metadata.run;
+  run[run_keys::kExperiment] = metadata.experiment;
+  std::string ids;
+  for (const std::string& id : controller_ids_) ids += (ids.empty() ? "" : ",") + id;
+  run[run_keys::kControllers] = ids;
+  run[run_keys::kGitRevision] = git_revision(metadata.git_directory);
+  recorder_.addMetadata(kRunMetadata, run);
+
+  trace::KeyValueMap config;
+  for (const ConfigFile& file : metadata.config_files) {
+    if (file.path.empty()) continue;
+    config[file.role] = read_text(file.path);
+    config[file.role + "_path"] = file.path;
+  }
+  if (!config.empty()) recorder_.addMetadata(kConfigMetadata, config);
+  if (!metadata.rig.empty()) recorder_.addMetadata(kRigMetadata, metadata.rig);
+}
+
+trace::ChannelId TraceSession::channel(std::string_view topic) const {
+  for (const auto& [name, id] : topics_) {
+    if (name == topic) return id;
+  }
+  return 0;
+}
+
+bool TraceSession::submit(trace::ChannelId channel, std::uint64_t sequence,
+                          std::uint64_t log_time_ns, std::size_t size) noexcept {
+  if (size == 0) {
+    ++rejected_;
+    return false;
+  }
+  return recorder_.record(channel, log_time_ns, log_time_ns, static_cast<std::uint32_t>(sequence),
+                          buffer_.data(), size);
+}
+
+bool TraceSession::record(const servo::RigState& sample, std::uint64_t log_time_ns) noexcept {
+  return submit(channels_.rig_state, sample.cycle(), log_time_ns,
+                CdrCodec<servo::RigState>::encode(sample, buffer_.data(), buffer_.size()));
+}
+
+bool TraceSession::record(const servo::Reference& sample, std::uint64_t log_time_ns) noexcept {
+  return submit(channels_.reference, sample.cycle(), log_time_ns,
+                CdrCodec<servo::Reference>::encode(sample, buffer_.data(), buffer_.size()));
+}
+
+bool TraceSession::record(const servo::DisturbanceEstimate& sample,
+                          std::uint64_t log_time_ns) noexcept {
+  return submit(
+      channels_.estimate, sample.cycle(), log_time_ns,
+      CdrCodec<servo::DisturbanceEstimate>::encode(sample, buffer_.data(), buffer_.size()));
+}
+
+bool TraceSession::record(const servo::ControllerOutput& sample,
+                          std::uint64_t log_time_ns) noexcept {
+  const char* id = sample.controller_id().c_str();
+  for (std::size_t i = 0; i < controller_ids_.size(); ++i) {
+    if (std::strcmp(controller_ids_[i].c_str(), id) == 0) {
+      return submit(
+          controller_channels_[i], sample.cycle(), log_time_ns,
+          CdrCodec<servo::ControllerOutput>::encode(sample, buffer_.data(), buffer_.size()));
+    }
+  }
+  ++rejected_;
+  return false;
+}
+
+bool TraceSession::record(const servo::DriveCommand& sample, std::uint64_t log_time_ns) noexcept {
+  return submit(channels_.drive_command, sample.cycle(), log_time_ns,
+                CdrCodec<servo::DriveCommand>::encode(sample, buffer_.data(), buffer_.size()));
+}
+
+bool TraceSession::record(const servo::SupervisorStatus& sample,
+                          std::uint64_t log_time_ns) noexcept {
+  return submit(channels_.status, sample.cycle(), log_time_ns,
+                CdrCodec<servo::SupervisorStatus>::encode(sample, buffer_.data(), buffer_.size()));
+}
+
+bool TraceSession::record(const servo::OperatorCommand& sample,
+                          std::uint64_t log_time_ns) noexcept {
+  return submit(channels_.operator_command, sample.sequence(), log_time_ns,
+                CdrCodec<servo::OperatorCommand>::encode(sample, buffer_.data(), buffer_.size()));
+}
+
+}  // namespace servo::bridge

@@ -1,0 +1,102 @@
+// Reads MCAP files front to back, as a streaming reader does: no index needed, so it also reads
+// a recording cut short by a crash (every complete chunk before the cut), and it checks what the
+// servo writer promises on the way: chunk CRCs, the data section CRC and the summary CRC.
+//
+//   McapReadResult result = readMcap(path, [&](const McapChannelInfo& channel,
+//                                              const McapMessage& message) { ... });
+//   if (!result.ok()) ...        // malformed: result.error says where
+//   if (result.truncated) ...    // no footer: the messages up to the cut were delivered
+//
+// Messages are handed over in file order (for servo traces, log-time order) and their bytes are
+// only valid during the call. Memory use is bounded by the largest chunk, not the file size.
+// Compression: "", "zstd" and "lz4" (LZ4 frame). Unknown record opcodes are skipped, as the
+// specification asks; Attachment contents are not read.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "trace/mcap_records.h"
+
+namespace servo::trace {
+
+struct McapSchemaInfo {
+  std::uint16_t id = 0;
+  std::string name;
+  std::string encoding;
+  std::string data;
+};
+
+struct McapChannelInfo {
+  std::uint16_t id = 0;
+  std::uint16_t schema_id = 0;
+  std::string topic;
+  std::string message_encoding;
+  KeyValueMap metadata;
+};
+
+struct McapMetadataInfo {
+  std::string name;
+  KeyValueMap metadata;
+};
+
+struct McapMessage {
+  std::uint16_t channel_id = 0;
+  std::uint32_t sequence = 0;
+  std::uint64_t log_time = 0;
+  std::uint64_t publish_time = 0;
+  const std::uint8_t* data = nullptr;  // valid during the handler call only
+  std::size_t size = 0;
+};
+
+struct McapReadOptions {
+  // Chunk, data section and summary CRCs (those the file gives, i.e. non-zero).
+  bool verify_crcs = true;
+};
+
+struct McapReadResult {
+  std::string profile;
+  std::string library;
+  std::map<std::uint16_t, McapSchemaInfo> schemas;
+  std::map<std::uint16_t, McapChannelInfo> channels;
+  std::vector<McapMetadataInfo> metadata;  // in file order
+
+  std::uint64_t message_count = 0;                                // delivered
+  std::map<std::uint16_t, std::uint64_t> channel_message_counts;  // every channel, 0 included
+  std::uint64_t message_start_time = 0;
+  std::uint64_t message_end_time = 0;
+  std::uint32_t chunk_count = 0;
+  // The summary's Statistics record, when the file has one.
+  std::optional<StatisticsRecord> statistics;
+
+  // DataEnd, summary, Footer and trailing magic all read.
+  bool complete = false;
+  // The file ended before its footer (inside a record or on a record boundary).
+  bool truncated = false;
+  // Malformed content: bad magic, CRC mismatch, undecodable chunk, a message on an unknown
+  // channel. Reading stops at the first problem; the messages before it were delivered.
+  std::string error;
+
+  bool ok() const { return error.empty(); }
+  // The channel with this topic, or nullptr.
+  const McapChannelInfo* channelByTopic(std::string_view topic) const;
+  const McapSchemaInfo* schemaOf(const McapChannelInfo& channel) const;
+  // A value of the first metadata record with that name, or nullopt.
+  std::optional<std::string> metadataValue(std::string_view name, std::string_view key) const;
+};
+
+using McapMessageHandler =
+    std::function<void(const McapChannelInfo& channel, const McapMessage& message)>;
+
+// A missing file is an error. `on_message` may be empty to read only schemas, channels,
+// metadata and counts.
+McapReadResult readMcap(const std::string& path, const McapMessageHandler& on_message,
+                        const McapReadOptions& options = {});
+
+}  // namespace servo::trace

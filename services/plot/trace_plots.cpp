@@ -1,0 +1,392 @@
+#include "plot/trace_plots.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <system_error>
+
+#include "control/units.h"
+#include "plot/gnuplot.h"
+
+namespace servo::plot {
+namespace {
+
+// The IDL enum SupervisorState, in order.
+constexpr const char* kSupervisorStates[] = {"IDLE", "ARMED", "RUNNING", "FAULT"};
+constexpr char kLimitStyle[] = "with lines dashtype 2 linewidth 1.5 linecolor rgb '#d62728'";
+
+class TemporaryDirectory {
+ public:
+  TemporaryDirectory() {
+    const char* base = std::getenv("TMPDIR");
+    std::string pattern =
+        std::string(base != nullptr && *base != '\0' ? base : "/tmp") + "/servo-plot.XXXXXX";
+    if (::mkdtemp(pattern.data()) == nullptr) {
+      throw std::runtime_error("cannot create a temporary directory " + pattern + ": " +
+                               std::strerror(errno));
+    }
+    path_ = pattern;
+  }
+  ~TemporaryDirectory() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path_, ignored);
+  }
+  TemporaryDirectory(const TemporaryDirectory&) = delete;
+  TemporaryDirectory& operator=(const TemporaryDirectory&) = delete;
+
+  std::string file(const std::string& name) const { return path_ + "/" + name; }
+
+ private:
+  std::string path_;
+};
+
+// Whitespace-separated columns, one row a sample; NaN marks a missing value (gnuplot skips it).
+class DataFile {
+ public:
+  explicit DataFile(std::string path)
+      : path_(std::move(path)), file_(std::fopen(path_.c_str(), "w")) {
+    if (file_ == nullptr) throw std::runtime_error("cannot write " + path_);
+  }
+  ~DataFile() {
+    if (file_ != nullptr) std::fclose(file_);
+  }
+  DataFile(const DataFile&) = delete;
+  DataFile& operator=(const DataFile&) = delete;
+
+  void row(std::initializer_list<double> values) {
+    bool first = true;
+    for (const double value : values) {
+      std::fprintf(file_, first ? "%.10g" : " %.10g", value);
+      first = false;
+    }
+    std::fputc('\n', file_);
+    ++rows_;
+  }
+  // Closes the file; throws if anything failed to reach it.
+  const std::string& finish() {
+    const bool failed = std::ferror(file_) != 0;
+    const bool closed = std::fclose(file_) == 0;
+    file_ = nullptr;
+    if (failed || !closed) throw std::runtime_error("cannot write " + path_);
+    return path_;
+  }
+  std::size_t rows() const { return rows_; }
+
+ private:
+  std::string path_;
+  std::FILE* file_;
+  std::size_t rows_ = 0;
+};
+
+// A gnuplot single-quoted string: no escapes but '' for a quote.
+std::string quoted(const std::string& text) {
+  std::string out = "'";
+  for (const char c : text) {
+    if (c == '\'') {
+      out += "''";
+    } else if (c != '\n' && c != '\r') {
+      out += c;
+    }
+  }
+  return out + "'";
+}
+
+std::string format(const char* pattern, double value) {
+  char text[64];
+  std::snprintf(text, sizeof(text), pattern, value);
+  return text;
+}
+
+struct Series {
+  std::string file;
+  std::string columns;  // "1:2"
+  std::string style;    // "with lines linewidth 1.5"
+  std::string title;
+};
+
+class Script {
+ public:
+  Script(const TraceData& data, const PlotOptions& options) {
+    // pngcairo draws antialiased lines; plain png (libgd) is the fallback every build has.
+    text_ << "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {\n"
+          << "  set terminal pngcairo noenhanced size " << options.width << "," << options.height
+          << " font 'sans,11'\n"
+          << "} else {\n"
+          << "  set terminal png noenhanced size " << options.width << "," << options.height
+          << "\n}\n"
+          << "set encoding utf8\nset grid\nset key below box\n"
+          // Margins above and below the data, so that limit lines clear the frame.
+          << "set offsets 0, 0, graph 0.05, graph 0.05\n"
+          << "set xlabel 'time [s]'\n";
+    std::string who = data.experiment;
+    std::string ids;
+    for (const std::string& id : data.controllers) ids += (ids.empty() ? "" : ", ") + id;
+    if (!ids.empty()) who += (who.empty() ? "" : " / ") + ids;
+    if (who.empty()) who = std::filesystem::path(data.path).filename().string();
+    subject_ = who;
+  }
+
+  // `yrange` "[lo:hi]" fixes the y axis; empty autoscales.
+  void figure(const std::string& png, const std::string& title, const std::string& ylabel,
+              const std::vector<Series>& series, const std::vector<std::string>& extra = {},
+              const std::string& yrange = {}) {
+    begin(png, title, ylabel);
+    if (!yrange.empty() && !series.empty()) text_ << "set yrange " << yrange << "\n";
+    if (series.empty()) {
+      empty("no messages on this figure's topics");
+    } else {
+      text_ << "plot ";
+      bool first = true;
+      for (const Series& s : series) {
+        text_ << (first ? "" : ", \\\n     ") << quoted(s.file) << " using " << s.columns << " "
+              << s.style << " title " << quoted(s.title);
+        first = false;
+      }
+      for (const std::string& e : extra) text_ << ", \\\n     " << e;
+      text_ << "\n";
+    }
+    end();
+  }
+
+  // State and active controller, one above the other.
+  void supervisor(const std::string& png, const std::string& status_file,
+                  const std::vector<std::string>& controllers) {
+    begin(png, "", "");
+    if (status_file.empty()) {
+      text_ << "set title " << quoted(subject_ + ": supervisor state and active controller")
+            << "\n";
+      empty("no messages on servo/supervisor/status");
+      end();
+      return;
+    }
+    text_ << "set multiplot layout 2,1 title "
+          << quoted(subject_ + ": supervisor state and active controller") << "\n";
+    text_ << "set title 'supervisor state'\nset ylabel 'state'\nset yrange [-0.5:3.5]\n"
+          << "set ytics (";
+    for (int i = 0; i < 4; ++i) {
+      text_ << (i ? ", " : "") << quoted(kSupervisorStates[i]) << " " << i;
+    }
+    text_ << ")\nplot " << quoted(status_file)
+          << " using 1:2 with steps linewidth 2 title 'supervisor state'\n";
+    const int n = static_cast<int>(controllers.size());
+    text_ << "set title 'active controller'\nset ylabel 'controller'\n"
+          << "set yrange [" << -1.5 << ":" << std::max(n, 1) - 0.5 << "]\nset ytics (";
+    text_ << "'none' -1";
+    for (int i = 0; i < n; ++i) text_ << ", " << quoted(controllers[i]) << " " << i;
+    text_ << ")\nplot " << quoted(status_file)
+          << " using 1:3 with steps linewidth 2 linecolor rgb '#2ca02c' title 'active controller'\n"
+          << "unset multiplot\n";
+    end();
+  }
+
+  const std::string& subject() const { return subject_; }
+  std::string text() const { return text_.str(); }
+
+ private:
+  void begin(const std::string& png, const std::string& title, const std::string& ylabel) {
+    text_ << "\nset output " << quoted(png) << "\n";
+    if (!title.empty()) text_ << "set title " << quoted(subject_ + ": " + title) << "\n";
+    if (!ylabel.empty()) text_ << "set ylabel " << quoted(ylabel) << "\n";
+  }
+  void empty(const std::string& why) {
+    text_ << "set xrange [0:1]\nset yrange [0:1]\nunset key\n"
+          << "set label 1 " << quoted(why) << " at graph 0.5, 0.5 center\n"
+          << "plot 2 notitle\n"
+          << "unset label 1\nset key\nset autoscale\n";
+  }
+  void end() {
+    // Each figure starts from the same settings.
+    text_ << "set output\nunset title\nunset ylabel\nset autoscale\nset ytics autofreq\n";
+  }
+
+  std::ostringstream text_;
+  std::string subject_;
+};
+
+// [lo:hi] covering the 1st to 99th percentile of `values` with a margin, when the full range is
+// more than three times wider (a start-up transient or impacts would flatten the rest); empty
+// otherwise.
+std::string robust_yrange(std::vector<double> values) {
+  values.erase(
+      std::remove_if(values.begin(), values.end(), [](double v) { return !std::isfinite(v); }),
+      values.end());
+  if (values.size() < 100) return {};
+  const auto at = [&values](double fraction) {
+    auto nth = values.begin() + static_cast<std::ptrdiff_t>(fraction * (values.size() - 1));
+    std::nth_element(values.begin(), nth, values.end());
+    return *nth;
+  };
+  const double lo = at(0.01);
+  const double hi = at(0.99);
+  const auto [min, max] = std::minmax_element(values.begin(), values.end());
+  if (!(hi > lo) || (*max - *min) <= 3.0 * (hi - lo)) return {};
+  const double margin = 0.25 * (hi - lo);
+  return "[" + format("%.10g", lo - margin) + ":" + format("%.10g", hi + margin) + "]";
+}
+
+std::string limit_lines(double limit, const std::string& label) {
+  return format("%.10g ", limit) + kLimitStyle + " title " + quoted(label) + ", \\\n     " +
+         format("%.10g ", -limit) + kLimitStyle + " notitle";
+}
+
+}  // namespace
+
+std::vector<std::string> write_plots(const TraceData& data, const PlotOptions& options) {
+  std::filesystem::create_directories(options.out_dir);
+  const std::string prefix = options.prefix.empty()
+                                 ? std::filesystem::path(data.path).stem().string() + "_"
+                                 : options.prefix;
+  std::vector<std::string> pngs;
+  for (const char* name : kPlotNames) {
+    pngs.push_back((std::filesystem::path(options.out_dir) / (prefix + name + ".png")).string());
+    std::error_code ignored;
+    std::filesystem::remove(pngs.back(), ignored);  // a stale PNG must not pass for a new one
+  }
+  const double speed_limit =
+      options.speed_limit_rpm.value_or(data.speed_limit_rpm.value_or(kDefaultSpeedLimitRpm));
+  const double current_limit =
+      options.current_limit_a.value_or(data.current_limit_a.value_or(kDefaultCurrentLimitA));
+
+  // t = 0 at the first sample of the trace (simulated runs start at 0 anyway).
+  double t0 = std::numeric_limits<double>::infinity();
+  if (!data.rig.empty()) t0 = std::min(t0, data.rig.front().t);
+  if (!data.reference.empty()) t0 = std::min(t0, data.reference.front().t);
+  if (!data.estimate.empty()) t0 = std::min(t0, data.estimate.front().t);
+  if (!data.drive.empty()) t0 = std::min(t0, data.drive.front().t);
+  if (!data.status.empty()) t0 = std::min(t0, data.status.front().t);
+  for (const auto& [id, points] : data.outputs) {
+    if (!points.empty()) t0 = std::min(t0, points.front().t);
+  }
+  if (!std::isfinite(t0)) t0 = 0.0;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+
+  TemporaryDirectory work;
+  std::vector<Series> position, error, speed, current, disturbance;
+  std::vector<double> disturbance_values;
+  std::string status_file;
+
+  if (!data.rig.empty()) {
+    DataFile rig(work.file("rig.dat"));
+    bool truth = false;
+    for (const RigPoint& p : data.rig) {
+      rig.row({p.t - t0, units::rad_to_deg(p.load_position), units::rad_per_s_to_rpm(p.motor_speed),
+               p.truth_valid ? p.true_lumped_disturbance : nan});
+      truth = truth || p.truth_valid;
+      if (p.truth_valid) disturbance_values.push_back(p.true_lumped_disturbance);
+    }
+    const std::string file = rig.finish();
+    position.push_back({file, "1:2", "with lines linewidth 1.5", "load position"});
+    speed.push_back({file, "1:3", "with lines linewidth 1.5", "motor speed"});
+    if (truth) {
+      disturbance.push_back({file, "1:4", "with lines linewidth 1 linecolor rgb '#a0a0a0'",
+                             "true lumped disturbance f (simulation)"});
+    }
+  }
+  if (!data.reference.empty()) {
+    DataFile reference(work.file("reference.dat"));
+    for (const ReferencePoint& p : data.reference) {
+      reference.row({p.t - t0, units::rad_to_deg(p.position)});
+    }
+    position.insert(position.begin(),
+                    {reference.finish(), "1:2",
+                     "with lines linewidth 1.5 dashtype 2 linecolor rgb 'black'", "reference"});
+  }
+  if (!data.rig.empty() && !data.reference.empty()) {
+    // Pair rig and reference samples by cycle (both come in cycle order).
+    DataFile tracking(work.file("error.dat"));
+    std::size_t r = 0;
+    for (const RigPoint& p : data.rig) {
+      while (r < data.reference.size() && data.reference[r].cycle < p.cycle) ++r;
+      if (r == data.reference.size()) break;
+      if (data.reference[r].cycle != p.cycle) continue;
+      tracking.row({p.t - t0, units::rad_to_deg(p.load_position - data.reference[r].position)});
+    }
+    if (tracking.rows() > 0) {
+      error.push_back(
+          {tracking.finish(), "1:2", "with lines linewidth 1.5", "load position - reference"});
+    }
+  }
+  if (!data.estimate.empty()) {
+    DataFile estimate(work.file("estimate.dat"));
+    for (const EstimatePoint& p : data.estimate) {
+      estimate.row({p.t - t0, p.z5});
+      disturbance_values.push_back(p.z5);
+    }
+    // Drawn last, over the (much noisier) truth.
+    disturbance.push_back({estimate.finish(), "1:2",
+                           "with lines linewidth 2 linecolor rgb '#1f77b4'", "FESO estimate z5"});
+  }
+  if (!data.drive.empty()) {
+    DataFile drive(work.file("drive.dat"));
+    for (const DrivePoint& p : data.drive) drive.row({p.t - t0, p.current_command});
+    current.push_back({drive.finish(), "1:2", "with lines linewidth 1.5",
+                       "drive current command (after limits)"});
+  }
+  int output_index = 0;
+  for (const auto& [id, points] : data.outputs) {
+    if (points.empty()) continue;
+    DataFile output(work.file("output_" + std::to_string(output_index++) + ".dat"));
+    for (const OutputPoint& p : points) output.row({p.t - t0, p.current_command});
+    current.push_back({output.finish(), "1:2", "with lines linewidth 1 dashtype 3",
+                       id + " current command (before limits)"});
+  }
+  if (!data.status.empty()) {
+    DataFile status(work.file("status.dat"));
+    for (const StatusPoint& p : data.status) {
+      status.row({p.t - t0, static_cast<double>(p.state), static_cast<double>(p.controller)});
+    }
+    status_file = status.finish();
+  }
+
+  Script script(data, options);
+  script.figure(pngs[0], "load position and reference", "position [deg]", position);
+  script.figure(pngs[1], "tracking error", "error [deg]", error);
+  script.figure(pngs[2], "motor speed", "motor speed [RPM]", speed,
+                speed.empty() ? std::vector<std::string>{}
+                              : std::vector<std::string>{limit_lines(
+                                    speed_limit, format("speed limit +-%g RPM", speed_limit))});
+  script.figure(pngs[3], "current command", "current [A]", current,
+                current.empty()
+                    ? std::vector<std::string>{}
+                    : std::vector<std::string>{limit_lines(
+                          current_limit, format("current limit +-%g A", current_limit))});
+  const std::string disturbance_range = robust_yrange(std::move(disturbance_values));
+  script.figure(pngs[4],
+                std::string("FESO disturbance estimate and true lumped disturbance") +
+                    (disturbance_range.empty() ? "" : " (y axis: 1st-99th percentile band)"),
+                "lumped disturbance f [rad/s^4]", disturbance, {}, disturbance_range);
+  script.supervisor(pngs[5], status_file, data.controllers);
+
+  const std::string script_path = work.file("plots.gp");
+  {
+    std::ofstream file(script_path);
+    file << script.text();
+    if (!file) throw std::runtime_error("cannot write " + script_path);
+  }
+  const GnuplotRun run =
+      run_gnuplot(options.gnuplot, script_path, work.file("gnuplot.log"), options.timeout);
+  if (!run.ok) throw std::runtime_error(run.error);
+  for (const std::string& png : pngs) {
+    std::error_code failure;
+    if (std::filesystem::file_size(png, failure) == 0 || failure) {
+      throw std::runtime_error("gnuplot wrote no " + png);
+    }
+  }
+  return pngs;
+}
+
+std::vector<std::string> plot_trace(const std::string& mcap_path, const PlotOptions& options) {
+  return write_plots(load_trace(mcap_path), options);
+}
+
+}  // namespace servo::plot

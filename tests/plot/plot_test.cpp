@@ -1,0 +1,186 @@
+// servo-plot on small generated traces: decoding, the six PNGs, the command line.
+#include <gtest/gtest.h>
+#include <stdlib.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "bridge/experiment_trace.h"
+#include "bridge/trace_session.h"
+#include "bridge_test_support.h"
+#include "experiment/closed_loop_run.h"
+#include "experiment/experiment_config.h"
+#include "plot/trace_data.h"
+#include "plot/trace_plots.h"
+
+namespace servo::plot {
+namespace {
+
+using bridge::testing::TempDir;
+
+// The first 0.3 s of the sine experiment with one controller, recorded as servo-experiment does.
+std::string sine_trace(const TempDir& dir, const std::string& controller = "dsftsc_feso") {
+  experiment::ExperimentConfig e =
+      experiment::load_experiment(std::string(SERVO_CONFIG_DIR) + "/experiments/sine.yaml");
+  e.duration = 0.3;
+  const CascadeParameters* c = nullptr;
+  for (const CascadeParameters& candidate : e.controllers) {
+    if (candidate.id == controller) c = &candidate;
+  }
+  EXPECT_NE(c, nullptr);
+  const std::string path = bridge::controller_trace_path(dir.file("sine.mcap"), c->id);
+  bridge::ControllerRunTrace recording(path, e, *c);
+  experiment::ClosedLoopRun run(e, *c);
+  while (!run.done()) {
+    run.step();
+    recording.record(run.last_cycle(), run.limiter().counters());
+  }
+  EXPECT_TRUE(recording.close()) << recording.error();
+  return path;
+}
+
+void expect_png(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  ASSERT_TRUE(file) << path;
+  unsigned char magic[8] = {};
+  file.read(reinterpret_cast<char*>(magic), sizeof(magic));
+  const unsigned char png[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+  EXPECT_EQ(std::memcmp(magic, png, sizeof(png)), 0) << path;
+  EXPECT_GT(std::filesystem::file_size(path), 1000u) << path;
+}
+
+int run_command(const std::string& command) {
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(LoadTrace, DecodesEveryServoTopic) {
+  TempDir dir;
+  const TraceData data = load_trace(sine_trace(dir));
+  EXPECT_EQ(data.experiment, "sine");
+  EXPECT_EQ(data.rig.size(), 300u);
+  EXPECT_EQ(data.reference.size(), 300u);
+  EXPECT_EQ(data.estimate.size(), 300u);
+  EXPECT_EQ(data.drive.size(), 300u);
+  EXPECT_EQ(data.status.size(), 300u);
+  ASSERT_EQ(data.outputs.count("dsftsc_feso"), 1u);
+  EXPECT_EQ(data.outputs.at("dsftsc_feso").size(), 300u);
+  EXPECT_EQ(data.controllers, std::vector<std::string>{"dsftsc_feso"});
+  EXPECT_EQ(data.undecodable, 0u);
+  EXPECT_FALSE(data.truncated);
+  ASSERT_TRUE(data.speed_limit_rpm.has_value());
+  EXPECT_NEAR(*data.speed_limit_rpm, 3000.0, 1e-3);
+  ASSERT_TRUE(data.current_limit_a.has_value());
+  EXPECT_DOUBLE_EQ(*data.current_limit_a, 20.0);
+  EXPECT_EQ(data.rig[10].cycle, 10u);
+  EXPECT_DOUBLE_EQ(data.rig[10].t, 0.010);
+  EXPECT_TRUE(data.rig[10].truth_valid);
+  EXPECT_EQ(data.status[0].state, 2);  // SUPERVISOR_RUNNING
+  EXPECT_EQ(data.status[0].controller, 0);
+}
+
+TEST(WritePlots, WritesSixNonEmptyPngs) {
+  TempDir dir;
+  PlotOptions options;
+  options.out_dir = dir.file("plots");
+  // The .dat files and the script go under $TMPDIR: point it at a directory of our own.
+  const std::string scratch = dir.file("scratch");
+  std::filesystem::create_directories(scratch);
+  const char* saved = std::getenv("TMPDIR");
+  const std::string saved_tmpdir = saved != nullptr ? saved : "";
+  ::setenv("TMPDIR", scratch.c_str(), 1);
+  std::vector<std::string> pngs;
+  try {
+    pngs = plot_trace(sine_trace(dir), options);
+  } catch (...) {
+  }
+  if (saved != nullptr) {
+    ::setenv("TMPDIR", saved_tmpdir.c_str(), 1);
+  } else {
+    ::unsetenv("TMPDIR");
+  }
+  ASSERT_EQ(pngs.size(), 6u);
+  for (std::size_t i = 0; i < pngs.size(); ++i) {
+    EXPECT_EQ(std::filesystem::path(pngs[i]).filename().string(),
+              std::string("sine_dsftsc_feso_") + kPlotNames[i] + ".png");
+    expect_png(pngs[i]);
+  }
+  // Nothing is left behind.
+  EXPECT_TRUE(std::filesystem::is_empty(scratch));
+}
+
+TEST(WritePlots, ATraceWithoutMessagesStillGivesSixPngs) {
+  TempDir dir;
+  trace::TraceRecorderOptions options;
+  options.output_stem = dir.file("empty");
+  options.threading = trace::WriterThreading::kCallerDriven;
+  std::string path;
+  {
+    trace::TraceRecorder recorder(options);
+    bridge::TraceSession session(recorder, {"pid"});
+    ASSERT_TRUE(recorder.start());
+    ASSERT_TRUE(recorder.close());
+    path = recorder.files().front();
+  }
+  PlotOptions plot;
+  plot.out_dir = dir.file("plots");
+  plot.prefix = "e-";
+  const std::vector<std::string> pngs = plot_trace(path, plot);
+  ASSERT_EQ(pngs.size(), 6u);
+  for (const std::string& png : pngs) expect_png(png);
+  EXPECT_EQ(std::filesystem::path(pngs[0]).filename().string(), "e-position.png");
+}
+
+TEST(WritePlots, AFailingGnuplotIsReported) {
+  TempDir dir;
+  PlotOptions options;
+  options.out_dir = dir.file("plots");
+  options.gnuplot = "/nonexistent/gnuplot";
+  try {
+    plot_trace(sine_trace(dir), options);
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/gnuplot"), std::string::npos) << e.what();
+  }
+  options.gnuplot = "false";  // runs, exits 1
+  EXPECT_THROW(plot_trace(dir.file("sine_dsftsc_feso.mcap"), options), std::runtime_error);
+}
+
+TEST(LoadTrace, RefusesWhatIsNotATrace) {
+  TempDir dir;
+  std::ofstream(dir.file("bad.mcap")) << "not an mcap file";
+  EXPECT_THROW(load_trace(dir.file("bad.mcap")), std::runtime_error);
+  EXPECT_THROW(load_trace(dir.file("absent.mcap")), std::runtime_error);
+}
+
+TEST(ServoPlot, CommandLine) {
+  TempDir dir;
+  const std::string exe = SERVO_PLOT_EXE;
+  const std::string log = dir.file("log.txt");
+  EXPECT_EQ(run_command(exe + " --help > " + log), 0);
+  std::ifstream help(log);
+  const std::string usage((std::istreambuf_iterator<char>(help)), std::istreambuf_iterator<char>());
+  EXPECT_NE(usage.find("usage: servo-plot"), std::string::npos);
+
+  EXPECT_EQ(run_command(exe + " > " + log + " 2>&1"), 2);
+  EXPECT_EQ(run_command(exe + " x.mcap --bogus > " + log + " 2>&1"), 2);
+  EXPECT_EQ(run_command(exe + " " + dir.file("absent.mcap") + " --out " + dir.file("p") + " > " +
+                        log + " 2>&1"),
+            1);
+
+  const std::string trace = sine_trace(dir, "pid");
+  ASSERT_EQ(run_command(exe + " " + trace + " --out " + dir.file("cli") +
+                        " --speed-limit-rpm 2500 --current-limit-a 15 > " + log + " 2>&1"),
+            0);
+  for (const char* name : kPlotNames) {
+    expect_png(dir.file(std::string("cli/sine_pid_") + name + ".png"));
+  }
+}
+
+}  // namespace
+}  // namespace servo::plot

@@ -1,0 +1,23 @@
+# Multi-process tests over DDS on loopback. Each runs in its own DDS domain,
+# bounds its loops in count and time, and ends only the processes it started.
+set(service_test_env
+  "SERVO_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  "SERVO_SOURCE=${SERVO_SOURCE_DIR}")
+set(service_programs servo-experiment servo-launch servo-rig-sim servo-observer servo-controller
+    servo-supervisor)
+
+function(add_service_test name script domain timeout)
+  add_test(NAME services.${name}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script} ${ARGN}
+           WORKING_DIRECTORY ${SERVO_SOURCE_DIR})
+  set_tests_properties(services.${name} PROPERTIES
+    ENVIRONMENT "${service_test_env};SERVO_DDS_DOMAIN=${domain}"
+    TIMEOUT ${timeout} LABELS services)
+endfunction()
+
+add_service_test(lockstep_reproduces_in_process lockstep_equivalence.sh 150 600)
+add_service_test(scripted_switch_is_bumpless scripted_switch.sh 151 300)
+add_service_test(bad_controller_is_clamped_then_trips bad_controller.sh 152 300)
+add_service_test(killed_controller_falls_back killed_controller.sh 153 300)
+add_service_test(nan_output_is_rejected nan_output.sh 154 300)
+add_service_test(bad_config_stops_before_dds bad_config.sh 155 120)

@@ -1,0 +1,14 @@
+# sim_lockstep with dsftsc_feso and the pid fallback, and a short lockstep
+# timeout so that a killed controller costs the run little time.
+mode: lockstep
+period_s: 0.001
+rig_program: servo-rig-sim
+controllers: [dsftsc_feso, pid]
+services:
+  rig: ../../../config/services/rig_sim.yaml
+  observer: ../../../config/services/observer.yaml
+  controller: ../../../config/services/controller.yaml
+  supervisor: ../../../config/services/supervisor.yaml
+dds_profile: ../../../config/dds/loopback_profile.xml
+startup_timeout_s: 20
+lockstep_timeout_s: 0.2

@@ -1,0 +1,15 @@
+# sim_lockstep with dsftsc_feso replaced by a misbehaving instance, pid as fallback.
+mode: lockstep
+period_s: 0.001
+rig_program: servo-rig-sim
+controllers: [dsftsc_feso, pid]
+services:
+  rig: ../../../config/services/rig_sim.yaml
+  observer: ../../../config/services/observer.yaml
+  controller: ../../../config/services/controller.yaml
+  supervisor: ../../../config/services/supervisor.yaml
+  controller_overrides:
+    dsftsc_feso: huge_current_controller.yaml
+dds_profile: ../../../config/dds/loopback_profile.xml
+startup_timeout_s: 20
+lockstep_timeout_s: 5

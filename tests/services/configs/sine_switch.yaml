@@ -1,0 +1,25 @@
+# sine.yaml with scripted switches dsftsc_feso -> dsc -> dsftsc_feso, placed
+# between two torque reversals of the reference (t = 3.36 s and 5.36 s).
+name: sine_switch
+kind: closed_loop
+duration_s: 10
+base_period_s: 0.001
+rig: ../../../config/rig/test_rig.yaml
+nominal_rig: ../../../config/rig/test_rig.yaml
+observer: ../../../config/observer/paper_6_1.yaml
+controller_set: ../../../config/controllers/paper_6_1.yaml
+controllers: [dsftsc_feso]
+reference:
+  kind: sine
+  amplitude_rad: 1.0471975511965976
+  frequency_rad_s: 1.5707963267948966
+  phase_rad: 1.0
+switches:
+  - {time_s: 3.6, controller: dsc}
+  - {time_s: 5.0, controller: dsftsc_feso}
+limits:
+  current_limit_a: 20
+  speed_limit_rpm: 3000
+  overspeed_trip_s: 0.2
+metrics:
+  from_s: 1.0
