@@ -5,3 +5,12 @@ foreach(dir ${service_dirs})
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# Every program of the product is installed beside the others: servo-launch
+# finds the services in its own directory.
+foreach(program servo-experiment servo-launch servo-rig-sim servo-observer servo-controller
+        servo-supervisor servo-recorder servoctl servo-plot)
+  if(TARGET ${program})
+    install(TARGETS ${program} RUNTIME DESTINATION bin)
+  endif()
+endforeach()

@@ -4,6 +4,8 @@
 
 #include <chrono>
 
+#include "runtime/systemd_notify.h"
+
 namespace servo::service {
 
 namespace {
@@ -22,6 +24,11 @@ Heartbeat::Heartbeat(dds::Participant& participant, const std::string& name)
 Heartbeat::~Heartbeat() {
   stop_ = true;
   if (thread_.joinable()) thread_.join();
+}
+
+void Heartbeat::set_ready(bool ready) {
+  ready_ = ready;
+  if (ready) runtime::notify_ready();
 }
 
 void Heartbeat::set_detail(const std::string& detail) {

@@ -21,7 +21,8 @@ class Heartbeat {
   Heartbeat(dds::Participant& participant, const std::string& name);
   ~Heartbeat();
 
-  void set_ready(bool ready) { ready_ = ready; }
+  // Also tells systemd (Type=notify units) that the service is up.
+  void set_ready(bool ready);
   void set_cycle(unsigned long long cycle) { cycle_ = cycle; }
   void set_deadline_misses(unsigned long misses) { misses_ = misses; }
   void set_detail(const std::string& detail);

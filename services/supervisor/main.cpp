@@ -169,6 +169,22 @@ int run_supervisor(int argc, char** argv) {
                                                             duration<double>(e.base_period * 2));
     unsigned long long cycle = 0;
     unsigned long switches_logged = 0;
+    // The reference is a function of time: Reference(k + 1) goes out right
+    // after the decision of cycle k, so the controllers have it before
+    // RigState(k + 1) arrives and the supervisor is off the first half of
+    // the next cycle's critical path. The time is cycle * period, the same
+    // arithmetic as the rig's clock.
+    unsigned long long next_reference = std::numeric_limits<unsigned long long>::max();
+    auto publish_reference = [&](unsigned long long k) {
+      const double tk = static_cast<double>(k) * e.base_period;
+      const ReferenceSample r = e.reference.at(tk);
+      reference.cycle(k);
+      reference.time_s(tk);
+      reference.position(r.position);
+      reference.velocity(r.velocity);
+      reference.acceleration(r.acceleration);
+      reference_writer.write(reference);
+    };
     // Lockstep waits for every controller each cycle; one that has been
     // silent for the watchdog's N periods is only polled after that, so a
     // dead process costs the run N timeouts, not one a cycle.
@@ -186,14 +202,10 @@ int run_supervisor(int argc, char** argv) {
         ++cycle;
       }
       const double t = static_cast<double>(cycle) * e.base_period;
+      // Reference(k) normally went out with the decision of cycle k - 1; the
+      // first cycle (or one after a gap) sends it now.
+      if (got_state && next_reference != cycle) publish_reference(cycle);
       if (got_state) {
-        const ReferenceSample r = e.reference.at(state.time_s());
-        reference.cycle(cycle);
-        reference.time_s(state.time_s());
-        reference.position(r.position);
-        reference.velocity(r.velocity);
-        reference.acceleration(r.acceleration);
-        reference_writer.write(reference);
         if (state.command_latency_us() > 0.0)
           latency.record(nanoseconds(static_cast<int64_t>(state.command_latency_us() * 1e3)));
       }
@@ -242,6 +254,8 @@ int run_supervisor(int argc, char** argv) {
       command.enable(d.enable);
       command.mode(d.enable ? DRIVE_CURRENT : DRIVE_DISABLED);
       command_writer.write(command);
+      publish_reference(cycle + 1);
+      next_reference = cycle + 1;
 
       const auto& log = core.switch_log();
       for (; switches_logged < log.total(); ++switches_logged) {
