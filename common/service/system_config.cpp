@@ -44,6 +44,9 @@ SystemConfig load_system(const std::string& path) {
     s.realtime.fifo_priority = static_cast<int>(rt.integer_in("fifo_priority", 0, 99));
     s.realtime.lock_memory = rt.flag("lock_memory", true);
     s.realtime.minimal_timer_slack = rt.flag("minimal_timer_slack", true);
+    s.dds_thread_priority = static_cast<int>(rt.integer_in("dds_thread_priority", 0, 99, 0));
+    if (s.dds_thread_priority >= s.realtime.fifo_priority && s.dds_thread_priority > 0)
+      rt.fail("dds_thread_priority", "must be below fifo_priority");
   }
   root.finish();
   return s;

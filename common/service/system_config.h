@@ -27,6 +27,12 @@ struct SystemConfig {
   // the whole chain, waits four times as long before it gives up.
   double lockstep_timeout = 2.0;
   runtime::RealtimeOptions realtime;
+  // Real-time mode: the SCHED_FIFO priority of the threads Fast DDS creates
+  // (they inherit it from the thread that creates the participant), below
+  // the control thread's. Their receive threads are on the control path:
+  // left to the normal scheduler, any other load on the machine delays
+  // every hop. 0 leaves them to the normal scheduler.
+  int dds_thread_priority = 0;
 
   // The names the services announce, e.g. "rig", "controller/dsc".
   std::vector<std::string> service_names() const;

@@ -17,3 +17,4 @@ realtime:
   fifo_priority: 80
   lock_memory: true
   minimal_timer_slack: true
+  dds_thread_priority: 70

@@ -25,6 +25,7 @@
 #include "runtime/stop_signals.h"
 #include "service/bus_qos.h"
 #include "service/heartbeat.h"
+#include "service/realtime_process.h"
 #include "service/service_args.h"
 #include "service/system_config.h"
 
@@ -111,6 +112,7 @@ int run_controller(int argc, char** argv) {
   runtime::install_stop_signal_handlers();
   const std::string name = service::controller_service_name(args.id);
   try {
+    service::prepare_dds_threads(system);
     dds::ParticipantOptions po;
     po.name = name;
     po.profile_file = system.dds_profile;
@@ -133,7 +135,7 @@ int run_controller(int argc, char** argv) {
     }
     heartbeat.set_ready(true);
     const bool lockstep = system.mode == service::SystemConfig::Mode::kLockstep;
-    if (!lockstep) runtime::make_current_thread_realtime(system.realtime);
+    service::enter_control_loop(system);
 
     CascadeController controller(params, e.base_period);
     RigState state;

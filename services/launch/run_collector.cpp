@@ -111,8 +111,10 @@ long RunCollector::complete_cycles() const {
   return n;
 }
 
-experiment::Trace RunCollector::rows(std::string* missing) const {
+experiment::Trace RunCollector::rows(std::string* missing, bool skip_incomplete,
+                                     long* skipped) const {
   experiment::Trace trace;
+  if (skipped) *skipped = 0;
   trace.reserve(data_.size());
   for (size_t k = 0; k < data_.size(); ++k) {
     const Cycle& c = data_[k];
@@ -122,6 +124,10 @@ experiment::Trace RunCollector::rows(std::string* missing) const {
                          : !c.command ? dds::topics::kDriveCommand
                          : !c.status ? dds::topics::kSupervisorStatus
                                      : nullptr;
+    if (absent && skip_incomplete) {
+      if (skipped) ++*skipped;
+      continue;
+    }
     if (absent) {
       if (missing) *missing = "cycle " + std::to_string(k) + ": nothing on " + absent;
       return trace;

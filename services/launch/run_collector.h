@@ -33,7 +33,10 @@ class RunCollector {
   // Cycles whose every sample has arrived.
   long complete_cycles() const;
   // The rows, or an error naming the first cycle and topic that is missing.
-  experiment::Trace rows(std::string* missing) const;
+  // With `skip_incomplete` (real-time runs, best-effort delivery) a cycle
+  // with a sample missing is left out instead, and counted in `skipped`.
+  experiment::Trace rows(std::string* missing, bool skip_incomplete = false,
+                         long* skipped = nullptr) const;
 
   const SupervisorStatus& last_status() const { return last_status_; }
   const RigState& last_state() const { return last_state_; }

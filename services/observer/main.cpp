@@ -18,6 +18,7 @@
 #include "runtime/stop_signals.h"
 #include "service/bus_qos.h"
 #include "service/heartbeat.h"
+#include "service/realtime_process.h"
 #include "service/service_args.h"
 #include "service/system_config.h"
 
@@ -52,6 +53,7 @@ int run_observer(int argc, char** argv) {
   }
   runtime::install_stop_signal_handlers();
   try {
+    service::prepare_dds_threads(system);
     dds::ParticipantOptions po;
     po.name = "observer";
     po.profile_file = system.dds_profile;
@@ -67,8 +69,7 @@ int run_observer(int argc, char** argv) {
       return 1;
     }
     heartbeat.set_ready(true);
-    if (system.mode == service::SystemConfig::Mode::kRealtime)
-      runtime::make_current_thread_realtime(system.realtime);
+    service::enter_control_loop(system);
 
     Feso feso(e.observer);
     RigState state;

@@ -24,6 +24,7 @@
 #include "runtime/stop_signals.h"
 #include "service/bus_qos.h"
 #include "service/heartbeat.h"
+#include "service/realtime_process.h"
 #include "service/service_args.h"
 #include "service/service_roster.h"
 #include "service/system_config.h"
@@ -117,6 +118,7 @@ int run_rig_sim(int argc, char** argv) {
   }
   runtime::install_stop_signal_handlers();
   try {
+    service::prepare_dds_threads(system);
     dds::ParticipantOptions po;
     po.name = "rig";
     po.profile_file = system.dds_profile;
@@ -181,7 +183,7 @@ int run_rig_sim(int argc, char** argv) {
         rig.apply(drive.accept(command, s.measured.motor_speed, e.base_period));
       }
     } else {
-      runtime::make_current_thread_realtime(system.realtime);
+      service::enter_control_loop(system);
       runtime::PeriodicLoop::Options lo;
       lo.period = duration_cast<nanoseconds>(duration<double>(e.base_period));
       runtime::PeriodicLoop loop(lo);

@@ -25,6 +25,7 @@
 #include "runtime/stop_signals.h"
 #include "service/bus_qos.h"
 #include "service/heartbeat.h"
+#include "service/realtime_process.h"
 #include "service/service_args.h"
 #include "service/system_config.h"
 #include "supervision/supervisor_core.h"
@@ -120,6 +121,7 @@ int run_supervisor(int argc, char** argv) {
   }
   runtime::install_stop_signal_handlers();
   try {
+    service::prepare_dds_threads(system);
     dds::ParticipantOptions po;
     po.name = "supervisor";
     po.profile_file = system.dds_profile;
@@ -149,9 +151,11 @@ int run_supervisor(int argc, char** argv) {
     }
     heartbeat.set_ready(true);
     const bool lockstep = system.mode == service::SystemConfig::Mode::kLockstep;
-    if (!lockstep) runtime::make_current_thread_realtime(system.realtime);
+    service::enter_control_loop(system);
 
     supervision::SupervisorCore core(core_config);
+    const int fallback = core.controller_index(core_config.fallback_controller);
+    int driving = core.controller_index(args.id);  // who drives the cycle being decided
     runtime::LatencyStatistics latency(2000);
     runtime::LatencyStatistics::Summary timing;
     RigState state;
@@ -217,7 +221,12 @@ int run_supervisor(int argc, char** argv) {
       // Every controller's output for this cycle, until the deadline.
       const auto deadline = steady_clock::now() + wait;
       for (size_t i = 0; i < outputs.size(); ++i) {
-        const bool poll_only = silent[i] >= own.watchdog_periods;
+        // Real-time: only the active controller and the fallback are worth
+        // waiting for; the others are taken as they come, so the slowest
+        // shadow controller never delays the command.
+        const int index = static_cast<int>(i);
+        const bool needed = lockstep || index == driving || index == fallback;
+        const bool poll_only = silent[i] >= own.watchdog_periods || !needed;
         while (latest[i].cycle() != cycle) {
           const auto now = steady_clock::now();
           if (now >= deadline || poll_only) {
@@ -248,6 +257,7 @@ int run_supervisor(int argc, char** argv) {
                      op_controller, cycle);
       }
       const supervision::SupervisorDecision d = core.step(in);
+      driving = d.next_controller;
       command.cycle(cycle);
       command.time_s(t);
       command.current_command(d.current);
