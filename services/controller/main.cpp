@@ -148,7 +148,7 @@ int run_controller(int argc, char** argv) {
     ControllerOutput output;
     output.controller_id(args.id);
     bool started = false;
-    std::string last_active;  // the active controller after the previous cycle
+    bool was_driving = false;
     const auto wait = lockstep ? duration_cast<steady_clock::duration>(duration<double>(system.lockstep_timeout))
                                : duration_cast<steady_clock::duration>(duration<double>(
                                      own.input_wait_fraction * e.base_period));
@@ -174,25 +174,31 @@ int run_controller(int argc, char** argv) {
       in.reference_rate = r.velocity;
       in.reference_next = preview_position(r, params.position_period_cycles * e.base_period);
       in.reference_acceleration = r.acceleration;
-      const std::string active_now =
-          (k > 0 && status.cycle() == k - 1) ? std::string(status.active_controller()) : "";
+      // Driving: the supervisor applies this instance's output in cycle k,
+      // as the status after cycle k - 1 says (active and RUNNING). Without a
+      // fresh status nothing is assumed to have changed.
+      const bool status_fresh = k > 0 && status.cycle() == k - 1;
+      const bool driving =
+          k == 0 || (status_fresh ? std::string(status.active_controller()) == args.id &&
+                                        status.state() == SUPERVISOR_RUNNING
+                                  : was_driving);
       if (!started) {
         // Cycle 0: every instance starts from the measured state at rest.
         ControlInputs seed = in;
         seed.compensation_current = 0.0;
         controller.seed(seed, 0.0);
         started = true;
-      } else if (active_now == args.id && !last_active.empty() && last_active != args.id) {
-        // Switched to: continue from the current the motor has now.
+      } else if (driving && !was_driving) {
+        // Switched to, or started: continue from the current the motor has now.
         in.compensation_current = estimate.compensation_current();
         controller.seed(in, state.measured_current());
-        spdlog::info("{}: active from cycle {}, seeded with {:.4f} A", name, k,
+        spdlog::info("{}: drives from cycle {}, seeded with {:.4f} A", name, k,
                      state.measured_current());
       }
-      if (!active_now.empty()) last_active = active_now;
+      was_driving = driving;
       // Cycle 0 has no status yet: every instance adapts on its first sample,
       // as the in-process run does; from then on only the driving one.
-      controller.set_driving(k == 0 || active_now == args.id);
+      controller.set_driving(driving);
       in.compensation_current = estimate.compensation_current();
       const ControlOutputs out = controller.step(in);
       double current = out.current_command;

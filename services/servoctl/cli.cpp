@@ -1,0 +1,301 @@
+#include "servoctl/cli.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+
+namespace servo::servoctl {
+
+namespace {
+
+struct CommandEntry {
+  Command command;
+  const char* name;
+};
+
+constexpr CommandEntry kCommands[] = {
+    {Command::kHelp, "help"},     {Command::kStatus, "status"}, {Command::kArm, "arm"},
+    {Command::kStart, "start"},   {Command::kDisarm, "disarm"}, {Command::kReset, "reset"},
+    {Command::kSwitch, "switch"}, {Command::kEcho, "echo"},     {Command::kList, "list"},
+};
+
+std::optional<Command> command_of(const std::string& word) {
+  for (const auto& c : kCommands)
+    if (word == c.name) return c.command;
+  return std::nullopt;
+}
+
+constexpr const char* kToolUsage =
+    "usage: servoctl [--system SYSTEM.yaml] [--timeout S] [--discovery-timeout S]\n"
+    "                COMMAND [ARGS]\n"
+    "       servoctl COMMAND --help\n"
+    "The operator's tool for a running servo system (servo-launch, systemd units, or\n"
+    "services started by hand): reads the supervisor's status and the services'\n"
+    "heartbeats, sends operator commands, prints topics. It joins the system's DDS\n"
+    "domain ($SERVO_DDS_DOMAIN, else the profile's) through the loopback-only profile\n"
+    "the system file names.\n"
+    "\n"
+    "commands:\n"
+    "  status [--watch]   the supervisor's state, active controller, counters, latency\n"
+    "  arm                IDLE -> ARMED (drive enabled, no current)\n"
+    "  start              ARMED -> RUNNING (the active controller drives)\n"
+    "  disarm             any state but FAULT -> IDLE\n"
+    "  reset              FAULT -> IDLE, once the fault's cause has cleared\n"
+    "  switch ID          make controller ID the active one (from the next cycle)\n"
+    "  echo TOPIC [--count N]  print a topic's samples, one line each\n"
+    "  list               the running services, from their heartbeats\n"
+    "  help [COMMAND]     this text, or a command's\n"
+    "\n"
+    "options:\n"
+    "  --system FILE   the system file: mode (lockstep: reliable, realtime: best\n"
+    "                  effort operator commands), controllers, DDS profile\n"
+    "                  (default config/system/sim_lockstep.yaml)\n"
+    "  --timeout S     how long each bounded wait lasts once the peers are discovered\n"
+    "                  (defaults: status 2 s, commands 3 s, list 1 s, echo unbounded)\n"
+    "  --discovery-timeout S\n"
+    "                  how long DDS discovery of the supervisor (status, commands) or\n"
+    "                  of the system's services (list) may take first (default 5 s: a\n"
+    "                  peer can take up to ~3 s, its next periodic announcement)\n"
+    "  -h, --help      usage, of the tool or of COMMAND\n"
+    "\n"
+    "Results go to stdout, errors to stderr. Exit status: 0 done; 1 nothing arrived, or\n"
+    "the command was refused or not confirmed in time; 2 bad command line or system\n"
+    "file; 130/143 interrupted (SIGINT/SIGTERM) before the command finished (status\n"
+    "--watch and echo without --count end with 0 on a signal).\n";
+
+constexpr const char* kStatusUsage =
+    "usage: servoctl [--system FILE] [--timeout S] status [--watch]\n"
+    "Waits up to S seconds (default 2) for a servo::SupervisorStatus on\n"
+    "servo/supervisor/status and prints the newest: state, active controller, current\n"
+    "and speed limit hits, rejected samples, trips, switches, fault reason, the rig's\n"
+    "deadline misses and the command latency min/median/p99/max (real-time mode).\n"
+    "Exits 1 when none arrives, saying what the heartbeats show (supervisor absent, not\n"
+    "ready, or waiting for a rig that has stopped).\n"
+    "  --watch   print the newest status every 0.5 s until SIGINT/SIGTERM (exit 0)\n";
+
+constexpr const char* kArmUsage =
+    "usage: servoctl [--system FILE] [--timeout S] arm\n"
+    "Asks the supervisor to go from IDLE to ARMED (OPERATOR_ARM) and waits up to S\n"
+    "seconds (default 3) for a SupervisorStatus that shows ARMED. Refused (exit 1)\n"
+    "unless the supervisor is IDLE; already ARMED is success.\n";
+
+constexpr const char* kStartUsage =
+    "usage: servoctl [--system FILE] [--timeout S] start\n"
+    "Asks the supervisor to go from ARMED to RUNNING (OPERATOR_START): the active\n"
+    "controller drives from the next cycle. Waits up to S seconds (default 3) for a\n"
+    "status that shows RUNNING. Refused (exit 1) unless ARMED; already RUNNING is\n"
+    "success.\n";
+
+constexpr const char* kDisarmUsage =
+    "usage: servoctl [--system FILE] [--timeout S] disarm\n"
+    "Asks the supervisor to go to IDLE at once (OPERATOR_DISARM): no current, drive\n"
+    "disabled. Waits up to S seconds (default 3) for a status that shows IDLE.\n"
+    "Refused (exit 1) in FAULT: use `servoctl reset`.\n";
+
+constexpr const char* kResetUsage =
+    "usage: servoctl [--system FILE] [--timeout S] reset\n"
+    "Asks the supervisor to clear a FAULT (OPERATOR_RESET_FAULT): FAULT -> IDLE, only\n"
+    "once the fault's cause has cleared (the rig sample present, the speed within its\n"
+    "limit, the active controller's sample usable). Waits up to S seconds (default 3)\n"
+    "for a status that shows IDLE; exit 1 if the supervisor stays in FAULT. Refused\n"
+    "when there is no fault (ARMED, RUNNING); IDLE is success.\n";
+
+constexpr const char* kSwitchUsage =
+    "usage: servoctl [--system FILE] [--timeout S] switch ID\n"
+    "Asks the supervisor to make controller ID active (OPERATOR_SWITCH_CONTROLLER):\n"
+    "it drives from the next cycle, seeded with the current the motor has. ID must be\n"
+    "one of the system file's controllers. Waits up to S seconds (default 3) for a\n"
+    "status that names ID as active; already active is success.\n";
+
+constexpr const char* kEchoUsage =
+    "usage: servoctl [--system FILE] [--timeout S] echo TOPIC [--count N]\n"
+    "Prints the samples of TOPIC, one line each, as field=value pairs (strings quoted\n"
+    "when they need it, enums by their IDL names, doubles in shortest round-trip form).\n"
+    "TOPIC is one of:\n"
+    "  servo/rig/state               servo::RigState\n"
+    "  servo/rig/command             servo::DriveCommand\n"
+    "  servo/observer/estimate       servo::DisturbanceEstimate\n"
+    "  servo/reference               servo::Reference\n"
+    "  servo/supervisor/status       servo::SupervisorStatus\n"
+    "  servo/operator/command        servo::OperatorCommand\n"
+    "  servo/service/status          servo::ServiceStatus\n"
+    "  servo/controller/ID/output    servo::ControllerOutput\n"
+    "The reader is best effort: it never slows a lockstep system down, and drops\n"
+    "samples when the terminal cannot keep up.\n"
+    "  --count N   stop after N samples (default: until SIGINT/SIGTERM)\n"
+    "With --timeout S: stop after S seconds, exit 1 if fewer than N samples (with\n"
+    "--count) or none (without) arrived.\n";
+
+constexpr const char* kListUsage =
+    "usage: servoctl [--system FILE] [--timeout S] list\n"
+    "Listens S seconds (default 1) to the services' heartbeats (servo::ServiceStatus\n"
+    "on servo/service/status, every 200 ms) and prints one row a service: name, pid,\n"
+    "ready, cycle, deadline misses, detail; then the services the system file expects\n"
+    "that did not answer. Exits 1 when no service answered.\n";
+
+constexpr const char* kHelpUsage =
+    "usage: servoctl help [COMMAND]\n"
+    "Prints the tool's usage, or COMMAND's.\n";
+
+bool parse_seconds(const std::string& text, double& out) {
+  if (text.empty()) return false;
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(text.c_str(), &end);
+  if (errno != 0 || end == text.c_str() || *end != '\0' || !std::isfinite(v) || v <= 0.0 ||
+      v > 86400.0)
+    return false;
+  out = v;
+  return true;
+}
+
+bool parse_count(const std::string& text, long& out) {
+  if (text.empty() || text[0] == '-' || text[0] == '+') return false;
+  char* end = nullptr;
+  errno = 0;
+  const long v = std::strtol(text.c_str(), &end, 10);
+  if (errno != 0 || end == text.c_str() || *end != '\0' || v <= 0) return false;
+  out = v;
+  return true;
+}
+
+}  // namespace
+
+const char* command_name(Command command) {
+  for (const auto& c : kCommands)
+    if (c.command == command) return c.name;
+  return "";
+}
+
+std::string usage(Command command) {
+  switch (command) {
+    case Command::kNone:
+      return kToolUsage;
+    case Command::kHelp:
+      return kHelpUsage;
+    case Command::kStatus:
+      return kStatusUsage;
+    case Command::kArm:
+      return kArmUsage;
+    case Command::kStart:
+      return kStartUsage;
+    case Command::kDisarm:
+      return kDisarmUsage;
+    case Command::kReset:
+      return kResetUsage;
+    case Command::kSwitch:
+      return kSwitchUsage;
+    case Command::kEcho:
+      return kEchoUsage;
+    case Command::kList:
+      return kListUsage;
+  }
+  return kToolUsage;
+}
+
+ParseResult parse_command_line(const std::vector<std::string>& args) {
+  ParseResult r;
+  Invocation& inv = r.invocation;
+  std::vector<std::string> words;  // the command and its positional arguments
+  auto fail = [&](const std::string& why) {
+    r.error = why;
+    return r;
+  };
+  for (size_t i = 0; i < args.size(); ++i) {
+    std::string arg = args[i];
+    std::string value;
+    bool has_inline_value = false;
+    if (arg.rfind("--", 0) == 0) {
+      const auto eq = arg.find('=');
+      if (eq != std::string::npos) {
+        value = arg.substr(eq + 1);
+        arg = arg.substr(0, eq);
+        has_inline_value = true;
+      }
+    }
+    auto take_value = [&](std::string& out) -> bool {
+      if (has_inline_value) {
+        out = value;
+        return true;
+      }
+      if (i + 1 >= args.size()) return false;
+      out = args[++i];
+      return true;
+    };
+    if (arg == "--help" || arg == "-h") {
+      if (has_inline_value) return fail("--help takes no value");
+      inv.help = true;
+    } else if (arg == "--system") {
+      if (!take_value(inv.system) || inv.system.empty()) return fail("--system needs a file");
+    } else if (arg == "--timeout") {
+      std::string text;
+      double s = 0.0;
+      if (!take_value(text)) return fail("--timeout needs a number of seconds");
+      if (!parse_seconds(text, s))
+        return fail("--timeout: '" + text + "' is not a positive number of seconds");
+      inv.timeout_s = s;
+    } else if (arg == "--discovery-timeout") {
+      std::string text;
+      if (!take_value(text)) return fail("--discovery-timeout needs a number of seconds");
+      if (!parse_seconds(text, inv.discovery_timeout_s))
+        return fail("--discovery-timeout: '" + text + "' is not a positive number of seconds");
+    } else if (arg == "--watch") {
+      if (has_inline_value) return fail("--watch takes no value");
+      inv.watch = true;
+    } else if (arg == "--count") {
+      std::string text;
+      long n = 0;
+      if (!take_value(text)) return fail("--count needs a number");
+      if (!parse_count(text, n))
+        return fail("--count: '" + text + "' is not a positive whole number");
+      inv.count = n;
+    } else if (arg.size() > 1 && arg[0] == '-') {
+      return fail("unknown option " + arg);
+    } else {
+      words.push_back(arg);
+    }
+  }
+
+  if (words.empty()) {
+    if (inv.help) return r;  // servoctl --help
+    return fail("no command given");
+  }
+  const auto command = command_of(words[0]);
+  if (!command) return fail("unknown command '" + words[0] + "'");
+  inv.command = *command;
+
+  if (inv.command == Command::kHelp) {
+    // servoctl help [COMMAND]
+    inv.help = true;
+    inv.command = Command::kNone;
+    if (words.size() > 2) return fail("help takes at most one command");
+    if (words.size() == 2) {
+      const auto topic = command_of(words[1]);
+      if (!topic) return fail("unknown command '" + words[1] + "'");
+      inv.command = *topic == Command::kHelp ? Command::kHelp : *topic;
+    }
+    return r;
+  }
+  if (inv.help) return r;  // COMMAND --help: the rest need not be complete
+
+  const std::string name = command_name(inv.command);
+  const size_t positional = words.size() - 1;
+  switch (inv.command) {
+    case Command::kSwitch:
+      if (positional != 1) return fail("switch needs one controller id");
+      inv.argument = words[1];
+      break;
+    case Command::kEcho:
+      if (positional != 1) return fail("echo needs one topic");
+      inv.argument = words[1];
+      break;
+    default:
+      if (positional != 0) return fail(name + " takes no argument ('" + words[1] + "')");
+      break;
+  }
+  if (inv.watch && inv.command != Command::kStatus) return fail("--watch belongs to status");
+  if (inv.count && inv.command != Command::kEcho) return fail("--count belongs to echo");
+  return r;
+}
+
+}  // namespace servo::servoctl

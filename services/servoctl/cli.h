@@ -1,0 +1,49 @@
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+// servoctl's command line: parsed without side effects, so it can be tested.
+namespace servo::servoctl {
+
+enum class Command { kNone, kHelp, kStatus, kArm, kStart, kDisarm, kReset, kSwitch, kEcho, kList };
+
+inline constexpr char kDefaultSystem[] = "config/system/sim_lockstep.yaml";
+
+// Default bounded waits, seconds.
+inline constexpr double kStatusWait = 2.0;   // status: for the first SupervisorStatus
+inline constexpr double kConfirmWait = 3.0;  // arm, start, ...: for the effect
+inline constexpr double kListWait = 1.0;     // list: heartbeats are every 200 ms
+// Discovery comes first and is bounded on its own: a new participant often
+// finds a peer at once, but sometimes only at that peer's next periodic
+// announcement, up to ~3 s later (Fast DDS 2.9, unicast-only loopback profile).
+inline constexpr double kDiscoveryWait = 5.0;
+
+struct Invocation {
+  std::string system = kDefaultSystem;
+  // --timeout S: every bounded wait of the command; unset, each command's default.
+  std::optional<double> timeout_s;
+  // --discovery-timeout S: how long DDS discovery of the peers may take.
+  double discovery_timeout_s = kDiscoveryWait;
+  Command command = Command::kNone;
+  // --help (or `servoctl help [COMMAND]`): print the usage of `command`
+  // (kNone: the tool's) to stdout and exit 0.
+  bool help = false;
+  bool watch = false;         // status --watch
+  std::optional<long> count;  // echo --count N
+  std::string argument;       // switch ID, echo TOPIC
+};
+
+struct ParseResult {
+  Invocation invocation;
+  std::string error;  // non-empty: print it with the usage to stderr, exit 2
+};
+
+ParseResult parse_command_line(const std::vector<std::string>& args);
+
+// The name of a command as typed ("status", "switch", ...); "" for kNone.
+const char* command_name(Command command);
+// The tool's usage (kNone or kHelp) or one command's.
+std::string usage(Command command);
+
+}  // namespace servo::servoctl

@@ -1,0 +1,16 @@
+# system.yaml with dsftsc_feso replaced by a misbehaving instance: the
+# supervisor starts on pid; switching to dsftsc_feso trips it.
+mode: lockstep
+period_s: 0.001
+rig_program: servo-rig-sim
+controllers: [dsftsc_feso, pid]
+services:
+  rig: ../../../config/services/rig_sim.yaml
+  observer: ../../../config/services/observer.yaml
+  controller: ../../../config/services/controller.yaml
+  supervisor: supervisor_operator.yaml
+  controller_overrides:
+    dsftsc_feso: huge_current_controller.yaml
+dds_profile: ../../../config/dds/loopback_profile.xml
+startup_timeout_s: 20
+lockstep_timeout_s: 2
