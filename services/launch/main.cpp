@@ -11,11 +11,13 @@
 #include <memory>
 #include <thread>
 
+#include "bridge/experiment_trace.h"
 #include "dds/participant.h"
 #include "experiment/experiment_config.h"
 #include "experiment/scores.h"
 #include "launch/child_process.h"
 #include "launch/run_collector.h"
+#include "plot/trace_plots.h"
 #include "runtime/stop_signals.h"
 #include "service/heartbeat.h"
 #include "service/service_roster.h"
@@ -28,6 +30,7 @@ constexpr const char* kUsage =
     "usage: servo-launch --system config/system/NAME.yaml\n"
     "                    [--experiment config/experiments/NAME.yaml] [--out DIR]\n"
     "                    [--controllers id,id,...] [--allow-controller-loss]\n"
+    "                    [--trace FILE.mcap [--plots DIR] [--allow-recorder-loss]]\n"
     "Starts the services of the system file (servo-rig-sim, servo-observer, one\n"
     "servo-controller a controller, servo-supervisor), waits until every one is ready,\n"
     "runs the experiment once for each of its controllers (that controller active),\n"
@@ -35,12 +38,19 @@ constexpr const char* kUsage =
     "every process it started. A process that dies or never becomes ready ends the\n"
     "run with a non-zero status and a message naming it; with --allow-controller-loss a\n"
     "controller process may die (the supervisor's watchdog is then what is tested).\n"
-    "DIR/<controller>_status.json holds the last SupervisorStatus and the switches.\n";
+    "DIR/<controller>_status.json holds the last SupervisorStatus and the switches.\n"
+    "--trace FILE.mcap also starts servo-recorder for each run, recording every topic to\n"
+    "FILE_<controller>.mcap; the rig waits for it too. At the end it is given the time to\n"
+    "take the last cycle, then SIGTERM, and the run fails unless it exits 0 (with\n"
+    "--allow-recorder-loss a recorder that dies is only reported, its file left as\n"
+    "FILE_<controller>_000.mcap). --plots DIR then draws each trace into DIR/<controller>/.\n";
 
 struct Options {
   std::string system, experiment = "config/experiments/sine.yaml", out = "out/launch";
   std::vector<std::string> only;
   bool allow_controller_loss = false;
+  std::string trace, plots;
+  bool allow_recorder_loss = false;
 };
 
 std::vector<std::string> split(const std::string& s) {
@@ -70,6 +80,10 @@ Options parse(int argc, char** argv) {
       o.allow_controller_loss = true;
       continue;
     }
+    if (a == "--allow-recorder-loss") {
+      o.allow_recorder_loss = true;
+      continue;
+    }
     if (i + 1 >= argc) {
       std::fprintf(stderr, "servo-launch: %s needs a value\n%s", a.c_str(), kUsage);
       std::exit(2);
@@ -79,6 +93,8 @@ Options parse(int argc, char** argv) {
     else if (a == "--experiment") o.experiment = v;
     else if (a == "--out") o.out = v;
     else if (a == "--controllers") o.only = split(v);
+    else if (a == "--trace") o.trace = v;
+    else if (a == "--plots") o.plots = v;
     else {
       std::fprintf(stderr, "servo-launch: unknown option %s\n%s", a.c_str(), kUsage);
       std::exit(2);
@@ -86,6 +102,11 @@ Options parse(int argc, char** argv) {
   }
   if (o.system.empty()) {
     std::fprintf(stderr, "servo-launch: --system is required\n%s", kUsage);
+    std::exit(2);
+  }
+  if ((!o.plots.empty() || o.allow_recorder_loss) && o.trace.empty()) {
+    std::fprintf(stderr, "servo-launch: --plots and --allow-recorder-loss need --trace\n%s",
+                 kUsage);
     std::exit(2);
   }
   return o;
@@ -99,7 +120,14 @@ struct RunResult {
   std::vector<double> latencies_us;
   std::string fault_reason;
   std::string status_json;
+  // The complete trace of the run; empty without --trace or when the recorder was lost.
+  std::string trace_file;
 };
+
+// How long servo-recorder may take to finish its file after SIGTERM, and to catch up with the
+// last cycle before it.
+constexpr double kRecorderCloseGrace = 10.0;
+constexpr auto kRecorderCatchUp = std::chrono::seconds(5);
 
 std::string json_text(const std::string& s) {
   std::string out = "\"";
@@ -173,6 +201,18 @@ RunResult run_once(const service::SystemConfig& system, const experiment::Experi
 
   std::vector<std::unique_ptr<ChildProcess>> children;
   bool run_started = false;
+  // With --trace, servo-recorder first, so it is subscribed by the time the writers appear. The
+  // rig waits for "launch", and launch is ready only once the recorder is: cycle 0 is recorded.
+  ChildProcess* recorder = nullptr;
+  const std::string trace_path =
+      opt.trace.empty() ? "" : bridge::controller_trace_path(opt.trace, active);
+  std::vector<std::string> ready_names = system.service_names();
+  if (!trace_path.empty()) {
+    children.push_back(std::make_unique<ChildProcess>("servo-recorder", bin + "/servo-recorder",
+                                                      with({"--out", trace_path})));
+    recorder = children.back().get();
+    ready_names.push_back("recorder");
+  }
   // A controller may be lost only once the run has started.
   auto heartbeat_ready = [&](const ChildProcess*) { return run_started; };
   children.push_back(std::make_unique<ChildProcess>("servo-supervisor", bin + "/servo-supervisor",
@@ -196,7 +236,9 @@ RunResult run_once(const service::SystemConfig& system, const experiment::Experi
     for (auto& c : children) {
       if (c.get() == &rig || c->running()) continue;
       const bool is_controller = c->label().rfind("servo-controller", 0) == 0;
-      if (opt.allow_controller_loss && is_controller && heartbeat_ready(c.get())) {
+      const bool may_lose = (opt.allow_controller_loss && is_controller) ||
+                            (opt.allow_recorder_loss && c.get() == recorder);
+      if (may_lose && heartbeat_ready(c.get())) {
         if (std::find(lost.begin(), lost.end(), c.get()) == lost.end()) {
           spdlog::warn("servo-launch: {} (pid {}) {} during the run; carrying on", c->label(),
                        c->pid(), c->describe_end());
@@ -219,16 +261,14 @@ RunResult run_once(const service::SystemConfig& system, const experiment::Experi
     if (!rig.running())
       return fail(rig.label() + " (pid " + std::to_string(rig.pid()) + ") " + rig.describe_end() +
                   " before the run started");
-    if (collector.matched() &&
-        roster.wait_ready(system.service_names(), milliseconds(0), &missing))
-      break;
+    if (collector.matched() && roster.wait_ready(ready_names, milliseconds(0), &missing)) break;
     if (steady_clock::now() > startup_deadline) {
       std::string list;
       for (const auto& m : missing) list += " " + m;
       return fail("not ready within " + std::to_string(system.startup_timeout) + " s:" +
                   (list.empty() ? " (topics not matched)" : list));
     }
-    roster.wait_ready(system.service_names(), milliseconds(50), &missing);
+    roster.wait_ready(ready_names, milliseconds(50), &missing);
   }
   heartbeat.set_ready(true);
   run_started = true;
@@ -250,6 +290,34 @@ RunResult run_once(const service::SystemConfig& system, const experiment::Experi
     std::this_thread::sleep_for(milliseconds(2));
   }
   if (runtime::stop_requested()) return fail("interrupted");
+  if (recorder != nullptr && recorder->running()) {
+    // Its heartbeat's cycle is the last cycle it has on every per-cycle topic: let it catch up
+    // (bounded), then SIGTERM, and it finishes and renames the file.
+    const auto catch_up = steady_clock::now() + kRecorderCatchUp;
+    const auto last = static_cast<unsigned long long>(e.cycles() - 1);
+    while (recorder->running() && steady_clock::now() < catch_up) {
+      roster.poll();
+      const auto status = roster.latest();
+      const auto it = status.find("recorder");
+      if (it != status.end() && it->second.cycle() >= last) break;
+      std::this_thread::sleep_for(milliseconds(20));
+    }
+    if (steady_clock::now() >= catch_up)
+      spdlog::warn("servo-launch: servo-recorder had not recorded cycle {} after {} s", last,
+                   duration_cast<seconds>(kRecorderCatchUp).count());
+    recorder->stop(kRecorderCloseGrace);
+  }
+  if (recorder != nullptr) {
+    if (recorder->ended_cleanly() && std::find(lost.begin(), lost.end(), recorder) == lost.end()) {
+      result.trace_file = trace_path;
+    } else if (opt.allow_recorder_loss) {
+      spdlog::warn("servo-launch: servo-recorder (pid {}) {}: {} is incomplete", recorder->pid(),
+                   recorder->describe_end(), trace_path);
+    } else {
+      return fail("servo-recorder (pid " + std::to_string(recorder->pid()) + ") " +
+                  recorder->describe_end() + ": " + trace_path + " is incomplete");
+    }
+  }
   for (auto& c : children) c->stop(3.0);
   std::string absent;
   result.trace = collector.rows(&absent);
@@ -281,6 +349,7 @@ int run(int argc, char** argv) {
   runtime::install_stop_signal_handlers();
   std::filesystem::create_directories(opt.out);
   std::vector<experiment::Score> scores;
+  std::vector<std::pair<std::string, std::string>> traces;  // controller id, file
   const bool realtime = system.mode == service::SystemConfig::Mode::kRealtime;
   std::FILE* timing = std::fopen((opt.out + "/timing.json").c_str(), "w");
   if (timing) std::fprintf(timing, "{\"mode\": \"%s\", \"runs\": {", realtime ? "realtime" : "lockstep");
@@ -315,6 +384,10 @@ int run(int argc, char** argv) {
     if (!r.fault_reason.empty())
       spdlog::warn("servo-launch: {} ended in FAULT: {}", c.id, r.fault_reason);
     scores.push_back(experiment::score_tracking(e, c.id, r.trace));
+    if (!r.trace_file.empty()) {
+      spdlog::info("servo-launch: trace {}", r.trace_file);
+      traces.emplace_back(c.id, r.trace_file);
+    }
     const double p50 = percentile(r.latencies_us, 0.5), p99 = percentile(r.latencies_us, 0.99);
     const double lo = r.latencies_us.empty() ? 0.0 : *std::min_element(r.latencies_us.begin(), r.latencies_us.end());
     const double hi = r.latencies_us.empty() ? 0.0 : *std::max_element(r.latencies_us.begin(), r.latencies_us.end());
@@ -336,6 +409,20 @@ int run(int argc, char** argv) {
   }
   experiment::write_metrics_json(opt.out + "/metrics.json", e.name, scores);
   std::fputs(experiment::format_table(e.name, scores).c_str(), stdout);
+  if (!opt.plots.empty()) {
+    try {
+      for (const auto& [id, file] : traces) {
+        plot::PlotOptions plots;
+        plots.out_dir = opt.plots + "/" + id;
+        std::filesystem::create_directories(plots.out_dir);
+        for (const std::string& png : plot::plot_trace(file, plots))
+          spdlog::info("servo-launch: plot {}", png);
+      }
+    } catch (const std::exception& ex) {
+      spdlog::error("servo-launch: plots: {}", ex.what());
+      return 1;
+    }
+  }
   return 0;
 }
 

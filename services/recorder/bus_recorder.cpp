@@ -1,0 +1,174 @@
+#include "recorder/bus_recorder.h"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <type_traits>
+#include <utility>
+
+#include "dds/topics.h"
+#include "service/bus_qos.h"
+
+namespace servo::recorder {
+
+template <class T>
+struct BusRecorder::Topic {
+  Topic(dds::Participant& participant, std::string topic_name, const dds::EndpointQos& qos,
+        bool per_cycle)
+      : name(std::move(topic_name)), reader(participant, name, qos), required(per_cycle) {}
+
+  std::string name;
+  dds::Reader<T> reader;
+  // Preallocated: taking allocates nothing for the bounded types.
+  T sample;
+  bool required;
+  long long first_cycle = -1;
+  long long last_cycle = -1;
+  std::uint64_t samples = 0;
+  std::uint64_t missed = 0;
+  std::uint64_t gaps_logged = 0;
+};
+
+namespace {
+
+template <class T>
+unsigned long long cycle_of(const T& sample) {
+  return sample.cycle();
+}
+template <>
+unsigned long long cycle_of(const OperatorCommand& sample) {
+  return sample.sequence();
+}
+
+}  // namespace
+
+BusRecorder::BusRecorder(dds::Participant& participant, service::SystemConfig::Mode mode,
+                         const std::vector<std::string>& controllers, bridge::TraceSession& session)
+    : session_(session) {
+  const dds::EndpointQos qos = service::bus_qos(mode, kReaderDepth);
+  rig_ = std::make_unique<Topic<RigState>>(participant, dds::topics::kRigState, qos, true);
+  estimate_ = std::make_unique<Topic<DisturbanceEstimate>>(
+      participant, dds::topics::kDisturbanceEstimate, qos, true);
+  reference_ = std::make_unique<Topic<Reference>>(participant, dds::topics::kReference, qos, true);
+  command_ =
+      std::make_unique<Topic<DriveCommand>>(participant, dds::topics::kDriveCommand, qos, true);
+  status_ = std::make_unique<Topic<SupervisorStatus>>(participant, dds::topics::kSupervisorStatus,
+                                                      qos, true);
+  // Operator commands are rare and may have no writer at all (no servoctl running).
+  operator_ = std::make_unique<Topic<OperatorCommand>>(participant, dds::topics::kOperatorCommand,
+                                                       qos, false);
+  for (const std::string& id : controllers) {
+    outputs_.push_back(std::make_unique<Topic<ControllerOutput>>(
+        participant, dds::topics::controller_output(id), qos, true));
+  }
+}
+
+BusRecorder::~BusRecorder() = default;
+
+// Gaps are logged, a few a topic; all of them are counted.
+constexpr std::uint64_t kGapsLogged = 5;
+
+template <class T>
+void BusRecorder::record(Topic<T>& topic, const T& sample, std::uint64_t log_time_ns) {
+  ++counters_.received;
+  ++topic.samples;
+  const auto cycle = static_cast<long long>(cycle_of(sample));
+  if (topic.first_cycle < 0) {
+    topic.first_cycle = cycle;
+    if (topic.required && cycle > 0)
+      spdlog::warn("servo-recorder: {} starts at cycle {}", topic.name, cycle);
+  } else if (topic.required && cycle > topic.last_cycle + 1) {
+    const auto missed = static_cast<std::uint64_t>(cycle - topic.last_cycle - 1);
+    topic.missed += missed;
+    counters_.missed_cycles += missed;
+    if (topic.gaps_logged++ < kGapsLogged)
+      spdlog::warn("servo-recorder: {}: cycles {}..{} never arrived", topic.name,
+                   topic.last_cycle + 1, cycle - 1);
+  } else if (topic.required && cycle <= topic.last_cycle) {
+    ++counters_.out_of_order;
+  }
+  topic.last_cycle = cycle;
+  if (session_.record(sample, log_time_ns)) {
+    ++counters_.recorded;
+  } else {
+    ++counters_.refused;
+  }
+}
+
+template <class T>
+std::size_t BusRecorder::drain_topic(Topic<T>& topic) {
+  std::size_t taken = 0;
+  while (topic.reader.take(topic.sample)) {
+    ++taken;
+    if constexpr (std::is_same_v<T, OperatorCommand>) {
+      record(topic, topic.sample, now_ns_);
+    } else {
+      record(topic, topic.sample, bridge::to_nanoseconds(topic.sample.time_s()));
+    }
+  }
+  return taken;
+}
+
+std::size_t BusRecorder::drain() {
+  std::size_t taken = 0;
+  // RigState first: it is the clock OperatorCommand is stamped with.
+  while (rig_->reader.take(rig_->sample)) {
+    ++taken;
+    now_ns_ = bridge::to_nanoseconds(rig_->sample.time_s());
+    record(*rig_, rig_->sample, now_ns_);
+  }
+  taken += drain_topic(*estimate_);
+  taken += drain_topic(*reference_);
+  for (auto& output : outputs_) taken += drain_topic(*output);
+  taken += drain_topic(*command_);
+  taken += drain_topic(*status_);
+  taken += drain_topic(*operator_);
+  return taken;
+}
+
+std::vector<std::string> BusRecorder::unmatched() const {
+  std::vector<std::string> names;
+  auto check = [&](const auto& topic) {
+    if (topic.required && topic.reader.matched_writers() < 1) names.push_back(topic.name);
+  };
+  check(*rig_);
+  check(*estimate_);
+  check(*reference_);
+  for (const auto& output : outputs_) check(*output);
+  check(*command_);
+  check(*status_);
+  return names;
+}
+
+trace::KeyValueMap BusRecorder::report() const {
+  trace::KeyValueMap report;
+  auto add = [&](const auto& topic) {
+    const std::string key = "topic:" + topic.name + ":";
+    report[key + "samples"] = std::to_string(topic.samples);
+    report[key + "first_cycle"] = std::to_string(topic.first_cycle);
+    report[key + "last_cycle"] = std::to_string(topic.last_cycle);
+    report[key + "missed_cycles"] = std::to_string(topic.missed);
+  };
+  add(*rig_);
+  add(*estimate_);
+  add(*reference_);
+  for (const auto& output : outputs_) add(*output);
+  add(*command_);
+  add(*status_);
+  add(*operator_);
+  report["received"] = std::to_string(counters_.received);
+  report["recorded"] = std::to_string(counters_.recorded);
+  report["refused"] = std::to_string(counters_.refused);
+  report["missed_cycles"] = std::to_string(counters_.missed_cycles);
+  report["out_of_order"] = std::to_string(counters_.out_of_order);
+  return report;
+}
+
+bool BusRecorder::matched() const { return unmatched().empty(); }
+
+long long BusRecorder::complete_cycle() const {
+  return std::min({rig_->last_cycle, estimate_->last_cycle, reference_->last_cycle,
+                   command_->last_cycle, status_->last_cycle});
+}
+
+}  // namespace servo::recorder

@@ -1,0 +1,376 @@
+// servo-recorder: records every servo topic of a running system to MCAP.
+//
+// Why a separate service rather than a writer inside each real-time process: it runs under
+// systemd beside the other services, so it also records manual runs (servoctl, an operator on
+// the rig) and not only the runs servo-launch drives; and the real-time services never pay for
+// disk I/O, compression or a full queue. They publish as they always do; the recorder is one more
+// subscriber, at its own (non-real-time) pace, with deep keep-last readers.
+//
+// Each received sample is stored as its wire CDR through bridge::TraceSession: log time and
+// publish time are the sample's own time_s (simulated time in the rig simulator; OperatorCommand
+// has none and takes the time of the latest RigState). The writer thread of TraceRecorder does
+// the file I/O; the thread taking from DDS only copies into its bounded queue, and samples that
+// do not fit are dropped and counted in the file's "servo.drops" metadata.
+//
+// The file is written as <stem>_000.mcap (a SIGKILL leaves that, readable up to its last
+// complete chunk) and renamed to FILE on SIGTERM/SIGINT, once it is complete and indexed.
+// Rotated files (--max-file-mb, --max-file-s) keep their names <stem>_001.mcap, ...
+#include <spdlog/spdlog.h>
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <system_error>
+#include <thread>
+#include <vector>
+
+#include "bridge/cdr_codec.h"
+#include "bridge/experiment_trace.h"
+#include "bridge/trace_session.h"
+#include "dds/participant.h"
+#include "experiment/experiment_config.h"
+#include "recorder/bus_recorder.h"
+#include "runtime/stop_signals.h"
+#include "runtime/systemd_notify.h"
+#include "service/heartbeat.h"
+#include "service/system_config.h"
+#include "trace/trace_recorder.h"
+
+#ifndef SERVO_VERSION
+#define SERVO_VERSION "0.0.0"
+#endif
+
+namespace servo::recorder {
+namespace {
+
+constexpr const char* kUsage =
+    "usage: servo-recorder --system SYSTEM.yaml --experiment EXPERIMENT.yaml --out FILE.mcap\n"
+    "                      [--controllers id,id,...] [--max-file-mb N] [--max-file-s S]\n"
+    "                      [--chunk-kb N]\n"
+    "Records every servo topic (RigState, DriveCommand, DisturbanceEstimate, Reference,\n"
+    "SupervisorStatus, OperatorCommand and each controller's output) to MCAP, each sample as\n"
+    "its wire CDR, log time = the sample's time_s. Heartbeat \"recorder\", ready once every\n"
+    "per-cycle topic has a matched writer. On SIGTERM/SIGINT the file is finished and renamed\n"
+    "from FILE_000.mcap (its name while recording) to FILE.\n"
+    "  --controllers   the output topics to record (default: every controller of the system)\n"
+    "  --max-file-mb   rotate before a file's data passes N MiB: FILE, FILE_001.mcap, ...\n"
+    "  --max-file-s    rotate when a file spans S seconds of sample time\n"
+    "  --chunk-kb      uncompressed chunk size (default 1024); a chunk is also closed after\n"
+    "                  1 s of wall time, bounding what a SIGKILL loses\n";
+
+constexpr char kMcapSuffix[] = ".mcap";
+// What the recorder saw on the bus, written at the end of the recording.
+constexpr char kRecorderMetadata[] = "servo.recorder";
+// A whole second of the 1 kHz bus, every topic, several times over.
+constexpr std::size_t kQueueCapacity = 16384;
+
+struct Options {
+  std::string system, experiment, out;
+  std::vector<std::string> controllers;
+  double max_file_mb = 0.0;
+  double max_file_s = 0.0;
+  double chunk_kb = 0.0;
+};
+
+[[noreturn]] void usage_error(const std::string& why) {
+  std::fprintf(stderr, "servo-recorder: %s\n%s", why.c_str(), kUsage);
+  std::exit(2);
+}
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::string part;
+  for (const char ch : s) {
+    if (ch == ',') {
+      if (!part.empty()) out.push_back(part);
+      part.clear();
+    } else {
+      part += ch;
+    }
+  }
+  if (!part.empty()) out.push_back(part);
+  return out;
+}
+
+double non_negative(const std::string& option, const std::string& text) {
+  std::size_t used = 0;
+  double value = 0.0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || !std::isfinite(value) || value < 0.0)
+    usage_error(option + " needs a number >= 0, not '" + text + "'");
+  return value;
+}
+
+Options parse(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--help" || a == "-h") {
+      std::fputs(kUsage, stdout);
+      std::exit(0);
+    }
+    if (i + 1 >= argc) usage_error(a + " needs a value");
+    const std::string v = argv[++i];
+    if (a == "--system") {
+      o.system = v;
+    } else if (a == "--experiment") {
+      o.experiment = v;
+    } else if (a == "--out") {
+      o.out = v;
+    } else if (a == "--controllers") {
+      o.controllers = split(v);
+      if (o.controllers.empty()) usage_error("--controllers needs at least one id");
+    } else if (a == "--max-file-mb") {
+      o.max_file_mb = non_negative(a, v);
+    } else if (a == "--max-file-s") {
+      o.max_file_s = non_negative(a, v);
+    } else if (a == "--chunk-kb") {
+      o.chunk_kb = non_negative(a, v);
+    } else {
+      usage_error("unknown option " + a);
+    }
+  }
+  if (o.system.empty()) usage_error("--system is required");
+  if (o.experiment.empty()) usage_error("--experiment is required");
+  if (o.out.empty()) usage_error("--out is required");
+  return o;
+}
+
+std::string stem_of(const std::string& path) {
+  const std::string suffix(kMcapSuffix);
+  if (path.size() > suffix.size() &&
+      path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0)
+    return path.substr(0, path.size() - suffix.size());
+  return path;
+}
+
+std::size_t largest_message() {
+  return std::max({bridge::CdrCodec<RigState>::max_size(), bridge::CdrCodec<Reference>::max_size(),
+                   bridge::CdrCodec<DisturbanceEstimate>::max_size(),
+                   bridge::CdrCodec<ControllerOutput>::max_size(),
+                   bridge::CdrCodec<DriveCommand>::max_size(),
+                   bridge::CdrCodec<SupervisorStatus>::max_size(),
+                   bridge::CdrCodec<OperatorCommand>::max_size()});
+}
+
+trace::TraceRecorderOptions recorder_options(const Options& o) {
+  trace::TraceRecorderOptions options;
+  options.output_stem = stem_of(o.out);
+  options.writer.library_version = SERVO_VERSION;
+  if (o.chunk_kb > 0.0)
+    options.writer.chunk_size =
+        std::max<std::size_t>(1024, static_cast<std::size_t>(o.chunk_kb * 1024));
+  options.max_file_bytes = static_cast<std::uint64_t>(o.max_file_mb * 1024.0 * 1024.0);
+  options.max_file_duration_ns = bridge::to_nanoseconds(o.max_file_s);
+  options.queue_capacity = kQueueCapacity;
+  options.max_sample_bytes = std::max<std::size_t>(512, largest_message());
+  options.threading = trace::WriterThreading::kBackgroundThread;
+  return options;
+}
+
+// The experiment's files and rig (as servo-experiment records them), plus the system file, the
+// services' own configs, and how this recording was made.
+bridge::RunMetadata metadata_for(const service::SystemConfig& system,
+                                 const experiment::ExperimentConfig& e, const Options& o) {
+  bridge::RunMetadata metadata = bridge::run_metadata(e);
+  metadata.config_files.push_back({"system", system.file});
+  metadata.config_files.push_back({"rig_service", system.rig_config});
+  metadata.config_files.push_back({"observer_service", system.observer_config});
+  metadata.config_files.push_back({"controller_service", system.controller_config});
+  for (const auto& [id, file] : system.controller_configs)
+    metadata.config_files.push_back({"controller_service_" + id, file});
+  metadata.config_files.push_back({"supervisor_service", system.supervisor_config});
+  metadata.config_files.push_back({"dds_profile", system.dds_profile});
+  metadata.run["recorder"] = "servo-recorder";
+  metadata.run["mode"] =
+      system.mode == service::SystemConfig::Mode::kLockstep ? "lockstep" : "realtime";
+  metadata.run["log_time"] = "the sample's time_s";
+  metadata.run["max_file_mb"] = std::to_string(o.max_file_mb);
+  metadata.run["max_file_s"] = std::to_string(o.max_file_s);
+  return metadata;
+}
+
+std::string join(const std::vector<std::string>& items) {
+  std::string out;
+  for (const auto& item : items) out += (out.empty() ? "" : ",") + item;
+  return out;
+}
+
+// The first file takes the requested name; rotated files keep theirs. Returns the final names.
+std::vector<std::string> rename_first(const std::vector<std::string>& files,
+                                      const std::string& out) {
+  std::vector<std::string> names = files;
+  if (names.empty()) return names;
+  std::error_code failure;
+  std::filesystem::rename(names.front(), out, failure);
+  if (failure)
+    throw std::runtime_error("cannot rename " + names.front() + " to " + out + ": " +
+                             failure.message());
+  names.front() = out;
+  return names;
+}
+
+std::uint64_t total_bytes(const std::vector<std::string>& files) {
+  std::uint64_t bytes = 0;
+  for (const auto& f : files) {
+    std::error_code failure;
+    const auto size = std::filesystem::file_size(f, failure);
+    if (!failure) bytes += size;
+  }
+  return bytes;
+}
+
+// CPU seconds this process has used, user and system.
+double cpu_seconds() {
+  rusage usage{};
+  if (::getrusage(RUSAGE_SELF, &usage) != 0) return 0.0;
+  auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + t.tv_usec * 1e-6; };
+  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+}
+
+}  // namespace
+
+int run(int argc, char** argv) {
+  using namespace std::chrono;
+  const Options opt = parse(argc, argv);
+  service::SystemConfig system;
+  experiment::ExperimentConfig e;
+  std::vector<std::string> controllers;
+  try {
+    system = service::load_system(opt.system);
+    e = experiment::load_experiment(opt.experiment);
+    controllers = opt.controllers.empty() ? system.controllers : opt.controllers;
+    for (const auto& id : controllers) {
+      if (std::find(system.controllers.begin(), system.controllers.end(), id) ==
+          system.controllers.end())
+        throw std::invalid_argument("--controllers: " + id + " is not a controller of " +
+                                    system.file);
+    }
+  } catch (const std::exception& ex) {
+    spdlog::error("servo-recorder: refused configuration: {}", ex.what());
+    return 2;
+  }
+  runtime::install_stop_signal_handlers();
+
+  const std::filesystem::path parent = std::filesystem::path(opt.out).parent_path();
+  std::error_code dir_failure;
+  if (!parent.empty()) std::filesystem::create_directories(parent, dir_failure);
+  trace::TraceRecorder recorder(recorder_options(opt));
+  std::vector<std::string> files;
+  trace::TraceCounters written;
+  BusCounters bus_counters;
+  try {
+    bridge::TraceSession session(recorder, controllers);
+    session.add_run_metadata(metadata_for(system, e, opt));
+    if (!recorder.start()) {
+      spdlog::error("servo-recorder: cannot record to {}: {}", opt.out, recorder.error());
+      return 1;
+    }
+
+    dds::ParticipantOptions po;
+    po.name = "recorder";
+    po.profile_file = system.dds_profile;
+    dds::Participant participant(po);
+    BusRecorder bus(participant, system.mode, controllers, session);
+    service::Heartbeat heartbeat(participant, "recorder");
+    spdlog::info("servo-recorder: recording {} ({}) to {}", e.name, join(controllers),
+                 recorder.files().empty() ? opt.out : recorder.files().back());
+    // Started, for systemd, as soon as it records: it records whatever comes, and a system that
+    // is not up yet must not time the unit out. The heartbeat's "ready" waits for the writers.
+    runtime::notify_ready();
+
+    // Ready once every per-cycle topic has had a matched writer for a moment: a writer matches
+    // a reader a little after the reader matched it, and the rig's cycle 0 should find both.
+    constexpr auto kSettle = milliseconds(200);
+    const auto started = steady_clock::now();
+    const auto startup = duration<double>(system.startup_timeout);
+    auto matched_since = steady_clock::time_point::max();
+    bool ready = false, warned = false;
+    auto last_status = steady_clock::now();
+    const microseconds watchdog = runtime::watchdog_interval();
+    while (!runtime::stop_requested()) {
+      std::this_thread::sleep_for(kPollPeriod);
+      bus.drain();
+      const auto now = steady_clock::now();
+      if (!ready) {
+        if (bus.matched()) {
+          if (matched_since == steady_clock::time_point::max()) matched_since = now;
+          if (now - matched_since >= kSettle) {
+            ready = true;
+            heartbeat.set_ready(true);
+            spdlog::info("servo-recorder: ready, every topic matched");
+          }
+        } else {
+          matched_since = steady_clock::time_point::max();
+          if (!warned && now - started > startup) {
+            warned = true;
+            spdlog::warn("servo-recorder: no writer yet after {} s on {}; recording what comes",
+                         system.startup_timeout, join(bus.unmatched()));
+          }
+        }
+      }
+      const long long cycle = bus.complete_cycle();
+      heartbeat.set_cycle(cycle < 0 ? 0ULL : static_cast<unsigned long long>(cycle));
+      if (now - last_status >= seconds(1) ||
+          (watchdog.count() > 0 && now - last_status >= watchdog / 2)) {
+        last_status = now;
+        const trace::TraceCounters c = recorder.counters();
+        const std::string detail = "recorded " + std::to_string(bus.counters().recorded) +
+                                   ", dropped " + std::to_string(c.droppedTotal());
+        heartbeat.set_detail(detail);
+        runtime::notify_status(detail);
+        runtime::notify_watchdog();
+      }
+    }
+    runtime::notify_stopping();
+    // What had arrived when the stop came.
+    bus.drain();
+    bus_counters = bus.counters();
+    recorder.addMetadata(kRecorderMetadata, bus.report());
+    spdlog::info("servo-recorder: stopping ({}), last complete cycle {}",
+                 runtime::stop_signal() != 0 ? "signal " + std::to_string(runtime::stop_signal())
+                                             : "requested",
+                 bus.complete_cycle());
+    if (session.rejected() > 0)
+      spdlog::warn("servo-recorder: {} samples did not encode or named no recorded controller",
+                   session.rejected());
+  } catch (const std::exception& ex) {
+    spdlog::error("servo-recorder: {}", ex.what());
+    recorder.close();
+    return 1;
+  }
+
+  const bool closed = recorder.close();
+  written = recorder.counters();
+  if (!closed) {
+    spdlog::error("servo-recorder: recording failed: {}", recorder.error());
+    return 1;
+  }
+  try {
+    files = rename_first(recorder.files(), opt.out);
+  } catch (const std::exception& ex) {
+    spdlog::error("servo-recorder: {}", ex.what());
+    return 1;
+  }
+  spdlog::info(
+      "servo-recorder: {} samples received ({} cycles missed on the bus), {} written, {} dropped "
+      "(queue full {}, oversize {}, write error {}), {} file(s), {} bytes, {:.2f} s CPU: {}",
+      bus_counters.received, bus_counters.missed_cycles, written.written, written.droppedTotal(),
+      written.dropped_queue_full, written.dropped_oversize, written.dropped_write_error,
+      files.size(), total_bytes(files), cpu_seconds(), join(files));
+  return 0;
+}
+
+}  // namespace servo::recorder
+
+int main(int argc, char** argv) { return servo::recorder::run(argc, argv); }
