@@ -17,6 +17,11 @@
         <transport_id>servo_loopback_shm</transport_id>
         <type>SHM</type>
         <maxInitialPeersRange>32</maxInitialPeersRange>
+        <!-- Defaults are 512 KiB and 512 messages: a reader that pauses for
+             ~0.2 s (a recorder, servo-launch's collector) then loses samples
+             of the 1 kHz topics. Room for several seconds instead. -->
+        <segment_size>8388608</segment_size>
+        <port_queue_capacity>8192</port_queue_capacity>
       </transport_descriptor>
       <transport_descriptor>
         <transport_id>servo_loopback_udp</transport_id>

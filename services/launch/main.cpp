@@ -20,6 +20,7 @@
 #include "plot/trace_plots.h"
 #include "runtime/stop_signals.h"
 #include "service/heartbeat.h"
+#include "service/realtime_process.h"
 #include "service/service_roster.h"
 #include "service/system_config.h"
 
@@ -122,6 +123,7 @@ struct RunResult {
   std::string status_json;
   // The complete trace of the run; empty without --trace or when the recorder was lost.
   std::string trace_file;
+  long skipped_cycles = 0;  // real-time: cycles with a sample lost
 };
 
 // How long servo-recorder may take to finish its file after SIGTERM, and to catch up with the
@@ -191,6 +193,10 @@ RunResult run_once(const service::SystemConfig& system, const experiment::Experi
     return a;
   };
 
+  const bool realtime = system.mode == service::SystemConfig::Mode::kRealtime;
+  // The collector must keep up with the real-time services: its DDS threads
+  // get the same priority as theirs.
+  service::prepare_dds_threads(system);
   dds::ParticipantOptions po;
   po.name = "launch";
   po.profile_file = system.dds_profile;
@@ -284,6 +290,9 @@ RunResult run_once(const service::SystemConfig& system, const experiment::Experi
       std::this_thread::sleep_for(milliseconds(200));
       collector.poll();
       if (collector.complete_cycles() >= e.cycles()) break;
+      // Real-time delivery is best effort: a run the rig finished cleanly
+      // is scored on the cycles that arrived, the others counted.
+      if (realtime && rig.ended_cleanly()) break;
       return fail(rig.label() + " (pid " + std::to_string(rig.pid()) + ") " + rig.describe_end() +
                   " at cycle " + std::to_string(collector.complete_cycles()));
     }
@@ -320,7 +329,12 @@ RunResult run_once(const service::SystemConfig& system, const experiment::Experi
   }
   for (auto& c : children) c->stop(3.0);
   std::string absent;
-  result.trace = collector.rows(&absent);
+  long skipped = 0;
+  result.trace = collector.rows(&absent, realtime, &skipped);
+  result.skipped_cycles = skipped;
+  if (skipped > 0)
+    spdlog::warn("servo-launch: {} of {} cycles incomplete (best-effort delivery), left out",
+                 skipped, e.cycles());
   if (!absent.empty()) {
     result.error = absent;
     return result;
@@ -398,9 +412,9 @@ int run(int argc, char** argv) {
       std::fprintf(timing,
                    "%s\n  \"%s\": {\"deadline_misses\": %lu, \"latency_min_us\": %.3f, "
                    "\"latency_median_us\": %.3f, \"latency_p99_us\": %.3f, \"latency_max_us\": %.3f, "
-                   "\"cycles\": %zu}",
+                   "\"cycles\": %zu, \"incomplete_cycles\": %ld}",
                    first ? "" : ",", c.id.c_str(), r.deadline_misses, lo, p50, p99, hi,
-                   r.trace.size());
+                   r.trace.size(), r.skipped_cycles);
     first = false;
   }
   if (timing) {
