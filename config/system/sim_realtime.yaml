@@ -9,7 +9,7 @@ services:
   rig: ../services/rig_sim.yaml
   observer: ../services/observer.yaml
   controller: ../services/controller.yaml
-  supervisor: ../services/supervisor.yaml
+  supervisor: ../services/supervisor_realtime.yaml
 dds_profile: ../dds/loopback_profile.xml
 startup_timeout_s: 20
 lockstep_timeout_s: 5
