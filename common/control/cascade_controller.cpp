@@ -66,9 +66,13 @@ ControlOutputs CascadeController::step(const ControlInputs& in) {
                               -p_.speed_limit, p_.speed_limit);
     current = s.current + out.compensation_current;
   } else {
-    if (in.cycle % static_cast<unsigned long long>(p_.position_period_cycles) == 0) {
+    // The law runs on the multiples of N; a sample that never came (real
+    // time, best effort) delays it to the next cycle instead of skipping it.
+    if (in.cycle >= next_law_cycle_) {
       speed_command_ = clamp(position_law(in, out), -p_.speed_limit, p_.speed_limit);
       held_ = out;
+      const auto n = static_cast<unsigned long long>(p_.position_period_cycles);
+      next_law_cycle_ = (in.cycle / n + 1) * n;
     }
     out.speed_command = speed_command_;
     current = speed_loop_.step(speed_command_, in.measured.motor_speed, dt_) +
@@ -96,6 +100,7 @@ void CascadeController::seed(const ControlInputs& in, double applied_current) {
   if (dsc_) dsc_->reset(in.measured, in.reference, in.reference_rate, in.reference_acceleration);
   held_ = ControlOutputs{};
   saturated_ = false;
+  next_law_cycle_ = in.cycle;
 }
 
 }  // namespace servo

@@ -92,6 +92,7 @@ class CascadeController {
   double speed_command_ = 0.0;
   bool saturated_ = false;  // the last position sample's w_md was clamped
   bool driving_ = true;
+  unsigned long long next_law_cycle_ = 0;  // the position law runs from this cycle on
   double x_previous_model_ = 0.0;
   ControlOutputs held_;  // law internals held between position samples
 };

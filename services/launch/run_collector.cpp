@@ -76,7 +76,8 @@ void RunCollector::poll() {
   }
   SupervisorStatus st;
   while (status_.take(st)) {
-    last_status_ = st;
+    // What the supervisor decides after the rig's last cycle is not the run's.
+    if (static_cast<long>(st.cycle()) < cycles_) last_status_ = st;
     if (Cycle* c = at(st.cycle())) {
       c->status = true;
       c->row.fault = st.state() == SUPERVISOR_FAULT ? 1 : 0;
