@@ -9,5 +9,7 @@ bash "$root/deploy/install-deps.sh"
 BUILD_DIR=$build bash "$root/deploy/build.sh"
 cd "$root"
 "$build/bin/servo-launch" --system config/system/sim_lockstep.yaml \
-  --experiment config/experiments/sine.yaml --out "$out"
-echo "results in $out (metrics.json, one CSV a controller)"
+  --experiment config/experiments/sine.yaml --out "$out" \
+  --trace "$out/sine.mcap" --plots "$out/plots"
+echo "results in $out: metrics.json, one CSV and one MCAP trace (sine_<id>.mcap) a controller"
+echo "plots of the run in $out/plots/<controller>/ (open the .mcap files in Foxglove)"
