@@ -8,6 +8,7 @@
 
 #include "idl/DriveCommand.h"
 #include "idl/RigState.h"
+#include "bridge/control_conversions.h"
 #include "config/config_node.h"
 #include "control/drive_limiter.h"
 #include "control/rig_simulator.h"
@@ -54,19 +55,10 @@ RigSimConfig load_rig_sim_config(const std::string& path) {
 }
 
 
+// RigState as the bridge writes it, plus the real-time loop's timing.
 void to_idl(const servo::RigSample& s, unsigned long rejected, unsigned long misses,
             double latency_us, servo::RigState& out) {
-  out.cycle(s.cycle);
-  out.time_s(s.time);
-  out.motor_position(s.measured.motor_position);
-  out.motor_speed(s.measured.motor_speed);
-  out.load_position(s.measured.load_position);
-  out.load_speed(s.measured.load_speed);
-  out.measured_current(s.measured_current);
-  out.truth_valid(true);
-  out.true_disturbance_torque(s.disturbance_torque);
-  out.true_lumped_disturbance(s.lumped_disturbance);
-  out.rejected_commands(static_cast<uint32_t>(rejected));
+  out = servo::bridge::to_idl(s, static_cast<uint32_t>(rejected));
   out.deadline_misses(static_cast<uint32_t>(misses));
   out.command_latency_us(latency_us);
 }
