@@ -280,7 +280,11 @@ int run_supervisor(int argc, char** argv) {
       const auto& snap = d.status;
       status.cycle(cycle);
       status.time_s(t);
-      status.state(to_idl(snap.state));
+      // Like active_controller, the state is the one in force from the next
+      // cycle: a start decided now runs from k + 1, and the incoming
+      // controller seeds itself on this status before it computes k + 1.
+      const bool starts_next = d.seed_controller >= 0 && snap.state == supervision::SupervisorState::kArmed;
+      status.state(to_idl(starts_next ? supervision::SupervisorState::kRunning : snap.state));
       // Who drives from the next cycle: an incoming controller seeds on it.
       status.active_controller(std::string(core.controller_id(d.next_controller).view()));
       status.current_limit_hits(static_cast<uint32_t>(snap.current_limit_hits));
