@@ -16,6 +16,13 @@ inline double preview_position(const ReferenceSample& r, double horizon) {
   return r.position + horizon * (r.velocity + 0.5 * horizon * r.acceleration);
 }
 
+// The whole sample `horizon` seconds later, by the same Taylor expansion at
+// constant acceleration: what a controller uses in place of a Reference that
+// has not arrived in time (real-time mode), never a default of zero.
+inline ReferenceSample extrapolate(const ReferenceSample& r, double horizon) {
+  return {preview_position(r, horizon), r.velocity + horizon * r.acceleration, r.acceleration};
+}
+
 // Position setpoints of the experiments: offset + A sin(w t + phase), or a
 // step of A at t0 on top of offset. Pure function of time.
 struct ReferenceProfile {

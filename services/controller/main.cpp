@@ -142,9 +142,10 @@ int run_controller(int argc, char** argv) {
     Reference reference;
     DisturbanceEstimate estimate;
     SupervisorStatus status;
-    reference.cycle(std::numeric_limits<unsigned long long>::max());
-    estimate.cycle(std::numeric_limits<unsigned long long>::max());
-    status.cycle(std::numeric_limits<unsigned long long>::max());
+    constexpr unsigned long long kNoCycle = std::numeric_limits<unsigned long long>::max();
+    reference.cycle(kNoCycle);
+    estimate.cycle(kNoCycle);
+    status.cycle(kNoCycle);
     ControllerOutput output;
     output.controller_id(args.id);
     bool started = false;
@@ -157,6 +158,17 @@ int run_controller(int argc, char** argv) {
       const unsigned long long k = state.cycle();
       const auto deadline = steady_clock::now() + wait;
       take_cycle(reference_reader, reference, k, deadline);
+      if (reference.cycle() == kNoCycle && !lockstep) {
+        // No setpoint yet (the first cycle of a real-time run): a controller
+        // without one has nothing to compute, so it waits longer, once.
+        take_cycle(reference_reader, reference, k,
+                   steady_clock::now() + duration_cast<steady_clock::duration>(
+                                             duration<double>(system.lockstep_timeout)));
+        if (reference.cycle() == kNoCycle) {
+          spdlog::warn("{}: no Reference by cycle {}; no output for it", name, k);
+          continue;
+        }
+      }
       take_cycle(estimate_reader, estimate, k, deadline);
       // The supervisor's word after the previous cycle says who is active now.
       if (k > 0) take_cycle(status_reader, status, k - 1, deadline);
@@ -169,7 +181,12 @@ int run_controller(int argc, char** argv) {
       in.cycle = k;
       in.measured = {state.motor_position(), state.motor_speed(), state.load_position(),
                      state.load_speed()};
-      ReferenceSample r{reference.position(), reference.velocity(), reference.acceleration()};
+      // A late Reference (real-time) is the newest one carried forward to
+      // cycle k; lockstep has checked above that it is the one of cycle k.
+      const double reference_age =
+          (static_cast<double>(k) - static_cast<double>(reference.cycle())) * e.base_period;
+      const ReferenceSample r = extrapolate(
+          {reference.position(), reference.velocity(), reference.acceleration()}, reference_age);
       in.reference = r.position;
       in.reference_rate = r.velocity;
       in.reference_next = preview_position(r, params.position_period_cycles * e.base_period);

@@ -194,9 +194,9 @@ RunResult run_once(const service::SystemConfig& system, const experiment::Experi
   };
 
   const bool realtime = system.mode == service::SystemConfig::Mode::kRealtime;
-  // The collector must keep up with the real-time services: its DDS threads
-  // get the same priority as theirs.
-  service::prepare_dds_threads(system);
+  // The collector is an observer of the run, not part of its control path:
+  // its threads stay at normal priority so they never delay a control
+  // process. Its deep best-effort history absorbs the lag.
   dds::ParticipantOptions po;
   po.name = "launch";
   po.profile_file = system.dds_profile;

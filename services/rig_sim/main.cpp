@@ -151,30 +151,42 @@ int run_rig_sim(int argc, char** argv) {
     spdlog::info("servo-rig-sim: {} cycles of {} s, {} mode", cycles, e.base_period,
                  system.mode == service::SystemConfig::Mode::kLockstep ? "lockstep" : "real-time");
 
-    if (system.mode == service::SystemConfig::Mode::kLockstep) {
-      // The command comes back through up to four stages (observer,
-      // controllers, supervisor, each bounded by lockstep_timeout).
-      const auto timeout = duration_cast<nanoseconds>(duration<double>(4 * system.lockstep_timeout));
-      for (long k = 0; k < cycles && !runtime::stop_requested(); ++k) {
-        const RigSample s = rig.sample();
-        to_idl(s, drive.rejected(), 0, 0.0, state);
-        state_writer.write(state);
-        heartbeat.set_cycle(s.cycle);
-        bool got = false;
-        const auto deadline = steady_clock::now() + timeout;
-        while (!got && steady_clock::now() < deadline && !runtime::stop_requested()) {
-          if (command_reader.wait_take(command, milliseconds(20)))
-            got = command.cycle() == s.cycle;
-        }
-        if (!got) {
-          if (runtime::stop_requested()) break;
-          spdlog::error("servo-rig-sim: no DriveCommand for cycle {} within {} s", s.cycle,
-                        4 * system.lockstep_timeout);
-          return 1;
-        }
-        rig.apply(drive.accept(command, s.measured.motor_speed, e.base_period));
+    const bool lockstep = system.mode == service::SystemConfig::Mode::kLockstep;
+    // The command comes back through up to four stages (observer,
+    // controllers, supervisor, each bounded by lockstep_timeout).
+    const auto handshake = duration_cast<nanoseconds>(duration<double>(4 * system.lockstep_timeout));
+    // Publishes the sample of cycle k and waits for its DriveCommand until
+    // `until`; true when it came.
+    auto exchange = [&](const RigSample& s, unsigned long misses, double latency_us,
+                        nanoseconds until) {
+      to_idl(s, drive.rejected(), misses, latency_us, state);
+      state_writer.write(state);
+      heartbeat.set_cycle(s.cycle);
+      while (!runtime::stop_requested()) {
+        const nanoseconds left = until - runtime::monotonic_now();
+        if (left <= nanoseconds(0)) return false;
+        if (command_reader.wait_take(command, std::min<nanoseconds>(left, milliseconds(20))) &&
+            command.cycle() == s.cycle)
+          return true;
       }
-    } else {
+      return false;
+    };
+
+    // Lockstep steps every cycle this way. Real time does so for cycle 0
+    // only: every process sends its first sample of the run then, and first
+    // sends are slow, so the periodic clock starts when that command is back.
+    const long handshake_cycles = lockstep ? cycles : 1;
+    for (long k = 0; k < handshake_cycles && !runtime::stop_requested(); ++k) {
+      const RigSample s = rig.sample();
+      if (!exchange(s, 0, 0.0, runtime::monotonic_now() + handshake)) {
+        if (runtime::stop_requested()) break;
+        spdlog::error("servo-rig-sim: no DriveCommand for cycle {} within {} s", s.cycle,
+                      4 * system.lockstep_timeout);
+        return 1;
+      }
+      rig.apply(drive.accept(command, s.measured.motor_speed, e.base_period));
+    }
+    if (!lockstep && !runtime::stop_requested() && cycles > 1) {
       service::enter_control_loop(system);
       runtime::PeriodicLoop::Options lo;
       lo.period = duration_cast<nanoseconds>(duration<double>(e.base_period));
@@ -182,10 +194,10 @@ int run_rig_sim(int argc, char** argv) {
       unsigned long misses = 0;
       int stale = 0;
       double held = 0.0, latency_us = 0.0;
-      bool have_command = false;
+      bool have_command = true;  // cycle 0's, applied above
+      bool first = true;
       loop.run(runtime::stop_flag(), [&](const runtime::CycleTiming& timing) {
-        const RigSample before = rig.sample();
-        if (timing.cycle > 0) {
+        if (!first) {
           // Hold the last command through a late cycle or two, then stop.
           double current = 0.0;
           if (have_command) {
@@ -198,23 +210,16 @@ int run_rig_sim(int argc, char** argv) {
           }
           rig.apply(current);
         }
-        const RigSample s = timing.cycle == 0 ? before : rig.sample();
-        to_idl(s, drive.rejected(), misses, latency_us, state);
-        state_writer.write(state);
-        heartbeat.set_cycle(s.cycle);
+        first = false;
+        const RigSample s = rig.sample();
         heartbeat.set_deadline_misses(misses);
-        have_command = false;
-        const nanoseconds until = timing.release + lo.period * 9 / 10;
-        while (!have_command) {
-          const nanoseconds left = until - runtime::monotonic_now();
-          if (left <= nanoseconds(0) || !command_reader.wait_take(command, left)) break;
-          if (command.cycle() == s.cycle) {
-            have_command = true;
-            latency_us = runtime::to_microseconds(runtime::monotonic_now() - timing.release);
-            held = drive.accept(command, s.measured.motor_speed, e.base_period);
-          }
+        have_command = exchange(s, misses, latency_us, timing.release + lo.period * 9 / 10);
+        if (have_command) {
+          latency_us = runtime::to_microseconds(runtime::monotonic_now() - timing.release);
+          held = drive.accept(command, s.measured.motor_speed, e.base_period);
+        } else {
+          ++misses;
         }
-        if (!have_command) ++misses;
         return static_cast<long>(rig.cycle()) + 1 < cycles;
       });
       spdlog::info("servo-rig-sim: {} late commands, {} loop overruns", misses,

@@ -21,3 +21,6 @@ add_service_test(bad_controller_is_clamped_then_trips bad_controller.sh 152 300)
 add_service_test(killed_controller_falls_back killed_controller.sh 153 300)
 add_service_test(nan_output_is_rejected nan_output.sh 154 300)
 add_service_test(bad_config_stops_before_dds bad_config.sh 155 120)
+add_service_test(realtime_run_tracks realtime_run.sh 156 200)
+# Alone on the machine: its processes run SCHED_FIFO at 1 kHz.
+set_tests_properties(services.realtime_run_tracks PROPERTIES RUN_SERIAL TRUE)
