@@ -2,6 +2,10 @@
 
 #include <fastdds/rtps/common/LocatorList.hpp>
 
+#include <spdlog/spdlog.h>
+
+#include <sstream>
+
 #include "dds/errors.h"
 #include "dds/locality.h"
 
@@ -24,6 +28,11 @@ ReaderEndpoint::ReaderEndpoint(Participant& participant, fdds::Topic& topic, con
   if (auto offending = find_nonlocal_locator(locators, "listening locators"); !offending.empty()) {
     participant.subscriber().delete_datareader(reader_);
     throw DdsError("DDS reader on '" + topic.get_name() + "' refused: " + offending);
+  }
+  {
+    std::ostringstream where;
+    for (const auto& l : locators) where << ' ' << l;
+    spdlog::debug("DDS reader on '{}' listens on{}", topic.get_name(), where.str());
   }
   participant_.add_endpoint();
 }

@@ -35,6 +35,10 @@ ClosedLoopRun::ClosedLoopRun(const ExperimentConfig& e, const CascadeParameters&
 
 TraceRow ClosedLoopRun::step() {
   const RigSample s = rig_.sample();
+  // The controller of cycle k compensates with the estimate of cycle k - 1:
+  // over DDS the observer then runs beside the controllers instead of
+  // before them, off the cycle's critical path (see servo-observer).
+  const double compensation = observer_.compensation_current();
   if (s.cycle > 0) observer_.step(s.measured.load_position, s.measured_current, e_.base_period);
 
   ControlInputs in;
@@ -45,7 +49,7 @@ TraceRow ClosedLoopRun::step() {
   in.reference_rate = r.velocity;
   in.reference_next = preview_position(r, lookahead_cycles_ * e_.base_period);
   in.reference_acceleration = r.acceleration;
-  in.compensation_current = observer_.compensation_current();
+  in.compensation_current = compensation;
   const ControlOutputs out = controller_.step(in);
 
   double current = limiter_.limit(out.current_command, s.measured.motor_speed, e_.base_period);

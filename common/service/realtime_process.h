@@ -3,13 +3,21 @@
 
 namespace servo::service {
 
+// Where a process's work sits in the cycle. The critical path is the chain
+// RigState -> controllers -> supervisor -> DriveCommand that must close
+// within the period; work beside it (the observer, whose estimate is used a
+// cycle later) runs below every thread on the path.
+enum class CyclePath { kCritical, kBeside };
+
 // Call before creating the participant: in real-time mode with
 // dds_thread_priority set, the calling thread takes that SCHED_FIFO priority
-// so that the threads Fast DDS then creates inherit it. No effect otherwise.
-void prepare_dds_threads(const SystemConfig& system);
+// (observer_priority beside the path) so that the threads Fast DDS then
+// creates inherit it. No effect otherwise.
+void prepare_dds_threads(const SystemConfig& system, CyclePath path = CyclePath::kCritical);
 
 // Call on the control thread once it is about to loop: in real-time mode it
-// takes the system's fifo_priority, timer slack and memory locking.
-void enter_control_loop(const SystemConfig& system);
+// takes the system's fifo_priority (observer_priority beside the path),
+// timer slack and memory locking.
+void enter_control_loop(const SystemConfig& system, CyclePath path = CyclePath::kCritical);
 
 }  // namespace servo::service

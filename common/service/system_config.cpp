@@ -47,6 +47,11 @@ SystemConfig load_system(const std::string& path) {
     s.dds_thread_priority = static_cast<int>(rt.integer_in("dds_thread_priority", 0, 99, 0));
     if (s.dds_thread_priority >= s.realtime.fifo_priority && s.dds_thread_priority > 0)
       rt.fail("dds_thread_priority", "must be below fifo_priority");
+    s.observer_priority = static_cast<int>(rt.integer_in("observer_priority", 0, 99, 0));
+    const int lowest_on_path = s.dds_thread_priority > 0 ? s.dds_thread_priority : s.realtime.fifo_priority;
+    if (s.observer_priority > 0 && s.observer_priority >= lowest_on_path)
+      rt.fail("observer_priority", "must be below dds_thread_priority (and fifo_priority): the "
+                                   "observer is beside the critical path");
   }
   root.finish();
   return s;

@@ -33,6 +33,11 @@ struct SystemConfig {
   // left to the normal scheduler, any other load on the machine delays
   // every hop. 0 leaves them to the normal scheduler.
   int dds_thread_priority = 0;
+  // Real-time mode: the SCHED_FIFO priority of every thread of the observer,
+  // which works beside the critical path (its estimate is used a cycle
+  // later) and so must never delay a thread on it. Below
+  // dds_thread_priority; 0 gives it the others' priorities.
+  int observer_priority = 0;
 
   // The names the services announce, e.g. "rig", "controller/dsc".
   std::vector<std::string> service_names() const;

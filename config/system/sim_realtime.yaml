@@ -18,3 +18,6 @@ realtime:
   lock_memory: true
   minimal_timer_slack: true
   dds_thread_priority: 70
+  # The observer works beside the critical path (its estimate is used a
+  # cycle later): below every thread on it.
+  observer_priority: 60

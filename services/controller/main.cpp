@@ -35,8 +35,8 @@ constexpr const char* kUsage =
     "usage: servo-controller --system SYSTEM.yaml --experiment EXPERIMENT.yaml --id ID\n"
     "                        [--config CONTROLLER.yaml]\n"
     "One controller instance of the experiment's controller set (dsftsc_feso, dsftsc, dsc,\n"
-    "pid, ...). Reads servo/rig/state, servo/reference, servo/observer/estimate and\n"
-    "servo/supervisor/status; publishes servo::ControllerOutput on\n"
+    "pid, ...). Reads servo/rig/state, servo/reference, servo/observer/estimate (of the\n"
+    "previous cycle) and servo/supervisor/status; publishes servo::ControllerOutput on\n"
     "servo/controller/ID/output every cycle. When the supervisor makes it the active\n"
     "controller it seeds itself from the measured state and the last applied current.\n";
 
@@ -169,14 +169,20 @@ int run_controller(int argc, char** argv) {
           continue;
         }
       }
-      take_cycle(estimate_reader, estimate, k, deadline);
+      // The estimate of the previous cycle: the observer works on RigState(k)
+      // beside this controller, and its estimate (k - 1) came a period ago.
+      if (k > 0) take_cycle(estimate_reader, estimate, k - 1, deadline);
       // The supervisor's word after the previous cycle says who is active now.
       if (k > 0) take_cycle(status_reader, status, k - 1, deadline);
-      if (lockstep && (reference.cycle() != k || estimate.cycle() != k ||
+      if (lockstep && (reference.cycle() != k || (k > 0 && estimate.cycle() != k - 1) ||
                        (k > 0 && status.cycle() != k - 1))) {
         spdlog::error("{}: inputs of cycle {} missing after {} s", name, k, system.lockstep_timeout);
         return 1;
       }
+      // Before the first estimate the observer is at rest: no compensation,
+      // as in process.
+      const double compensation =
+          estimate.cycle() == kNoCycle ? 0.0 : estimate.compensation_current();
       ControlInputs in;
       in.cycle = k;
       in.measured = {state.motor_position(), state.motor_speed(), state.load_position(),
@@ -207,7 +213,7 @@ int run_controller(int argc, char** argv) {
         started = true;
       } else if (driving && !was_driving) {
         // Switched to, or started: continue from the current the motor has now.
-        in.compensation_current = estimate.compensation_current();
+        in.compensation_current = compensation;
         controller.seed(in, state.measured_current());
         spdlog::info("{}: drives from cycle {}, seeded with {:.4f} A", name, k,
                      state.measured_current());
@@ -216,7 +222,7 @@ int run_controller(int argc, char** argv) {
       // Cycle 0 has no status yet: every instance adapts on its first sample,
       // as the in-process run does; from then on only the driving one.
       controller.set_driving(driving);
-      in.compensation_current = estimate.compensation_current();
+      in.compensation_current = compensation;
       const ControlOutputs out = controller.step(in);
       double current = out.current_command;
       if (own.fault != FaultInjection::kNone && k >= own.fault_from_cycle)

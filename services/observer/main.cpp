@@ -53,7 +53,7 @@ int run_observer(int argc, char** argv) {
   }
   runtime::install_stop_signal_handlers();
   try {
-    service::prepare_dds_threads(system);
+    service::prepare_dds_threads(system, service::CyclePath::kBeside);
     dds::ParticipantOptions po;
     po.name = "observer";
     po.profile_file = system.dds_profile;
@@ -69,7 +69,7 @@ int run_observer(int argc, char** argv) {
       return 1;
     }
     heartbeat.set_ready(true);
-    service::enter_control_loop(system);
+    service::enter_control_loop(system, service::CyclePath::kBeside);
 
     Feso feso(e.observer);
     RigState state;

@@ -1,0 +1,70 @@
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include "config/config_node.h"
+#include "service/system_config.h"
+
+namespace servo::service {
+namespace {
+
+const std::string kSystems = std::string(SERVO_CONFIG_DIR) + "/system/";
+
+// The shipped real-time system, with its realtime block replaced.
+std::string realtime_system_with(const std::string& realtime_block) {
+  const std::string path = ::testing::TempDir() + "servo_system_config_test.yaml";
+  std::ofstream out(path);
+  out << "mode: realtime\nperiod_s: 0.001\ncontrollers: [pid]\n"
+      << "services:\n  rig: " << kSystems << "../services/rig_sim.yaml\n"
+      << "  observer: " << kSystems << "../services/observer.yaml\n"
+      << "  controller: " << kSystems << "../services/controller.yaml\n"
+      << "  supervisor: " << kSystems << "../services/supervisor_realtime.yaml\n"
+      << "dds_profile: " << kSystems << "../dds/loopback_profile.xml\n"
+      << "realtime:\n" << realtime_block;
+  return path;
+}
+
+TEST(SystemConfig, ShippedRealtimeSystemPutsTheObserverBelowThePath) {
+  const SystemConfig s = load_system(kSystems + "sim_realtime.yaml");
+  EXPECT_EQ(s.mode, SystemConfig::Mode::kRealtime);
+  EXPECT_GT(s.realtime.fifo_priority, s.dds_thread_priority);
+  EXPECT_GT(s.dds_thread_priority, s.observer_priority);
+  EXPECT_GT(s.observer_priority, 0);
+}
+
+TEST(SystemConfig, ShippedLockstepSystemLoads) {
+  const SystemConfig s = load_system(kSystems + "sim_lockstep.yaml");
+  EXPECT_EQ(s.mode, SystemConfig::Mode::kLockstep);
+  EXPECT_EQ(s.controllers.size(), 4u);
+}
+
+void expect_refused(const std::string& block, const std::string& key) {
+  const std::string path = realtime_system_with(block);
+  try {
+    load_system(path);
+    ADD_FAILURE() << "accepted:\n" << block;
+  } catch (const config::ConfigError& e) {
+    EXPECT_EQ(e.file(), path);
+    EXPECT_NE(e.key().find(key), std::string::npos) << e.what();
+  }
+  std::remove(path.c_str());
+}
+
+TEST(SystemConfig, RefusesAnObserverAtOrAboveThePath) {
+  expect_refused("  fifo_priority: 80\n  dds_thread_priority: 70\n  observer_priority: 70\n",
+                 "observer_priority");
+  expect_refused("  fifo_priority: 80\n  observer_priority: 80\n", "observer_priority");
+}
+
+TEST(SystemConfig, RefusesDdsThreadsAtOrAboveTheControlThread) {
+  expect_refused("  fifo_priority: 80\n  dds_thread_priority: 80\n", "dds_thread_priority");
+}
+
+TEST(SystemConfig, RefusesAnUnknownRealtimeKey) {
+  expect_refused("  fifo_priority: 80\n  observer_prio: 60\n", "observer_prio");
+}
+
+}  // namespace
+}  // namespace servo::service
