@@ -121,4 +121,10 @@ RealtimeResult make_current_thread_realtime(const RealtimeOptions& options) {
   return result;
 }
 
+void make_current_thread_normal() {
+  sched_param param{};
+  param.sched_priority = 0;
+  pthread_setschedparam(pthread_self(), SCHED_OTHER, &param);
+}
+
 }  // namespace servo::runtime

@@ -28,4 +28,9 @@ struct RealtimeResult {
 // real-time as the OS allows. Never throws, never aborts.
 RealtimeResult make_current_thread_realtime(const RealtimeOptions& options = {});
 
+// Puts the calling thread back on the normal scheduler (SCHED_OTHER), e.g.
+// after it created a participant whose threads were to inherit a priority
+// the thread itself must not keep. Never throws.
+void make_current_thread_normal();
+
 }  // namespace servo::runtime

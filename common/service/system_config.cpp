@@ -52,6 +52,11 @@ SystemConfig load_system(const std::string& path) {
     if (s.observer_priority > 0 && s.observer_priority >= lowest_on_path)
       rt.fail("observer_priority", "must be below dds_thread_priority (and fifo_priority): the "
                                    "observer is beside the critical path");
+    s.watcher_priority = static_cast<int>(rt.integer_in("watcher_priority", 0, 99, 0));
+    const int lowest_control = s.observer_priority > 0 ? s.observer_priority : lowest_on_path;
+    if (s.watcher_priority > 0 && s.watcher_priority >= lowest_control)
+      rt.fail("watcher_priority", "must be below observer_priority and dds_thread_priority: "
+                                  "a watcher must never delay a control thread");
   }
   root.finish();
   return s;

@@ -38,6 +38,11 @@ struct SystemConfig {
   // later) and so must never delay a thread on it. Below
   // dds_thread_priority; 0 gives it the others' priorities.
   int observer_priority = 0;
+  // Real-time mode: the SCHED_FIFO priority of the receive threads of the
+  // watchers (servo-launch's collector, servo-recorder): below every control
+  // thread, so they never delay the cycle, and above the machine's normal
+  // load, so their sockets do not overflow while it runs. 0: normal scheduler.
+  int watcher_priority = 0;
 
   // The names the services announce, e.g. "rig", "controller/dsc".
   std::vector<std::string> service_names() const;

@@ -21,3 +21,6 @@ realtime:
   # The observer works beside the critical path (its estimate is used a
   # cycle later): below every thread on it.
   observer_priority: 60
+  # servo-launch's collector and servo-recorder only listen: below every
+  # control thread, above the machine's normal load.
+  watcher_priority: 10

@@ -18,6 +18,7 @@
 #include "launch/child_process.h"
 #include "launch/run_collector.h"
 #include "plot/trace_plots.h"
+#include "runtime/realtime.h"
 #include "runtime/stop_signals.h"
 #include "service/heartbeat.h"
 #include "service/realtime_process.h"
@@ -194,14 +195,16 @@ RunResult run_once(const service::SystemConfig& system, const experiment::Experi
   };
 
   const bool realtime = system.mode == service::SystemConfig::Mode::kRealtime;
-  // The collector is an observer of the run, not part of its control path:
-  // its threads stay at normal priority so they never delay a control
-  // process. Its deep best-effort history absorbs the lag.
+  // The collector watches the run: its receive threads run below every
+  // control thread (watcher_priority), and this thread goes back to the
+  // normal scheduler before it starts the services.
+  service::prepare_dds_threads(system, service::CyclePath::kWatching);
   dds::ParticipantOptions po;
   po.name = "launch";
   po.profile_file = system.dds_profile;
   dds::Participant participant(po);
   RunCollector collector(participant, system.controllers, e.cycles(), system.mode);
+  runtime::make_current_thread_normal();
   service::Heartbeat heartbeat(participant, "launch");
   service::ServiceRoster roster(participant);
 

@@ -36,9 +36,11 @@
 #include "dds/participant.h"
 #include "experiment/experiment_config.h"
 #include "recorder/bus_recorder.h"
+#include "runtime/realtime.h"
 #include "runtime/stop_signals.h"
 #include "runtime/systemd_notify.h"
 #include "service/heartbeat.h"
+#include "service/realtime_process.h"
 #include "service/system_config.h"
 #include "trace/trace_recorder.h"
 
@@ -280,8 +282,10 @@ int run(int argc, char** argv) {
     dds::ParticipantOptions po;
     po.name = "recorder";
     po.profile_file = system.dds_profile;
+    service::prepare_dds_threads(system, service::CyclePath::kWatching);
     dds::Participant participant(po);
     BusRecorder bus(participant, system.mode, controllers, session);
+    runtime::make_current_thread_normal();
     service::Heartbeat heartbeat(participant, "recorder");
     spdlog::info("servo-recorder: recording {} ({}) to {}", e.name, join(controllers),
                  recorder.files().empty() ? opt.out : recorder.files().back());

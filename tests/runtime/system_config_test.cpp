@@ -31,7 +31,8 @@ TEST(SystemConfig, ShippedRealtimeSystemPutsTheObserverBelowThePath) {
   EXPECT_EQ(s.mode, SystemConfig::Mode::kRealtime);
   EXPECT_GT(s.realtime.fifo_priority, s.dds_thread_priority);
   EXPECT_GT(s.dds_thread_priority, s.observer_priority);
-  EXPECT_GT(s.observer_priority, 0);
+  EXPECT_GT(s.observer_priority, s.watcher_priority);
+  EXPECT_GT(s.watcher_priority, 0);
 }
 
 TEST(SystemConfig, ShippedLockstepSystemLoads) {
@@ -56,6 +57,14 @@ TEST(SystemConfig, RefusesAnObserverAtOrAboveThePath) {
   expect_refused("  fifo_priority: 80\n  dds_thread_priority: 70\n  observer_priority: 70\n",
                  "observer_priority");
   expect_refused("  fifo_priority: 80\n  observer_priority: 80\n", "observer_priority");
+}
+
+TEST(SystemConfig, RefusesAWatcherAtOrAboveAnyControlThread) {
+  expect_refused("  fifo_priority: 80\n  dds_thread_priority: 70\n  observer_priority: 60\n"
+                 "  watcher_priority: 60\n",
+                 "watcher_priority");
+  expect_refused("  fifo_priority: 80\n  dds_thread_priority: 70\n  watcher_priority: 75\n",
+                 "watcher_priority");
 }
 
 TEST(SystemConfig, RefusesDdsThreadsAtOrAboveTheControlThread) {
