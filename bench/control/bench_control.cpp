@@ -122,8 +122,8 @@ void BM_SineExperiment10s(benchmark::State& state, const char* id) {
     while (!run.done()) last = run.step().load_position;
     benchmark::DoNotOptimize(last);
   }
-  state.counters["x_real_time"] = benchmark::Counter(
-      10.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["x_real_time"] = benchmark::Counter(10.0 * static_cast<double>(state.iterations()),
+                                                     benchmark::Counter::kIsRate);
 }
 BENCHMARK_CAPTURE(BM_SineExperiment10s, dsftsc_feso, "dsftsc_feso")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_SineExperiment10s, dsc, "dsc")->Unit(benchmark::kMillisecond);

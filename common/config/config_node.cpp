@@ -14,12 +14,13 @@ std::string format(const std::string& file, const std::string& key, const std::s
 }
 }  // namespace
 
-ConfigError::ConfigError(const std::string& file, const std::string& key,
-                         const std::string& reason)
+ConfigError::ConfigError(const std::string& file, const std::string& key, const std::string& reason)
     : std::runtime_error(format(file, key, reason)), file_(file), key_(key) {}
 
 ConfigNode::ConfigNode(YAML::Node node, std::shared_ptr<Shared> state, std::string path)
-    : node_(node), state_(std::move(state)), path_(std::move(path)),
+    : node_(node),
+      state_(std::move(state)),
+      path_(std::move(path)),
       read_(std::make_shared<std::set<std::string>>()) {
   state_->visited.push_back({node_, path_, read_});
 }
@@ -95,8 +96,7 @@ double ConfigNode::number_in(const std::string& key, double lo, double hi) const
   return v;
 }
 
-double ConfigNode::number_in(const std::string& key, double lo, double hi,
-                             double fallback) const {
+double ConfigNode::number_in(const std::string& key, double lo, double hi, double fallback) const {
   read_->insert(key);
   return has(key) ? number_in(key, lo, hi) : fallback;
 }

@@ -8,9 +8,9 @@ namespace servo {
 // where 2v is the gear clearance seen from the motor. phi is ~0 inside
 // +-v and has slope 1 outside, so tau_b has slope c_s there.
 struct BacklashParameters {
-  double stiffness = 20.0;      // c_s, N·m/rad
-  double sharpness = 2000.0;    // c_b, 1/rad
-  double half_width = 0.005;    // v, rad (motor side)
+  double stiffness = 20.0;    // c_s, N·m/rad
+  double sharpness = 2000.0;  // c_b, 1/rad
+  double half_width = 0.005;  // v, rad (motor side)
 };
 
 class DeadZoneBacklash {

@@ -75,8 +75,8 @@ ControlOutputs CascadeController::step(const ControlInputs& in) {
       next_law_cycle_ = (in.cycle / n + 1) * n;
     }
     out.speed_command = speed_command_;
-    current = speed_loop_.step(speed_command_, in.measured.motor_speed, dt_) +
-              out.compensation_current;
+    current =
+        speed_loop_.step(speed_command_, in.measured.motor_speed, dt_) + out.compensation_current;
   }
   out.current_command = clamp(current, -p_.current_limit, p_.current_limit);
   return out;

@@ -19,7 +19,7 @@ enum class PositionLaw { kDsftsc, kDsc, kProportional };
 // The characteristic model works in these units (the DSFTSC gains are not
 // unit-invariant): x in degrees or radians of the load, u in RPM or rad/s.
 struct ModelUnits {
-  double position_scale = 180.0 / 3.14159265358979323846;   // model units per rad
+  double position_scale = 180.0 / 3.14159265358979323846;      // model units per rad
   double speed_scale = 60.0 / (2.0 * 3.14159265358979323846);  // model units per rad/s
 };
 
@@ -28,39 +28,39 @@ struct CascadeParameters {
   PositionLaw law = PositionLaw::kDsftsc;
   int position_period_cycles = 20;  // N: the position law runs when cycle % N == 0
   bool feso_compensation = true;
-  double speed_limit = 314.159;     // rad/s, clamps w_md
-  double current_limit = 20.0;      // A, clamps the current command
+  double speed_limit = 314.159;  // rad/s, clamps w_md
+  double current_limit = 20.0;   // A, clamps the current command
   PiSpeedParameters speed_loop;
   DsftscParameters dsftsc;
   CharacteristicModelParameters model;
   ModelUnits units;
   DscParameters dsc;
-  bool dsc_speed_limited = true;    // hold DSC's virtual speed a1 to speed_limit
-  RigParameters nominal;            // what model-based laws believe
+  bool dsc_speed_limited = true;  // hold DSC's virtual speed a1 to speed_limit
+  RigParameters nominal;          // what model-based laws believe
   // Input saturation corrupts the regression of eq. (25): while w_md sits on
   // the speed limit the switching-surface term drives sigma0 to its floor and
   // the next samples come out bang-bang. Freezing the adaptation for those
   // samples is the usual remedy (not in the paper; on by default).
   bool freeze_adaptation_when_saturated = true;
-  double position_gain = 20.0;      // 1/s, proportional law
+  double position_gain = 20.0;  // 1/s, proportional law
   double velocity_feedforward = 1.0;
 };
 
 struct ControlInputs {
   unsigned long long cycle = 0;
   PlantState measured;
-  double reference = 0.0;        // x_d(k), rad
-  double reference_rate = 0.0;   // x_d'(k), rad/s
-  double reference_next = 0.0;   // x_d one position period ahead, rad
+  double reference = 0.0;               // x_d(k), rad
+  double reference_rate = 0.0;          // x_d'(k), rad/s
+  double reference_next = 0.0;          // x_d one position period ahead, rad
   double reference_acceleration = 0.0;  // x_d''(k), rad/s^2
-  double compensation_current = 0.0;  // -z5/b0 from the observer, A
+  double compensation_current = 0.0;    // -z5/b0 from the observer, A
 };
 
 struct ControlOutputs {
   double speed_command = 0.0;    // w_md, rad/s (motor)
   double current_command = 0.0;  // A
   double compensation_current = 0.0;
-  double position_error = 0.0;   // x - x_d, rad
+  double position_error = 0.0;  // x - x_d, rad
   double epsilon = 0.0, varsigma = 0.0;
   double rho1 = 0.0, rho2 = 0.0, sigma0 = 0.0;
   double prediction_error = 0.0;  // model units

@@ -5,8 +5,8 @@
 
 namespace servo {
 
-ParameterBox ParameterBox::from_bandwidth(double varpi, double dt, double o1, double o2,
-                                          double o3, double sigma0_floor) {
+ParameterBox ParameterBox::from_bandwidth(double varpi, double dt, double o1, double o2, double o3,
+                                          double sigma0_floor) {
   ParameterBox box;
   const double w1 = varpi * dt + varpi * dt * dt;
   box.lower = {2.0 - w1 - o1, -1.0 - varpi * dt - o2, sigma0_floor};
@@ -34,7 +34,8 @@ double CharacteristicModel::update(double x, double varsigma) {
   if (adapting_) {
     const double d = prediction_error;
     const double em = std::fabs(d) <= p_.dead_zone ? 0.0 : d - std::copysign(p_.dead_zone, d);
-    Eigen::Vector3d r = (p_.gamma1 * em + p_.gamma2 * varsigma) * phi_ / (p_.eta + phi_.squaredNorm());
+    Eigen::Vector3d r =
+        (p_.gamma1 * em + p_.gamma2 * varsigma) * phi_ / (p_.eta + phi_.squaredNorm());
     for (int i = 0; i < 3; ++i) {  // eq. (24)
       if ((theta_(i) >= p_.box.upper(i) && r(i) > 0.0) ||
           (theta_(i) <= p_.box.lower(i) && r(i) < 0.0))

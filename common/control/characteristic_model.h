@@ -17,9 +17,9 @@ struct ParameterBox {
 };
 
 struct CharacteristicModelParameters {
-  double gamma1 = 0.2;    // Gamma_1, weight of the model estimation error
-  double gamma2 = 0.05;   // Gamma_2, weight of the switching surface
-  double eta = 0.95;      // eta > 0 regularises the normalisation
+  double gamma1 = 0.2;       // Gamma_1, weight of the model estimation error
+  double gamma2 = 0.05;      // Gamma_2, weight of the switching surface
+  double eta = 0.95;         // eta > 0 regularises the normalisation
   double dead_zone = 0.005;  // iota of e_m, in model units of x
   ParameterBox box;
   Eigen::Vector3d initial{1.9, -0.9, 1e-3};

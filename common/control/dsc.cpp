@@ -45,8 +45,7 @@ void Dsc::reset(const PlantState& measured, double reference, double reference_r
   }
 }
 
-DscStep Dsc::step(const PlantState& measured, double reference, double reference_rate,
-                  double dt) {
+DscStep Dsc::step(const PlantState& measured, double reference, double reference_rate, double dt) {
   const Chain chain = reconstruct(measured);
   double alpha[3];
   DscStep out;

@@ -30,10 +30,10 @@ double Dsftsc::reaching(double varsigma) const {
 
 DsftscStep Dsftsc::step(double x, double reference, double reference_next) {
   DsftscStep out;
-  out.epsilon = p_.c * (x - reference);                            // (26-27)
+  out.epsilon = p_.c * (x - reference);  // (26-27)
   out.varsigma = out.epsilon - epsilon_previous_ + p_.p * epsilon_previous_ +
-                 p_.q * sig_pow(epsilon_previous_, p_.power);      // (28)
-  out.prediction_error = model_.update(x, out.varsigma);          // (25)
+                 p_.q * sig_pow(epsilon_previous_, p_.power);  // (28)
+  out.prediction_error = model_.update(x, out.varsigma);       // (25)
   const Eigen::Vector3d& theta = model_.theta();
   const double x_previous = model_.data()(1);
   const double gain = p_.c * theta(2);

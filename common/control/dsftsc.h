@@ -5,21 +5,21 @@ namespace servo {
 
 // Discrete second-order fast terminal sliding-mode control, eq. (26-32).
 struct DsftscParameters {
-  double c = 0.8;                  // scale of eps = c e
-  double p = 0.9;                  // 0 < p < 1
-  double q = 0.45;                 // q > 0
-  double power = 9.0 / 11.0;       // mu/nu in (0, 1)
+  double c = 0.8;                                        // scale of eps = c e
+  double p = 0.9;                                        // 0 < p < 1
+  double q = 0.45;                                       // q > 0
+  double power = 9.0 / 11.0;                             // mu/nu in (0, 1)
   double lambda0 = 0.4, lambda1 = 0.2, lambda2 = 0.005;  // reaching law (29)
   double kappa1 = 0.1, kappa2 = 0.015;
-  bool switching = true;           // u_s of eq. (32); off leaves u_e alone
+  bool switching = true;  // u_s of eq. (32); off leaves u_e alone
 };
 
 struct DsftscStep {
-  double input = 0.0;         // u(k) = u_e + u_s, model units
-  double equivalent = 0.0;    // u_e(k)
-  double switching = 0.0;     // u_s(k)
-  double epsilon = 0.0;       // eps(k)
-  double varsigma = 0.0;      // varsigma(k)
+  double input = 0.0;             // u(k) = u_e + u_s, model units
+  double equivalent = 0.0;        // u_e(k)
+  double switching = 0.0;         // u_s(k)
+  double epsilon = 0.0;           // eps(k)
+  double varsigma = 0.0;          // varsigma(k)
   double prediction_error = 0.0;  // x(k) - xhat(k) of the characteristic model
 };
 

@@ -6,8 +6,8 @@ namespace servo {
 // conditional integration so that the integrator does not wind up while the
 // output sits on the current limit.
 struct PiSpeedParameters {
-  double kp = 0.06;           // A per rad/s
-  double ki = 1.2;            // A per rad (integral of the speed error)
+  double kp = 0.06;             // A per rad/s
+  double ki = 1.2;              // A per rad (integral of the speed error)
   double current_limit = 20.0;  // A
 };
 

@@ -28,11 +28,11 @@ inline ReferenceSample extrapolate(const ReferenceSample& r, double horizon) {
 struct ReferenceProfile {
   enum class Kind { kSine, kStep, kConstant };
   Kind kind = Kind::kConstant;
-  double amplitude = 0.0;   // rad
-  double frequency = 0.0;   // rad/s (sine)
-  double phase = 0.0;       // rad (sine)
-  double offset = 0.0;      // rad
-  double step_time = 0.0;   // s (step)
+  double amplitude = 0.0;  // rad
+  double frequency = 0.0;  // rad/s (sine)
+  double phase = 0.0;      // rad (sine)
+  double offset = 0.0;     // rad
+  double step_time = 0.0;  // s (step)
 
   ReferenceSample at(double t) const;
 };

@@ -28,8 +28,8 @@ RigDerivative RigModel::derivative(const PlantState& s, const RigInputs& in) con
   const double tau_em = p_.torque_constant * applied_current(in.current);
   RigDerivative d;
   d.motor_position = s.motor_speed;
-  d.motor_speed =
-      (tau_em - p_.motor_friction * s.motor_speed - tau_b - in.motor_side_torque) / p_.motor_inertia;
+  d.motor_speed = (tau_em - p_.motor_friction * s.motor_speed - tau_b - in.motor_side_torque) /
+                  p_.motor_inertia;
   d.load_position = s.load_speed;
   d.load_speed = (p_.gear_ratio * tau_b - p_.load_friction * s.load_speed - in.load_side_torque) /
                  p_.load_inertia;
@@ -51,14 +51,14 @@ void RigModel::advance(PlantState& s, const RigInputs& in, double dt) const {
     const RigDerivative k2 = derivative(offset(s, k1, h / 2), in);
     const RigDerivative k3 = derivative(offset(s, k2, h / 2), in);
     const RigDerivative k4 = derivative(offset(s, k3, h), in);
-    s.motor_position += h / 6 * (k1.motor_position + 2 * k2.motor_position +
-                                 2 * k3.motor_position + k4.motor_position);
+    s.motor_position +=
+        h / 6 *
+        (k1.motor_position + 2 * k2.motor_position + 2 * k3.motor_position + k4.motor_position);
     s.motor_speed +=
         h / 6 * (k1.motor_speed + 2 * k2.motor_speed + 2 * k3.motor_speed + k4.motor_speed);
-    s.load_position += h / 6 * (k1.load_position + 2 * k2.load_position + 2 * k3.load_position +
-                                k4.load_position);
-    s.load_speed +=
-        h / 6 * (k1.load_speed + 2 * k2.load_speed + 2 * k3.load_speed + k4.load_speed);
+    s.load_position +=
+        h / 6 * (k1.load_position + 2 * k2.load_position + 2 * k3.load_position + k4.load_position);
+    s.load_speed += h / 6 * (k1.load_speed + 2 * k2.load_speed + 2 * k3.load_speed + k4.load_speed);
   }
 }
 
@@ -79,9 +79,8 @@ double RigModel::load_snap(const PlantState& s, const RigInputs& in) const {
   const double gap = s.motor_position - p_.gear_ratio * s.load_position;
   const double gap_rate = s.motor_speed - p_.gear_ratio * s.load_speed;
   const double gap_accel = d.motor_speed - p_.gear_ratio * d.load_speed;
-  const double tau_b_accel =
-      p_.backlash.stiffness *
-      (backlash_.d2phi(gap) * gap_rate * gap_rate + backlash_.dphi(gap) * gap_accel);
+  const double tau_b_accel = p_.backlash.stiffness * (backlash_.d2phi(gap) * gap_rate * gap_rate +
+                                                      backlash_.dphi(gap) * gap_accel);
   return (p_.gear_ratio * tau_b_accel - p_.load_friction * load_jerk(s, in)) / p_.load_inertia;
 }
 

@@ -12,8 +12,8 @@ struct RigParameters {
   double torque_constant = 1.11;    // c_t, N·m/A
   double gear_ratio = 170.0;        // n: theta_m = n * theta_d when meshed
   BacklashParameters backlash;
-  double current_limit = 20.0;      // A, the drive's own saturation
-  double integration_step = 1e-4;   // s, fixed RK4 step
+  double current_limit = 20.0;     // A, the drive's own saturation
+  double integration_step = 1e-4;  // s, fixed RK4 step
 
   // eq. (4) coefficients of the linearised chain x4' = b u - a1 x3 - a2 T_eq.
   // a1 carries a plus sign: the printed minus makes the two-mass model unstable.
@@ -29,9 +29,9 @@ struct PlantState {
 };
 
 struct RigInputs {
-  double current = 0.0;               // i_q, A (clamped to the limit by the rig)
-  double motor_side_torque = 0.0;     // N·m opposing the motor
-  double load_side_torque = 0.0;      // tau_d, N·m opposing the load
+  double current = 0.0;            // i_q, A (clamped to the limit by the rig)
+  double motor_side_torque = 0.0;  // N·m opposing the motor
+  double load_side_torque = 0.0;   // tau_d, N·m opposing the load
 };
 
 struct RigDerivative {
@@ -47,7 +47,7 @@ class RigModel {
   void advance(PlantState& s, const RigInputs& in, double dt) const;
 
   double transmitted_torque(const PlantState& s) const;  // tau_b
-  double applied_current(double command) const;        // after the drive's limit
+  double applied_current(double command) const;          // after the drive's limit
   // Load-side derivatives x3 = theta_d'', x4 = theta_d''' and x4', computed
   // analytically with the disturbances held constant over the step.
   double load_acceleration(const PlantState& s, const RigInputs& in) const;

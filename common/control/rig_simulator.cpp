@@ -43,7 +43,8 @@ RigSample RigSimulator::sample() const {
   s.measured = state_;
   s.measured_current = applied_current_;
   const RigInputs in = schedule_.at(s.time, applied_current_);
-  s.disturbance_torque = in.motor_side_torque + in.load_side_torque / model_.parameters().gear_ratio;
+  s.disturbance_torque =
+      in.motor_side_torque + in.load_side_torque / model_.parameters().gear_ratio;
   s.lumped_disturbance = model_.lumped_disturbance(state_, in, truth_b0_);
   return s;
 }

@@ -32,9 +32,9 @@ struct RigSample {
   unsigned long long cycle = 0;
   double time = 0.0;
   PlantState measured;
-  double measured_current = 0.0;      // A, applied during the previous cycle
-  double disturbance_torque = 0.0;    // N·m, motor side + load side/n
-  double lumped_disturbance = 0.0;    // f of eq. (6) for the observer's b0
+  double measured_current = 0.0;    // A, applied during the previous cycle
+  double disturbance_torque = 0.0;  // N·m, motor side + load side/n
+  double lumped_disturbance = 0.0;  // f of eq. (6) for the observer's b0
 };
 
 // The simulated rig: the model, its state, the disturbance schedule, and a

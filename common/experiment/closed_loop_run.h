@@ -18,7 +18,7 @@ struct CycleSamples {
   double compensation_current = 0.0;  // -z5/b0
   ReferenceSample reference;
   ControlOutputs controller;
-  double drive_current = 0.0;         // after the supervisor's limits
+  double drive_current = 0.0;  // after the supervisor's limits
   bool fault = false;
 };
 

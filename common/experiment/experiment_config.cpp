@@ -57,7 +57,7 @@ void read_disturbances(const ConfigNode& root, DisturbanceSchedule& schedule) {
   for (const ConfigNode& d : root.children("disturbances")) {
     TorqueDisturbance t;
     t.side = d.choice("side", {"motor", "load"}) == "motor" ? TorqueDisturbance::Side::kMotor
-                                                           : TorqueDisturbance::Side::kLoad;
+                                                            : TorqueDisturbance::Side::kLoad;
     t.torque = d.number("torque_nm");
     t.start = d.number_in("start_s", 0.0, kInf);
     t.end = d.number_in("end_s", t.start, kInf, kInf);
@@ -118,7 +118,8 @@ ExperimentConfig load_experiment(const std::string& path) {
         entry.cycle = std::lround(sw.number_in("time_s", 0.0, e.duration) / e.base_period);
         entry.controller = sw.text("controller");
         if (!set.find(entry.controller))
-          sw.fail("controller", "'" + entry.controller + "' is not defined in " + e.controller_set_file);
+          sw.fail("controller",
+                  "'" + entry.controller + "' is not defined in " + e.controller_set_file);
         if (!e.switches.empty() && entry.cycle < e.switches.back().cycle)
           sw.fail("time_s", "switches must be listed in time order");
         e.switches.push_back(entry);

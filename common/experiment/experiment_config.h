@@ -16,7 +16,7 @@ namespace servo::experiment {
 struct StepScoring {
   bool enabled = false;
   double step_time = 0.0;
-  double amplitude = 0.0;       // rad
+  double amplitude = 0.0;  // rad
   double band_fraction = 0.02;
   double steady_from = 0.0, steady_to = 0.0;
   double disturbed_from = 0.0, disturbed_to = 0.0;
@@ -30,16 +30,16 @@ struct ModelingSetup {
   ModelUnits units;
   int period_cycles = 10;
   PiSpeedParameters speed_loop;
-  double error_after = 0.0;      // s, start of cm_error_max_after_disturbance
+  double error_after = 0.0;  // s, start of cm_error_max_after_disturbance
 };
 
 // The bare rig on a current profile: a step, then a sine.
 struct CurrentProfile {
-  double step_current = 0.0;     // A
-  double step_time = 0.0;        // s
-  double sine_amplitude = 0.0;   // A
-  double sine_frequency = 0.0;   // rad/s
-  double sine_start = 0.0;       // s, the step ends where the sine starts
+  double step_current = 0.0;    // A
+  double step_time = 0.0;       // s
+  double sine_amplitude = 0.0;  // A
+  double sine_frequency = 0.0;  // rad/s
+  double sine_start = 0.0;      // s, the step ends where the sine starts
   double at(double t) const;
 };
 
@@ -50,8 +50,8 @@ struct ExperimentConfig {
   Kind kind = Kind::kClosedLoop;
   double duration = 10.0;
   double base_period = 0.001;
-  RigParameters truth;     // the rig that is simulated
-  RigParameters nominal;   // what model-based controllers are told
+  RigParameters truth;    // the rig that is simulated
+  RigParameters nominal;  // what model-based controllers are told
   FesoParameters observer;
   DisturbanceSchedule disturbances;
   DriveLimits limits;

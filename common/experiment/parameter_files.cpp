@@ -130,9 +130,9 @@ CharacteristicModelParameters read_characteristic_model(const ConfigNode& n, dou
   p.eta = n.positive("eta");
   p.dead_zone = n.number_in("dead_zone", 0.0, kInf);
   const ConfigNode box = n.child("interval");
-  p.box = ParameterBox::from_bandwidth(box.positive("varpi"), period,
-                                       box.number_in("o1", 0.0, kInf), box.number_in("o2", 0.0, kInf),
-                                       box.number_in("o3", 0.0, kInf), box.positive("sigma0_min"));
+  p.box = ParameterBox::from_bandwidth(
+      box.positive("varpi"), period, box.number_in("o1", 0.0, kInf), box.number_in("o2", 0.0, kInf),
+      box.number_in("o3", 0.0, kInf), box.positive("sigma0_min"));
   const std::vector<double> init = n.numbers("initial", 3);
   p.initial = {init[0], init[1], init[2]};
   for (int i = 0; i < 3; ++i) {
@@ -182,7 +182,8 @@ ControllerSet read_controller_set(const ConfigNode& root, const RigParameters& n
     c.position_period_cycles = static_cast<int>(std::round(cycles));
     if (c.law == PositionLaw::kProportional || c.law == PositionLaw::kDsc)
       c.position_period_cycles = entry.has("position_period_s") ? c.position_period_cycles : 1;
-    if (entry.has("speed_loop")) c.speed_loop = read_speed_loop(entry.child("speed_loop"), c.speed_loop);
+    if (entry.has("speed_loop"))
+      c.speed_loop = read_speed_loop(entry.child("speed_loop"), c.speed_loop);
     // The interval depends on the period of the law that uses the model.
     const double model_period =
         (c.law == PositionLaw::kDsftsc ? c.position_period_cycles * base_period : default_period);

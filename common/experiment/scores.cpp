@@ -37,8 +37,7 @@ Score score_tracking(const ExperimentConfig& e, const std::string& id, const Tra
               {"mae_rad", stats.max_abs()}};
   if (e.step.enabled) {
     const double band = e.step.band_fraction * e.step.amplitude;
-    const double settle =
-        settling_time(times, errors, e.step.step_time, band, e.step.steady_to);
+    const double settle = settling_time(times, errors, e.step.step_time, band, e.step.steady_to);
     const double smae = max_abs_error(times, errors, e.step.steady_from, e.step.steady_to);
     const double dmae = max_abs_error(times, errors, e.step.disturbed_from, e.step.disturbed_to);
     s.values.push_back({"settling_time_s", settle});

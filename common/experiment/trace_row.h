@@ -14,17 +14,17 @@ struct TraceRow {
   double load_speed = 0.0;
   double motor_speed = 0.0;
   double speed_command = 0.0;
-  double current_command = 0.0;     // as sent to the drive, after the limits
-  double error = 0.0;               // load_position - reference
+  double current_command = 0.0;       // as sent to the drive, after the limits
+  double error = 0.0;                 // load_position - reference
   double disturbance_estimate = 0.0;  // z5
   double lumped_disturbance = 0.0;    // true f
   double compensation_current = 0.0;
-  double controller_current = 0.0;   // before the supervisor's limits
+  double controller_current = 0.0;  // before the supervisor's limits
   double disturbance_torque = 0.0;
   double rho1 = 0.0, rho2 = 0.0, sigma0 = 0.0;
   double epsilon = 0.0, varsigma = 0.0;
-  double prediction_error = 0.0;     // characteristic model, model units
-  int fault = 0;                     // 1 once the supervisor has tripped
+  double prediction_error = 0.0;  // characteristic model, model units
+  int fault = 0;                  // 1 once the supervisor has tripped
 };
 
 using Trace = std::vector<TraceRow>;

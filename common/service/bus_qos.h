@@ -14,7 +14,7 @@ inline dds::EndpointQos bus_qos(SystemConfig::Mode mode, int depth = 8) {
   dds::EndpointQos q;
   q.depth = depth;
   q.reliability = mode == SystemConfig::Mode::kLockstep ? dds::Reliability::kReliable
-                                                         : dds::Reliability::kBestEffort;
+                                                        : dds::Reliability::kBestEffort;
   return q;
 }
 

@@ -53,7 +53,8 @@ void Heartbeat::publish_now() {
 void Heartbeat::run() {
   while (!stop_) {
     publish_now();
-    for (int i = 0; i < 20 && !stop_; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    for (int i = 0; i < 20 && !stop_; ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
 }
 

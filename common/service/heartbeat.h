@@ -4,10 +4,10 @@
 #include <string>
 #include <thread>
 
-#include "idl/ServiceStatus.h"
 #include "dds/participant.h"
 #include "dds/topics.h"
 #include "dds/writer.h"
+#include "idl/ServiceStatus.h"
 
 namespace servo::service {
 

@@ -13,7 +13,7 @@ bool beside_with_own_priority(const SystemConfig& system, CyclePath path) {
 void prepare_dds_threads(const SystemConfig& system, CyclePath path) {
   if (system.mode != SystemConfig::Mode::kRealtime) return;
   runtime::RealtimeOptions dds;
-  dds.fifo_priority = path == CyclePath::kWatching ? system.watcher_priority
+  dds.fifo_priority = path == CyclePath::kWatching             ? system.watcher_priority
                       : beside_with_own_priority(system, path) ? system.observer_priority
                                                                : system.dds_thread_priority;
   if (dds.fifo_priority <= 0) return;

@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "idl/ServiceStatus.h"
 #include "dds/participant.h"
 #include "dds/reader.h"
+#include "idl/ServiceStatus.h"
 
 namespace servo::service {
 

@@ -19,8 +19,9 @@ SystemConfig load_system(const std::string& path) {
   const config::ConfigNode root = config::ConfigNode::load(path);
   SystemConfig s;
   s.file = path;
-  s.mode = root.choice("mode", {"lockstep", "realtime"}) == "lockstep" ? SystemConfig::Mode::kLockstep
-                                                                      : SystemConfig::Mode::kRealtime;
+  s.mode = root.choice("mode", {"lockstep", "realtime"}) == "lockstep"
+               ? SystemConfig::Mode::kLockstep
+               : SystemConfig::Mode::kRealtime;
   s.period = root.number_in("period_s", 1e-5, 1.0);
   s.rig_program = root.choice("rig_program", {"servo-rig-sim"}, s.rig_program);
   s.controllers = root.texts("controllers");
@@ -48,15 +49,18 @@ SystemConfig load_system(const std::string& path) {
     if (s.dds_thread_priority >= s.realtime.fifo_priority && s.dds_thread_priority > 0)
       rt.fail("dds_thread_priority", "must be below fifo_priority");
     s.observer_priority = static_cast<int>(rt.integer_in("observer_priority", 0, 99, 0));
-    const int lowest_on_path = s.dds_thread_priority > 0 ? s.dds_thread_priority : s.realtime.fifo_priority;
+    const int lowest_on_path =
+        s.dds_thread_priority > 0 ? s.dds_thread_priority : s.realtime.fifo_priority;
     if (s.observer_priority > 0 && s.observer_priority >= lowest_on_path)
-      rt.fail("observer_priority", "must be below dds_thread_priority (and fifo_priority): the "
-                                   "observer is beside the critical path");
+      rt.fail("observer_priority",
+              "must be below dds_thread_priority (and fifo_priority): the "
+              "observer is beside the critical path");
     s.watcher_priority = static_cast<int>(rt.integer_in("watcher_priority", 0, 99, 0));
     const int lowest_control = s.observer_priority > 0 ? s.observer_priority : lowest_on_path;
     if (s.watcher_priority > 0 && s.watcher_priority >= lowest_control)
-      rt.fail("watcher_priority", "must be below observer_priority and dds_thread_priority: "
-                                  "a watcher must never delay a control thread");
+      rt.fail("watcher_priority",
+              "must be below observer_priority and dds_thread_priority: "
+              "a watcher must never delay a control thread");
   }
   root.finish();
   return s;

@@ -13,7 +13,7 @@ struct SystemConfig {
   enum class Mode { kLockstep, kRealtime };
   std::string file;
   Mode mode = Mode::kLockstep;
-  double period = 0.001;                 // s, the bus cycle
+  double period = 0.001;  // s, the bus cycle
   std::string rig_program = "servo-rig-sim";
   std::vector<std::string> controllers;  // one servo-controller process each
   std::string rig_config, observer_config, controller_config, supervisor_config;
@@ -21,8 +21,8 @@ struct SystemConfig {
   // it to make one instance misbehave).
   std::map<std::string, std::string> controller_configs;
   std::string controller_config_for(const std::string& id) const;
-  std::string dds_profile;               // resolved path
-  double startup_timeout = 15.0;         // s, until every service is ready
+  std::string dds_profile;        // resolved path
+  double startup_timeout = 15.0;  // s, until every service is ready
   // s: how long one lockstep stage waits for its inputs; the rig, waiting for
   // the whole chain, waits four times as long before it gives up.
   double lockstep_timeout = 2.0;
@@ -51,6 +51,5 @@ struct SystemConfig {
 SystemConfig load_system(const std::string& path);
 
 inline std::string controller_service_name(const std::string& id) { return "controller/" + id; }
-
 
 }  // namespace servo::service

@@ -6,11 +6,6 @@
 #include <cmath>
 #include <limits>
 
-#include "idl/ControllerOutput.h"
-#include "idl/DisturbanceEstimate.h"
-#include "idl/Reference.h"
-#include "idl/RigState.h"
-#include "idl/SupervisorStatus.h"
 #include "config/config_node.h"
 #include "control/cascade_controller.h"
 #include "control/reference.h"
@@ -20,6 +15,11 @@
 #include "dds/writer.h"
 #include "experiment/experiment_config.h"
 #include "experiment/parameter_files.h"
+#include "idl/ControllerOutput.h"
+#include "idl/DisturbanceEstimate.h"
+#include "idl/Reference.h"
+#include "idl/RigState.h"
+#include "idl/SupervisorStatus.h"
 #include "runtime/monotonic_clock.h"
 #include "runtime/realtime.h"
 #include "runtime/stop_signals.h"
@@ -56,12 +56,12 @@ ControllerServiceConfig load_own(const std::string& path) {
   const std::string f = root.choice("fault_injection", {"none", "huge_current", "nan"});
   c.fault = f == "none" ? FaultInjection::kNone
                         : (f == "nan" ? FaultInjection::kNan : FaultInjection::kHugeCurrent);
-  c.fault_from_cycle = static_cast<unsigned long long>(root.integer_in("fault_from_cycle", 0, 1L << 40));
+  c.fault_from_cycle =
+      static_cast<unsigned long long>(root.integer_in("fault_from_cycle", 0, 1L << 40));
   c.fault_current = root.number("fault_current_a");
   root.finish();
   return c;
 }
-
 
 // Takes samples until one of `cycle` (or, with `newer_ok`, a later one)
 // arrives or the deadline passes; older ones are skipped.
@@ -73,7 +73,8 @@ bool take_cycle(Reader& reader, Sample& out, unsigned long long cycle,
     const auto now = std::chrono::steady_clock::now();
     if (now >= deadline) return false;
     Sample s;
-    if (reader.wait_take(s, std::min<std::chrono::nanoseconds>(deadline - now, std::chrono::milliseconds(20)))) {
+    if (reader.wait_take(
+            s, std::min<std::chrono::nanoseconds>(deadline - now, std::chrono::milliseconds(20)))) {
       if (s.cycle() <= cycle) out = s;
       if (s.cycle() > cycle) {  // we are behind: take it and give up on this cycle
         out = s;
@@ -117,8 +118,10 @@ int run_controller(int argc, char** argv) {
     po.name = name;
     po.profile_file = system.dds_profile;
     dds::Participant participant(po);
-    dds::Reader<RigState> state_reader(participant, dds::topics::kRigState, service::bus_qos(system.mode));
-    dds::Reader<Reference> reference_reader(participant, dds::topics::kReference, service::bus_qos(system.mode));
+    dds::Reader<RigState> state_reader(participant, dds::topics::kRigState,
+                                       service::bus_qos(system.mode));
+    dds::Reader<Reference> reference_reader(participant, dds::topics::kReference,
+                                            service::bus_qos(system.mode));
     dds::Reader<DisturbanceEstimate> estimate_reader(participant, dds::topics::kDisturbanceEstimate,
                                                      service::bus_qos(system.mode));
     dds::Reader<SupervisorStatus> status_reader(participant, dds::topics::kSupervisorStatus,
@@ -127,8 +130,10 @@ int run_controller(int argc, char** argv) {
         participant, dds::topics::controller_output(args.id), service::bus_qos(system.mode));
     service::Heartbeat heartbeat(participant, name);
     const auto startup = duration_cast<nanoseconds>(duration<double>(system.startup_timeout));
-    if (!state_reader.wait_for_matched(1, startup) || !reference_reader.wait_for_matched(1, startup) ||
-        !estimate_reader.wait_for_matched(1, startup) || !status_reader.wait_for_matched(1, startup) ||
+    if (!state_reader.wait_for_matched(1, startup) ||
+        !reference_reader.wait_for_matched(1, startup) ||
+        !estimate_reader.wait_for_matched(1, startup) ||
+        !status_reader.wait_for_matched(1, startup) ||
         !output_writer.wait_for_matched(1, startup)) {
       spdlog::error("{}: endpoints not matched within {} s", name, system.startup_timeout);
       return 1;
@@ -150,9 +155,10 @@ int run_controller(int argc, char** argv) {
     output.controller_id(args.id);
     bool started = false;
     bool was_driving = false;
-    const auto wait = lockstep ? duration_cast<steady_clock::duration>(duration<double>(system.lockstep_timeout))
-                               : duration_cast<steady_clock::duration>(duration<double>(
-                                     own.input_wait_fraction * e.base_period));
+    const auto wait =
+        lockstep ? duration_cast<steady_clock::duration>(duration<double>(system.lockstep_timeout))
+                 : duration_cast<steady_clock::duration>(
+                       duration<double>(own.input_wait_fraction * e.base_period));
     while (!runtime::stop_requested()) {
       if (!state_reader.wait_take(state, milliseconds(50))) continue;
       const unsigned long long k = state.cycle();
@@ -176,7 +182,8 @@ int run_controller(int argc, char** argv) {
       if (k > 0) take_cycle(status_reader, status, k - 1, deadline);
       if (lockstep && (reference.cycle() != k || (k > 0 && estimate.cycle() != k - 1) ||
                        (k > 0 && status.cycle() != k - 1))) {
-        spdlog::error("{}: inputs of cycle {} missing after {} s", name, k, system.lockstep_timeout);
+        spdlog::error("{}: inputs of cycle {} missing after {} s", name, k,
+                      system.lockstep_timeout);
         return 1;
       }
       // Before the first estimate the observer is at rest: no compensation,

@@ -3,9 +3,9 @@
 // MCAP, --plots draws the traces with servo-plot's library.
 #include <spdlog/spdlog.h>
 
-#include <cstdio>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
@@ -131,7 +131,8 @@ int main(int argc, char** argv) {
     }
     if (e.kind == ExperimentConfig::Kind::kClosedLoop) {
       for (servo::CascadeParameters c : e.controllers) {
-        if (!opt.only.empty() && std::find(opt.only.begin(), opt.only.end(), c.id) == opt.only.end())
+        if (!opt.only.empty() &&
+            std::find(opt.only.begin(), opt.only.end(), c.id) == opt.only.end())
           continue;
         if (opt.position_period > 0.0 && c.law == servo::PositionLaw::kDsftsc) {
           c.position_period_cycles =

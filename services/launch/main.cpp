@@ -4,8 +4,8 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
-#include <cmath>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -91,12 +91,18 @@ Options parse(int argc, char** argv) {
       std::exit(2);
     }
     const std::string v = argv[++i];
-    if (a == "--system") o.system = v;
-    else if (a == "--experiment") o.experiment = v;
-    else if (a == "--out") o.out = v;
-    else if (a == "--controllers") o.only = split(v);
-    else if (a == "--trace") o.trace = v;
-    else if (a == "--plots") o.plots = v;
+    if (a == "--system")
+      o.system = v;
+    else if (a == "--experiment")
+      o.experiment = v;
+    else if (a == "--out")
+      o.out = v;
+    else if (a == "--controllers")
+      o.only = split(v);
+    else if (a == "--trace")
+      o.trace = v;
+    else if (a == "--plots")
+      o.plots = v;
     else {
       std::fprintf(stderr, "servo-launch: unknown option %s\n%s", a.c_str(), kUsage);
       std::exit(2);
@@ -143,21 +149,20 @@ std::string json_text(const std::string& s) {
 
 std::string status_json(const RunCollector& c, const std::vector<std::string>& controllers) {
   const SupervisorStatus& s = c.last_status();
-  std::string j = "{\n  \"cycle\": " + std::to_string(s.cycle()) +
-                  ",\n  \"state\": " + std::to_string(static_cast<int>(s.state())) +
-                  ",\n  \"state_name\": " +
-                  json_text(s.state() == SUPERVISOR_FAULT     ? "FAULT"
-                            : s.state() == SUPERVISOR_RUNNING ? "RUNNING"
-                            : s.state() == SUPERVISOR_ARMED   ? "ARMED"
-                                                              : "IDLE") +
-                  ",\n  \"active_controller\": " + json_text(s.active_controller().to_string()) +
-                  ",\n  \"current_limit_hits\": " + std::to_string(s.current_limit_hits()) +
-                  ",\n  \"speed_limit_hits\": " + std::to_string(s.speed_limit_hits()) +
-                  ",\n  \"rejected_samples\": " + std::to_string(s.rejected_samples()) +
-                  ",\n  \"trips\": " + std::to_string(s.trips()) +
-                  ",\n  \"switch_count\": " + std::to_string(s.switches()) +
-                  ",\n  \"fault_reason\": " + json_text(s.fault_reason().to_string()) +
-                  ",\n  \"switches\": [";
+  std::string j =
+      "{\n  \"cycle\": " + std::to_string(s.cycle()) +
+      ",\n  \"state\": " + std::to_string(static_cast<int>(s.state())) + ",\n  \"state_name\": " +
+      json_text(s.state() == SUPERVISOR_FAULT     ? "FAULT"
+                : s.state() == SUPERVISOR_RUNNING ? "RUNNING"
+                : s.state() == SUPERVISOR_ARMED   ? "ARMED"
+                                                  : "IDLE") +
+      ",\n  \"active_controller\": " + json_text(s.active_controller().to_string()) +
+      ",\n  \"current_limit_hits\": " + std::to_string(s.current_limit_hits()) +
+      ",\n  \"speed_limit_hits\": " + std::to_string(s.speed_limit_hits()) +
+      ",\n  \"rejected_samples\": " + std::to_string(s.rejected_samples()) +
+      ",\n  \"trips\": " + std::to_string(s.trips()) +
+      ",\n  \"switch_count\": " + std::to_string(s.switches()) +
+      ",\n  \"fault_reason\": " + json_text(s.fault_reason().to_string()) + ",\n  \"switches\": [";
   bool first = true;
   for (const auto& sw : c.switches()) {
     j += std::string(first ? "" : ", ") + "{\"cycle\": " + std::to_string(sw.cycle) +
@@ -229,8 +234,8 @@ RunResult run_once(const service::SystemConfig& system, const experiment::Experi
   children.push_back(
       std::make_unique<ChildProcess>("servo-observer", bin + "/servo-observer", with({})));
   for (const auto& id : system.controllers)
-    children.push_back(std::make_unique<ChildProcess>("servo-controller --id " + id,
-                                                      bin + "/servo-controller", with({"--id", id})));
+    children.push_back(std::make_unique<ChildProcess>(
+        "servo-controller --id " + id, bin + "/servo-controller", with({"--id", id})));
   children.push_back(std::make_unique<ChildProcess>(
       system.rig_program, bin + "/" + system.rig_program, with({"--wait-for", "launch"})));
   ChildProcess& rig = *children.back();
@@ -274,8 +279,8 @@ RunResult run_once(const service::SystemConfig& system, const experiment::Experi
     if (steady_clock::now() > startup_deadline) {
       std::string list;
       for (const auto& m : missing) list += " " + m;
-      return fail("not ready within " + std::to_string(system.startup_timeout) + " s:" +
-                  (list.empty() ? " (topics not matched)" : list));
+      return fail("not ready within " + std::to_string(system.startup_timeout) +
+                  " s:" + (list.empty() ? " (topics not matched)" : list));
     }
     roster.wait_ready(ready_names, milliseconds(50), &missing);
   }
@@ -369,7 +374,8 @@ int run(int argc, char** argv) {
   std::vector<std::pair<std::string, std::string>> traces;  // controller id, file
   const bool realtime = system.mode == service::SystemConfig::Mode::kRealtime;
   std::FILE* timing = std::fopen((opt.out + "/timing.json").c_str(), "w");
-  if (timing) std::fprintf(timing, "{\"mode\": \"%s\", \"runs\": {", realtime ? "realtime" : "lockstep");
+  if (timing)
+    std::fprintf(timing, "{\"mode\": \"%s\", \"runs\": {", realtime ? "realtime" : "lockstep");
   bool first = true;
   for (const auto& c : e.controllers) {
     if (!opt.only.empty() && std::find(opt.only.begin(), opt.only.end(), c.id) == opt.only.end())
@@ -406,18 +412,25 @@ int run(int argc, char** argv) {
       traces.emplace_back(c.id, r.trace_file);
     }
     const double p50 = percentile(r.latencies_us, 0.5), p99 = percentile(r.latencies_us, 0.99);
-    const double lo = r.latencies_us.empty() ? 0.0 : *std::min_element(r.latencies_us.begin(), r.latencies_us.end());
-    const double hi = r.latencies_us.empty() ? 0.0 : *std::max_element(r.latencies_us.begin(), r.latencies_us.end());
+    const double lo = r.latencies_us.empty()
+                          ? 0.0
+                          : *std::min_element(r.latencies_us.begin(), r.latencies_us.end());
+    const double hi = r.latencies_us.empty()
+                          ? 0.0
+                          : *std::max_element(r.latencies_us.begin(), r.latencies_us.end());
     if (realtime)
-      std::printf("%s: deadline misses %lu, release-to-command latency us: min %.1f median %.1f p99 %.1f max %.1f\n",
-                  c.id.c_str(), r.deadline_misses, lo, p50, p99, hi);
+      std::printf(
+          "%s: deadline misses %lu, release-to-command latency us: min %.1f median %.1f p99 %.1f "
+          "max %.1f\n",
+          c.id.c_str(), r.deadline_misses, lo, p50, p99, hi);
     if (timing)
-      std::fprintf(timing,
-                   "%s\n  \"%s\": {\"deadline_misses\": %lu, \"latency_min_us\": %.3f, "
-                   "\"latency_median_us\": %.3f, \"latency_p99_us\": %.3f, \"latency_max_us\": %.3f, "
-                   "\"cycles\": %zu, \"incomplete_cycles\": %ld}",
-                   first ? "" : ",", c.id.c_str(), r.deadline_misses, lo, p50, p99, hi,
-                   r.trace.size(), r.skipped_cycles);
+      std::fprintf(
+          timing,
+          "%s\n  \"%s\": {\"deadline_misses\": %lu, \"latency_min_us\": %.3f, "
+          "\"latency_median_us\": %.3f, \"latency_p99_us\": %.3f, \"latency_max_us\": %.3f, "
+          "\"cycles\": %zu, \"incomplete_cycles\": %ld}",
+          first ? "" : ",", c.id.c_str(), r.deadline_misses, lo, p50, p99, hi, r.trace.size(),
+          r.skipped_cycles);
     first = false;
   }
   if (timing) {

@@ -19,8 +19,7 @@ RunCollector::RunCollector(dds::Participant& participant,
       status_(participant, dds::topics::kSupervisorStatus, qos_) {
   for (const auto& id : controllers) {
     outputs_.emplace_back(id, std::make_unique<dds::Reader<ControllerOutput>>(
-                                  participant, dds::topics::controller_output(id),
-                                  qos_));
+                                  participant, dds::topics::controller_output(id), qos_));
   }
   latencies_us_.reserve(static_cast<size_t>(cycles));
 }
@@ -119,12 +118,12 @@ experiment::Trace RunCollector::rows(std::string* missing, bool skip_incomplete,
   trace.reserve(data_.size());
   for (size_t k = 0; k < data_.size(); ++k) {
     const Cycle& c = data_[k];
-    const char* absent = !c.rig ? dds::topics::kRigState
+    const char* absent = !c.rig         ? dds::topics::kRigState
                          : !c.reference ? dds::topics::kReference
-                         : !c.estimate ? dds::topics::kDisturbanceEstimate
-                         : !c.command ? dds::topics::kDriveCommand
-                         : !c.status ? dds::topics::kSupervisorStatus
-                                     : nullptr;
+                         : !c.estimate  ? dds::topics::kDisturbanceEstimate
+                         : !c.command   ? dds::topics::kDriveCommand
+                         : !c.status    ? dds::topics::kSupervisorStatus
+                                        : nullptr;
     if (absent && skip_incomplete) {
       if (skipped) ++*skipped;
       continue;

@@ -7,13 +7,13 @@
 #include "dds/participant.h"
 #include "dds/reader.h"
 #include "experiment/trace_row.h"
-#include "service/system_config.h"
 #include "idl/ControllerOutput.h"
 #include "idl/DisturbanceEstimate.h"
 #include "idl/DriveCommand.h"
 #include "idl/Reference.h"
 #include "idl/RigState.h"
 #include "idl/SupervisorStatus.h"
+#include "service/system_config.h"
 
 namespace servo::launch {
 

@@ -5,8 +5,6 @@
 #include <chrono>
 #include <cmath>
 
-#include "idl/DisturbanceEstimate.h"
-#include "idl/RigState.h"
 #include "config/config_node.h"
 #include "control/feso.h"
 #include "dds/participant.h"
@@ -14,6 +12,8 @@
 #include "dds/topics.h"
 #include "dds/writer.h"
 #include "experiment/experiment_config.h"
+#include "idl/DisturbanceEstimate.h"
+#include "idl/RigState.h"
 #include "runtime/realtime.h"
 #include "runtime/stop_signals.h"
 #include "service/bus_qos.h"
@@ -25,10 +25,10 @@
 namespace {
 
 constexpr const char* kUsage =
-    "usage: servo-observer --system SYSTEM.yaml --experiment EXPERIMENT.yaml [--config OBSERVER.yaml]\n"
+    "usage: servo-observer --system SYSTEM.yaml --experiment EXPERIMENT.yaml [--config "
+    "OBSERVER.yaml]\n"
     "The FESO (eq. 8 of the paper) on servo/rig/state: publishes servo::DisturbanceEstimate\n"
     "(z1..z5 and the compensation current -z5/b0) on servo/observer/estimate every cycle.\n";
-
 
 }  // namespace
 
@@ -58,7 +58,8 @@ int run_observer(int argc, char** argv) {
     po.name = "observer";
     po.profile_file = system.dds_profile;
     dds::Participant participant(po);
-    dds::Reader<RigState> state_reader(participant, dds::topics::kRigState, service::bus_qos(system.mode));
+    dds::Reader<RigState> state_reader(participant, dds::topics::kRigState,
+                                       service::bus_qos(system.mode));
     dds::Writer<DisturbanceEstimate> estimate_writer(participant, dds::topics::kDisturbanceEstimate,
                                                      service::bus_qos(system.mode));
     service::Heartbeat heartbeat(participant, "observer");
@@ -79,9 +80,12 @@ int run_observer(int argc, char** argv) {
     while (!runtime::stop_requested()) {
       if (!state_reader.wait_take(state, milliseconds(50))) continue;
       // The first sample, or one after a gap, starts the estimate afresh.
-      const bool gap = started && state.cycle() > last_cycle + static_cast<unsigned long long>(gap_reset_periods);
+      const bool gap = started && state.cycle() > last_cycle + static_cast<unsigned long long>(
+                                                                   gap_reset_periods);
       if (!started || gap || state.cycle() <= last_cycle) {
-        if (gap) spdlog::warn("servo-observer: {} cycles missing, observer reset", state.cycle() - last_cycle);
+        if (gap)
+          spdlog::warn("servo-observer: {} cycles missing, observer reset",
+                       state.cycle() - last_cycle);
         feso.reset(state.load_position());
         started = true;
       } else {

@@ -6,8 +6,6 @@
 #include <cmath>
 #include <optional>
 
-#include "idl/DriveCommand.h"
-#include "idl/RigState.h"
 #include "bridge/control_conversions.h"
 #include "config/config_node.h"
 #include "control/drive_limiter.h"
@@ -18,6 +16,8 @@
 #include "dds/writer.h"
 #include "experiment/closed_loop_run.h"
 #include "experiment/experiment_config.h"
+#include "idl/DriveCommand.h"
+#include "idl/RigState.h"
 #include "runtime/latency_statistics.h"
 #include "runtime/monotonic_clock.h"
 #include "runtime/periodic_loop.h"
@@ -33,7 +33,8 @@
 namespace {
 
 constexpr const char* kUsage =
-    "usage: servo-rig-sim --system SYSTEM.yaml --experiment EXPERIMENT.yaml [--config RIG_SIM.yaml]\n"
+    "usage: servo-rig-sim --system SYSTEM.yaml --experiment EXPERIMENT.yaml [--config "
+    "RIG_SIM.yaml]\n"
     "                     [--wait-for SERVICE]\n"
     "The simulated rig (eq. 1-2 of the paper): publishes servo::RigState on servo/rig/state\n"
     "every cycle and applies servo::DriveCommand from servo/rig/command. It is the clock:\n"
@@ -53,7 +54,6 @@ RigSimConfig load_rig_sim_config(const std::string& path) {
   root.finish();
   return c;
 }
-
 
 // RigState as the bridge writes it, plus the real-time loop's timing.
 void to_idl(const servo::RigSample& s, unsigned long rejected, unsigned long misses,
@@ -100,7 +100,8 @@ int run_rig_sim(int argc, char** argv) {
     own = load_rig_sim_config(args.config.empty() ? system.rig_config : args.config);
     e = experiment::load_experiment(args.experiment);
     if (e.kind != experiment::ExperimentConfig::Kind::kClosedLoop)
-      throw config::ConfigError(args.experiment, "kind", "the services run closed-loop experiments");
+      throw config::ConfigError(args.experiment, "kind",
+                                "the services run closed-loop experiments");
     if (std::fabs(e.base_period - system.period) > 1e-12)
       throw config::ConfigError(args.experiment, "base_period_s",
                                 "differs from the system's period_s in " + system.file);
@@ -115,8 +116,10 @@ int run_rig_sim(int argc, char** argv) {
     po.name = "rig";
     po.profile_file = system.dds_profile;
     dds::Participant participant(po);
-    dds::Writer<RigState> state_writer(participant, dds::topics::kRigState, service::bus_qos(system.mode));
-    dds::Reader<DriveCommand> command_reader(participant, dds::topics::kDriveCommand, service::bus_qos(system.mode));
+    dds::Writer<RigState> state_writer(participant, dds::topics::kRigState,
+                                       service::bus_qos(system.mode));
+    dds::Reader<DriveCommand> command_reader(participant, dds::topics::kDriveCommand,
+                                             service::bus_qos(system.mode));
     service::Heartbeat heartbeat(participant, "rig");
     service::ServiceRoster roster(participant);
 
@@ -138,7 +141,8 @@ int run_rig_sim(int argc, char** argv) {
     if (!roster.wait_ready(others, startup, &missing)) {
       std::string list;
       for (const auto& m : missing) list += " " + m;
-      spdlog::error("servo-rig-sim: services not ready within {} s:{}", system.startup_timeout, list);
+      spdlog::error("servo-rig-sim: services not ready within {} s:{}", system.startup_timeout,
+                    list);
       return 1;
     }
 
@@ -154,7 +158,8 @@ int run_rig_sim(int argc, char** argv) {
     const bool lockstep = system.mode == service::SystemConfig::Mode::kLockstep;
     // The command comes back through up to four stages (observer,
     // controllers, supervisor, each bounded by lockstep_timeout).
-    const auto handshake = duration_cast<nanoseconds>(duration<double>(4 * system.lockstep_timeout));
+    const auto handshake =
+        duration_cast<nanoseconds>(duration<double>(4 * system.lockstep_timeout));
     // Publishes the sample of cycle k and waits for its DriveCommand until
     // `until`; true when it came.
     auto exchange = [&](const RigSample& s, unsigned long misses, double latency_us,

@@ -62,25 +62,34 @@ SupervisorServiceConfig load_own(const std::string& path) {
   return c;
 }
 
-
 SupervisorState to_idl(supervision::SupervisorState s) {
   switch (s) {
-    case supervision::SupervisorState::kIdle: return SUPERVISOR_IDLE;
-    case supervision::SupervisorState::kArmed: return SUPERVISOR_ARMED;
-    case supervision::SupervisorState::kRunning: return SUPERVISOR_RUNNING;
-    case supervision::SupervisorState::kFault: return SUPERVISOR_FAULT;
+    case supervision::SupervisorState::kIdle:
+      return SUPERVISOR_IDLE;
+    case supervision::SupervisorState::kArmed:
+      return SUPERVISOR_ARMED;
+    case supervision::SupervisorState::kRunning:
+      return SUPERVISOR_RUNNING;
+    case supervision::SupervisorState::kFault:
+      return SUPERVISOR_FAULT;
   }
   return SUPERVISOR_FAULT;
 }
 
 supervision::OperatorAction from_idl(OperatorAction a) {
   switch (a) {
-    case OPERATOR_ARM: return supervision::OperatorAction::kArm;
-    case OPERATOR_START: return supervision::OperatorAction::kStart;
-    case OPERATOR_DISARM: return supervision::OperatorAction::kDisarm;
-    case OPERATOR_RESET_FAULT: return supervision::OperatorAction::kResetFault;
-    case OPERATOR_SWITCH_CONTROLLER: return supervision::OperatorAction::kSwitchController;
-    default: return supervision::OperatorAction::kNone;
+    case OPERATOR_ARM:
+      return supervision::OperatorAction::kArm;
+    case OPERATOR_START:
+      return supervision::OperatorAction::kStart;
+    case OPERATOR_DISARM:
+      return supervision::OperatorAction::kDisarm;
+    case OPERATOR_RESET_FAULT:
+      return supervision::OperatorAction::kResetFault;
+    case OPERATOR_SWITCH_CONTROLLER:
+      return supervision::OperatorAction::kSwitchController;
+    default:
+      return supervision::OperatorAction::kNone;
   }
 }
 
@@ -126,24 +135,26 @@ int run_supervisor(int argc, char** argv) {
     po.name = "supervisor";
     po.profile_file = system.dds_profile;
     dds::Participant participant(po);
-    dds::Reader<RigState> state_reader(participant, dds::topics::kRigState, service::bus_qos(system.mode));
+    dds::Reader<RigState> state_reader(participant, dds::topics::kRigState,
+                                       service::bus_qos(system.mode));
     dds::Reader<OperatorCommand> operator_reader(participant, dds::topics::kOperatorCommand,
                                                  service::bus_qos(system.mode));
     std::vector<std::unique_ptr<dds::Reader<ControllerOutput>>> outputs;
     for (const auto& id : system.controllers)
       outputs.push_back(std::make_unique<dds::Reader<ControllerOutput>>(
           participant, dds::topics::controller_output(id), service::bus_qos(system.mode)));
-    dds::Writer<Reference> reference_writer(participant, dds::topics::kReference, service::bus_qos(system.mode));
-    dds::Writer<DriveCommand> command_writer(participant, dds::topics::kDriveCommand, service::bus_qos(system.mode));
+    dds::Writer<Reference> reference_writer(participant, dds::topics::kReference,
+                                            service::bus_qos(system.mode));
+    dds::Writer<DriveCommand> command_writer(participant, dds::topics::kDriveCommand,
+                                             service::bus_qos(system.mode));
     dds::Writer<SupervisorStatus> status_writer(participant, dds::topics::kSupervisorStatus,
                                                 service::bus_qos(system.mode));
     service::Heartbeat heartbeat(participant, "supervisor");
     const auto startup = duration_cast<nanoseconds>(duration<double>(system.startup_timeout));
     const int n = static_cast<int>(system.controllers.size());
-    bool matched = state_reader.wait_for_matched(1, startup) &&
-                   command_writer.wait_for_matched(1, startup) &&
-                   reference_writer.wait_for_matched(n, startup) &&
-                   status_writer.wait_for_matched(n, startup);
+    bool matched =
+        state_reader.wait_for_matched(1, startup) && command_writer.wait_for_matched(1, startup) &&
+        reference_writer.wait_for_matched(n, startup) && status_writer.wait_for_matched(n, startup);
     for (auto& o : outputs) matched = matched && o->wait_for_matched(1, startup);
     if (!matched) {
       spdlog::error("servo-supervisor: endpoints not matched within {} s", system.startup_timeout);
@@ -166,11 +177,13 @@ int run_supervisor(int argc, char** argv) {
     std::string op_controller;
     std::vector<ControllerOutput> latest(outputs.size());
     for (auto& l : latest) l.cycle(std::numeric_limits<unsigned long long>::max());
-    const auto wait = lockstep ? duration_cast<steady_clock::duration>(duration<double>(system.lockstep_timeout))
-                               : duration_cast<steady_clock::duration>(duration<double>(
-                                     own.output_wait_fraction * e.base_period));
-    const auto rig_wait = lockstep ? milliseconds(50) : duration_cast<milliseconds>(
-                                                            duration<double>(e.base_period * 2));
+    const auto wait =
+        lockstep ? duration_cast<steady_clock::duration>(duration<double>(system.lockstep_timeout))
+                 : duration_cast<steady_clock::duration>(
+                       duration<double>(own.output_wait_fraction * e.base_period));
+    const auto rig_wait = lockstep
+                              ? milliseconds(50)
+                              : duration_cast<milliseconds>(duration<double>(e.base_period * 2));
     unsigned long long cycle = 0;
     unsigned long switches_logged = 0;
     // The reference is a function of time: Reference(k + 1) goes out right
@@ -236,7 +249,8 @@ int run_supervisor(int argc, char** argv) {
             break;
           }
           ControllerOutput o;
-          if (outputs[i]->wait_take(o, std::min<steady_clock::duration>(deadline - now, milliseconds(20)))) {
+          if (outputs[i]->wait_take(
+                  o, std::min<steady_clock::duration>(deadline - now, milliseconds(20)))) {
             if (o.cycle() <= cycle) latest[i] = o;
             if (o.cycle() >= cycle) break;
           }
@@ -283,7 +297,8 @@ int run_supervisor(int argc, char** argv) {
       // Like active_controller, the state is the one in force from the next
       // cycle: a start decided now runs from k + 1, and the incoming
       // controller seeds itself on this status before it computes k + 1.
-      const bool starts_next = d.seed_controller >= 0 && snap.state == supervision::SupervisorState::kArmed;
+      const bool starts_next =
+          d.seed_controller >= 0 && snap.state == supervision::SupervisorState::kArmed;
       status.state(to_idl(starts_next ? supervision::SupervisorState::kRunning : snap.state));
       // Who drives from the next cycle: an incoming controller seeds on it.
       status.active_controller(std::string(core.controller_id(d.next_controller).view()));

@@ -21,7 +21,8 @@ class ConfigRefusal : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("servo_cfg_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("servo_cfg_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::copy(kConfig, dir_, fs::copy_options::recursive);
   }

@@ -48,9 +48,7 @@ TEST(Dsftsc, EquivalentControlZeroesTheNextSwitchingSurface) {
   EXPECT_LT(worst_reaching_error(false), 1e-9);
 }
 
-TEST(Dsftsc, SwitchingControlFollowsTheReachingLaw) {
-  EXPECT_LT(worst_reaching_error(true), 1e-9);
-}
+TEST(Dsftsc, SwitchingControlFollowsTheReachingLaw) { EXPECT_LT(worst_reaching_error(true), 1e-9); }
 
 TEST(Dsftsc, ReachingLawShrinksTheSurface) {
   const Dsftsc law(DsftscParameters{}, exact_model());

@@ -25,10 +25,14 @@ struct KnownChain {
     const double a = amplitude * std::pow(frequency, derivative);
     const double wt = frequency * t;
     switch (derivative % 4) {
-      case 0: return a * std::sin(wt);
-      case 1: return a * std::cos(wt);
-      case 2: return -a * std::sin(wt);
-      default: return -a * std::cos(wt);
+      case 0:
+        return a * std::sin(wt);
+      case 1:
+        return a * std::cos(wt);
+      case 2:
+        return -a * std::sin(wt);
+      default:
+        return -a * std::cos(wt);
     }
   }
   double f(double t) const { return x(4, t) - b0 * input(t); }

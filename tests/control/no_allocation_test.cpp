@@ -34,7 +34,8 @@ class AllocationCount {
 };
 
 TEST(NoAllocation, EveryStepOfEveryControllerAllocatesNothing) {
-  const ExperimentConfig e = load_experiment(std::string(SERVO_CONFIG_DIR) + "/experiments/step_disturbance.yaml");
+  const ExperimentConfig e =
+      load_experiment(std::string(SERVO_CONFIG_DIR) + "/experiments/step_disturbance.yaml");
   ASSERT_EQ(e.controllers.size(), 4u);
   for (const CascadeParameters& c : e.controllers) {
     ClosedLoopRun run(e, c);

@@ -28,7 +28,8 @@ TEST(Reference, ExtrapolationOfALateSampleStaysWithinTheTaylorRemainder) {
       const ReferenceSample truth = p.at(t + h);
       const double bound = p.amplitude * std::pow(w * h, 3) / 6.0 + 1e-15;
       EXPECT_LE(std::fabs(carried.position - truth.position), bound) << "t " << t << " h " << h;
-      EXPECT_LE(std::fabs(carried.velocity - truth.velocity), p.amplitude * std::pow(w, 3) * h * h / 2.0 + 1e-15);
+      EXPECT_LE(std::fabs(carried.velocity - truth.velocity),
+                p.amplitude * std::pow(w, 3) * h * h / 2.0 + 1e-15);
       EXPECT_EQ(carried.acceleration, p.at(t).acceleration);
     }
   }

@@ -93,7 +93,8 @@ TEST(RigModel, LoadDerivativesMatchFiniteDifferences) {
   EXPECT_NEAR(rig.load_jerk(s, in),
               (rig.load_acceleration(ahead, in) - rig.load_acceleration(behind, in)) / (2 * h),
               1e-3 * std::fabs(rig.load_jerk(s, in)) + 1e-6);
-  EXPECT_NEAR(rig.load_snap(s, in), (rig.load_jerk(ahead, in) - rig.load_jerk(behind, in)) / (2 * h),
+  EXPECT_NEAR(rig.load_snap(s, in),
+              (rig.load_jerk(ahead, in) - rig.load_jerk(behind, in)) / (2 * h),
               1e-3 * std::fabs(rig.load_snap(s, in)) + 1e-3);
 }
 

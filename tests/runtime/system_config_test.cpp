@@ -22,7 +22,8 @@ std::string realtime_system_with(const std::string& realtime_block) {
       << "  controller: " << kSystems << "../services/controller.yaml\n"
       << "  supervisor: " << kSystems << "../services/supervisor_realtime.yaml\n"
       << "dds_profile: " << kSystems << "../dds/loopback_profile.xml\n"
-      << "realtime:\n" << realtime_block;
+      << "realtime:\n"
+      << realtime_block;
   return path;
 }
 
@@ -60,9 +61,10 @@ TEST(SystemConfig, RefusesAnObserverAtOrAboveThePath) {
 }
 
 TEST(SystemConfig, RefusesAWatcherAtOrAboveAnyControlThread) {
-  expect_refused("  fifo_priority: 80\n  dds_thread_priority: 70\n  observer_priority: 60\n"
-                 "  watcher_priority: 60\n",
-                 "watcher_priority");
+  expect_refused(
+      "  fifo_priority: 80\n  dds_thread_priority: 70\n  observer_priority: 60\n"
+      "  watcher_priority: 60\n",
+      "watcher_priority");
   expect_refused("  fifo_priority: 80\n  dds_thread_priority: 70\n  watcher_priority: 75\n",
                  "watcher_priority");
 }
