@@ -8,7 +8,7 @@ packages=(
   libeigen3-dev libyaml-cpp-dev libspdlog-dev
   googletest libgtest-dev libbenchmark-dev
   libzstd-dev liblz4-dev libsystemd-dev
-  gnuplot-nox nodejs npm
+  gnuplot-nox nodejs npm clang-format
 )
 missing=()
 for p in "${packages[@]}"; do
