@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "bridge/control_conversions.h"
 #include "config/config_node.h"
 #include "control/cascade_controller.h"
 #include "control/reference.h"
@@ -152,7 +153,6 @@ int run_controller(int argc, char** argv) {
     estimate.cycle(kNoCycle);
     status.cycle(kNoCycle);
     ControllerOutput output;
-    output.controller_id(args.id);
     bool started = false;
     bool was_driving = false;
     const auto wait =
@@ -230,23 +230,12 @@ int run_controller(int argc, char** argv) {
       // as the in-process run does; from then on only the driving one.
       controller.set_driving(driving);
       in.compensation_current = compensation;
-      const ControlOutputs out = controller.step(in);
-      double current = out.current_command;
+      ControlOutputs out = controller.step(in);
       if (own.fault != FaultInjection::kNone && k >= own.fault_from_cycle)
-        current = own.fault == FaultInjection::kNan ? std::numeric_limits<double>::quiet_NaN()
-                                                    : own.fault_current;
-      output.cycle(k);
-      output.time_s(state.time_s());
-      output.speed_command(out.speed_command);
-      output.current_command(current);
-      output.position_error(out.position_error);
-      output.epsilon(out.epsilon);
-      output.varsigma(out.varsigma);
-      output.rho1(out.rho1);
-      output.rho2(out.rho2);
-      output.sigma0(out.sigma0);
-      output.compensation_current(out.compensation_current);
-      output.valid(true);
+        out.current_command = own.fault == FaultInjection::kNan
+                                  ? std::numeric_limits<double>::quiet_NaN()
+                                  : own.fault_current;
+      output = bridge::to_idl(k, state.time_s(), args.id, out);
       output_writer.write(output);
       heartbeat.set_cycle(k);
     }

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "bridge/control_conversions.h"
 #include "config/config_node.h"
 #include "control/feso.h"
 #include "dds/participant.h"
@@ -93,15 +94,8 @@ int run_observer(int argc, char** argv) {
         feso.step(state.load_position(), state.measured_current(), dt);
       }
       last_cycle = state.cycle();
-      const auto& z = feso.estimate();
-      estimate.cycle(state.cycle());
-      estimate.time_s(state.time_s());
-      estimate.z1(z[0]);
-      estimate.z2(z[1]);
-      estimate.z3(z[2]);
-      estimate.z4(z[3]);
-      estimate.z5(z[4]);
-      estimate.compensation_current(feso.compensation_current());
+      estimate = bridge::to_idl(state.cycle(), state.time_s(), feso.estimate(),
+                                feso.compensation_current());
       estimate_writer.write(estimate);
       heartbeat.set_cycle(state.cycle());
     }

@@ -8,6 +8,7 @@
 #include <limits>
 #include <memory>
 
+#include "bridge/control_conversions.h"
 #include "config/config_node.h"
 #include "dds/participant.h"
 #include "dds/reader.h"
@@ -195,11 +196,7 @@ int run_supervisor(int argc, char** argv) {
     auto publish_reference = [&](unsigned long long k) {
       const double tk = static_cast<double>(k) * e.base_period;
       const ReferenceSample r = e.reference.at(tk);
-      reference.cycle(k);
-      reference.time_s(tk);
-      reference.position(r.position);
-      reference.velocity(r.velocity);
-      reference.acceleration(r.acceleration);
+      reference = bridge::to_idl(k, tk, r);
       reference_writer.write(reference);
     };
     // Lockstep waits for every controller each cycle; one that has been
@@ -272,11 +269,7 @@ int run_supervisor(int argc, char** argv) {
       }
       const supervision::SupervisorDecision d = core.step(in);
       driving = d.next_controller;
-      command.cycle(cycle);
-      command.time_s(t);
-      command.current_command(d.current);
-      command.enable(d.enable);
-      command.mode(d.enable ? DRIVE_CURRENT : DRIVE_DISABLED);
+      command = bridge::to_idl(cycle, t, d.current, d.enable);
       command_writer.write(command);
       publish_reference(cycle + 1);
       next_reference = cycle + 1;
