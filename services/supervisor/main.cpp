@@ -204,9 +204,13 @@ int run_supervisor(int argc, char** argv) {
     // dead process costs the run N timeouts, not one a cycle.
     std::vector<int> silent(outputs.size(), 0);
     bool have_state = false;
+    const auto last_cycle = static_cast<unsigned long long>(e.cycles());
     while (!runtime::stop_requested()) {
       const bool got_state = state_reader.wait_take(state, rig_wait);
       if (!got_state && (lockstep || !have_state)) continue;
+      // The rig stops after the experiment's last cycle: silence then is the
+      // end of the run, not a fault for the watchdog.
+      if (!got_state && cycle + 1 >= last_cycle) continue;
       // Real-time: a missing rig sample still steps the supervisor, so its
       // watchdog sees it.
       if (got_state) {
