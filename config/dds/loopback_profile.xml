@@ -31,6 +31,10 @@
         </interfaceWhiteList>
         <!-- Default is 4: a fifth participant would never be found. -->
         <maxInitialPeersRange>32</maxInitialPeersRange>
+        <!-- The system default (208 KiB) holds ~0.15 s of the bus: a
+             watcher starved that long loses samples. 4 MiB where the
+             kernel allows it (net.core.rmem_max caps it silently). -->
+        <receiveBufferSize>4194304</receiveBufferSize>
       </transport_descriptor>
     </transport_descriptors>
 

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <thread>
 
@@ -338,11 +339,16 @@ RunResult run_once(const service::SystemConfig& system, const experiment::Experi
   for (auto& c : children) c->stop(3.0);
   std::string absent;
   long skipped = 0;
-  result.trace = collector.rows(&absent, realtime, &skipped);
+  std::map<std::string, long> skipped_by_topic;
+  result.trace = collector.rows(&absent, realtime, &skipped, &skipped_by_topic);
   result.skipped_cycles = skipped;
-  if (skipped > 0)
-    spdlog::warn("servo-launch: {} of {} cycles incomplete (best-effort delivery), left out",
-                 skipped, e.cycles());
+  if (skipped > 0) {
+    std::string by_topic;
+    for (const auto& [topic, n] : skipped_by_topic)
+      by_topic += " " + std::to_string(n) + " without " + topic + ";";
+    spdlog::warn("servo-launch: {} of {} cycles incomplete (best-effort delivery), left out:{}",
+                 skipped, e.cycles(), by_topic);
+  }
   if (!absent.empty()) {
     result.error = absent;
     return result;

@@ -111,8 +111,8 @@ long RunCollector::complete_cycles() const {
   return n;
 }
 
-experiment::Trace RunCollector::rows(std::string* missing, bool skip_incomplete,
-                                     long* skipped) const {
+experiment::Trace RunCollector::rows(std::string* missing, bool skip_incomplete, long* skipped,
+                                     std::map<std::string, long>* skipped_by_topic) const {
   experiment::Trace trace;
   if (skipped) *skipped = 0;
   trace.reserve(data_.size());
@@ -126,6 +126,7 @@ experiment::Trace RunCollector::rows(std::string* missing, bool skip_incomplete,
                                         : nullptr;
     if (absent && skip_incomplete) {
       if (skipped) ++*skipped;
+      if (skipped_by_topic) ++(*skipped_by_topic)[absent];
       continue;
     }
     if (absent) {

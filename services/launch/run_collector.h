@@ -34,9 +34,11 @@ class RunCollector {
   long complete_cycles() const;
   // The rows, or an error naming the first cycle and topic that is missing.
   // With `skip_incomplete` (real-time runs, best-effort delivery) a cycle
-  // with a sample missing is left out instead, and counted in `skipped`.
+  // with a sample missing is left out instead, and counted in `skipped`
+  // and, by the first topic missing, in `skipped_by_topic`.
   experiment::Trace rows(std::string* missing, bool skip_incomplete = false,
-                         long* skipped = nullptr) const;
+                         long* skipped = nullptr,
+                         std::map<std::string, long>* skipped_by_topic = nullptr) const;
 
   const SupervisorStatus& last_status() const { return last_status_; }
   const RigState& last_state() const { return last_state_; }
