@@ -270,6 +270,14 @@ int run_supervisor(int argc, char** argv) {
         in.request.controller_id = op_controller;
         spdlog::info("servo-supervisor: operator {} {} at cycle {}", static_cast<int>(op.action()),
                      op_controller, cycle);
+        // Every service reads the experiment at start (the rig its plant,
+        // the controllers their gains): one process cannot swap it alone.
+        if (op.action() == OPERATOR_LOAD_EXPERIMENT)
+          spdlog::warn(
+              "servo-supervisor: OPERATOR_LOAD_EXPERIMENT '{}' refused at cycle {}: experiments "
+              "are loaded when the services start; restart them with --experiment (or "
+              "SERVO_EXPERIMENT under systemd)",
+              op.experiment_path().to_string(), cycle);
       }
       const supervision::SupervisorDecision d = core.step(in);
       driving = d.next_controller;
