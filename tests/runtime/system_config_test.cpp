@@ -4,6 +4,8 @@
 #include <fstream>
 #include <string>
 
+#include <unistd.h>
+
 #include "config/config_node.h"
 #include "service/system_config.h"
 
@@ -14,7 +16,10 @@ const std::string kSystems = std::string(SERVO_CONFIG_DIR) + "/system/";
 
 // The shipped real-time system, with its realtime block replaced.
 std::string realtime_system_with(const std::string& realtime_block) {
-  const std::string path = ::testing::TempDir() + "servo_system_config_test.yaml";
+  // One file a test and process: ctest runs these tests in parallel.
+  const std::string path = ::testing::TempDir() + "servo_system_config_" +
+                           ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" +
+                           std::to_string(::getpid()) + ".yaml";
   std::ofstream out(path);
   out << "mode: realtime\nperiod_s: 0.001\ncontrollers: [pid]\n"
       << "services:\n  rig: " << kSystems << "../services/rig_sim.yaml\n"
