@@ -192,14 +192,12 @@ int run_controller(int argc, char** argv) {
           estimate.cycle() == kNoCycle ? 0.0 : estimate.compensation_current();
       ControlInputs in;
       in.cycle = k;
-      in.measured = {state.motor_position(), state.motor_speed(), state.load_position(),
-                     state.load_speed()};
+      in.measured = bridge::to_plant_state(state);
       // A late Reference (real-time) is the newest one carried forward to
       // cycle k; lockstep has checked above that it is the one of cycle k.
       const double reference_age =
           (static_cast<double>(k) - static_cast<double>(reference.cycle())) * e.base_period;
-      const ReferenceSample r = extrapolate(
-          {reference.position(), reference.velocity(), reference.acceleration()}, reference_age);
+      const ReferenceSample r = extrapolate(bridge::from_idl(reference), reference_age);
       in.reference = r.position;
       in.reference_rate = r.velocity;
       in.reference_next = preview_position(r, params.position_period_cycles * e.base_period);

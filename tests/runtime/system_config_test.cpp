@@ -1,11 +1,9 @@
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <fstream>
 #include <string>
 
-#include <unistd.h>
-
+#include "../support/temp_dir.h"
 #include "config/config_node.h"
 #include "service/system_config.h"
 
@@ -14,12 +12,11 @@ namespace {
 
 const std::string kSystems = std::string(SERVO_CONFIG_DIR) + "/system/";
 
-// The shipped real-time system, with its realtime block replaced.
-std::string realtime_system_with(const std::string& realtime_block) {
-  // One file a test and process: ctest runs these tests in parallel.
-  const std::string path = ::testing::TempDir() + "servo_system_config_" +
-                           ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" +
-                           std::to_string(::getpid()) + ".yaml";
+// The shipped real-time system, with its realtime block replaced, written
+// into `dir`.
+std::string realtime_system_with(const test_support::TempDir& dir,
+                                 const std::string& realtime_block) {
+  const std::string path = dir.file("system.yaml");
   std::ofstream out(path);
   out << "mode: realtime\nperiod_s: 0.001\ncontrollers: [pid]\n"
       << "services:\n  rig: " << kSystems << "../services/rig_sim.yaml\n"
@@ -48,7 +45,8 @@ TEST(SystemConfig, ShippedLockstepSystemLoads) {
 }
 
 void expect_refused(const std::string& block, const std::string& key) {
-  const std::string path = realtime_system_with(block);
+  const test_support::TempDir dir("servo-system-config");
+  const std::string path = realtime_system_with(dir, block);
   try {
     load_system(path);
     ADD_FAILURE() << "accepted:\n" << block;
@@ -56,7 +54,6 @@ void expect_refused(const std::string& block, const std::string& key) {
     EXPECT_EQ(e.file(), path);
     EXPECT_NE(e.key().find(key), std::string::npos) << e.what();
   }
-  std::remove(path.c_str());
 }
 
 TEST(SystemConfig, RefusesAnObserverAtOrAboveThePath) {
