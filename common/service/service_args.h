@@ -9,10 +9,12 @@ namespace servo::service {
 //   --config FILE      this service's own YAML, instead of the one the system file names
 //   --id ID            the controller instance (servo-controller only)
 //   --wait-for NAME    one more service the rig waits for before cycle 0 (servo-launch)
+//   --bus SPEC         the CAN bus (servo-can-bridge only)
 //   --help
 struct ServiceArgs {
   std::string system, experiment, config, id;
   std::string wait_for;
+  std::string bus;  // --bus SPEC: the CAN bus of servo-can-bridge (socketcan:IF, vbus:NAME)
 };
 
 // Exits 0 after printing `usage` on --help, exits 2 with a message on a bad

@@ -1,0 +1,34 @@
+#pragma once
+#include <functional>
+#include <memory>
+
+#include "components/rig.h"
+#include "experiment/experiment_config.h"
+#include "service/service_args.h"
+#include "service/system_config.h"
+
+namespace servo::service {
+
+// What a rig program is given to build its rig: the loaded system and
+// experiment files, and its own command line.
+struct RigServiceContext {
+  const SystemConfig& system;
+  const experiment::ExperimentConfig& experiment;
+  const ServiceArgs& args;
+  std::string config_file;  // --config, or the system file's rig config
+};
+
+// Builds the rig. Throws config::ConfigError for a refused configuration
+// (exit 2), std::runtime_error for a rig that cannot run here, e.g. a
+// missing CAN interface (exit 1); either is reported before any DDS
+// participant exists.
+using RigFactory = std::function<std::unique_ptr<components::Rig>(const RigServiceContext&)>;
+
+// The whole rig process: arguments, configuration, DDS endpoints (RigState
+// out, DriveCommand in), readiness, and the lockstep or real-time loop,
+// around whatever rig the factory builds. servo-rig-sim and servo-can-bridge
+// are this with their own factory.
+int run_rig_service(int argc, char** argv, const char* program, const char* usage,
+                    const RigFactory& make_rig);
+
+}  // namespace servo::service
