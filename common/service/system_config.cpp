@@ -22,6 +22,10 @@ SystemConfig load_system(const std::string& path) {
   s.mode = root.choice("mode", {"lockstep", "realtime"}) == "lockstep"
                ? SystemConfig::Mode::kLockstep
                : SystemConfig::Mode::kRealtime;
+  s.composition =
+      root.choice("composition", {"processes", "single_process"}, "processes") == "single_process"
+          ? SystemConfig::Composition::kSingleProcess
+          : SystemConfig::Composition::kProcesses;
   s.period = root.number_in("period_s", 1e-5, 1.0);
   s.rig_program = root.choice("rig_program", {"servo-rig-sim"}, s.rig_program);
   s.controllers = root.texts("controllers");

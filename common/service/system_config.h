@@ -11,8 +11,13 @@ namespace servo::service {
 // system, how time advances, and each service's own config file.
 struct SystemConfig {
   enum class Mode { kLockstep, kRealtime };
+  // processes: one process a service (isolation; a crash takes one service);
+  // single_process: servo-node hosts every component on one thread (the
+  // cycle crosses no DDS hop; the topics are still published for the tools).
+  enum class Composition { kProcesses, kSingleProcess };
   std::string file;
   Mode mode = Mode::kLockstep;
+  Composition composition = Composition::kProcesses;
   double period = 0.001;  // s, the bus cycle
   std::string rig_program = "servo-rig-sim";
   std::vector<std::string> controllers;  // one servo-controller process each
