@@ -25,6 +25,7 @@ ServiceArgs parse_service_args(int argc, char** argv, const char* usage, bool ne
     if (arg == "--id") target = &a.id;
     if (arg == "--wait-for") target = &a.wait_for;
     if (arg == "--bus") target = &a.bus;
+    if (arg == "--trace") target = &a.trace;
     if (!target) fail("unknown option " + arg);
     if (i + 1 >= argc) fail(arg + " needs a value");
     *target = argv[++i];

@@ -10,11 +10,13 @@ namespace servo::service {
 //   --id ID            the controller instance (servo-controller only)
 //   --wait-for NAME    one more service the rig waits for before cycle 0 (servo-launch)
 //   --bus SPEC         the CAN bus (servo-can-bridge only)
+//   --trace FILE.mcap  servo-node's own recording of every topic
 //   --help
 struct ServiceArgs {
   std::string system, experiment, config, id;
   std::string wait_for;
   std::string bus;  // --bus SPEC: the CAN bus of servo-can-bridge (socketcan:IF, vbus:NAME)
+  std::string trace;  // --trace FILE.mcap: servo-node records every topic itself
 };
 
 // Exits 0 after printing `usage` on --help, exits 2 with a message on a bad
