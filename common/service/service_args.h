@@ -15,7 +15,7 @@ namespace servo::service {
 struct ServiceArgs {
   std::string system, experiment, config, id;
   std::string wait_for;
-  std::string bus;  // --bus SPEC: the CAN bus of servo-can-bridge (socketcan:IF, vbus:NAME)
+  std::string bus;    // --bus SPEC: the CAN bus of servo-can-bridge (socketcan:IF, vbus:NAME)
   std::string trace;  // --trace FILE.mcap: servo-node records every topic itself
 };
 

@@ -2,26 +2,19 @@
 // RigState; publishes DisturbanceEstimate with the compensation -z5/b0.
 #include <spdlog/spdlog.h>
 
-#include <chrono>
-#include <cmath>
-
+#include "bridge/component_conversions.h"
 #include "bridge/control_conversions.h"
-#include "config/config_node.h"
-#include "control/feso.h"
-#include "dds/participant.h"
+#include "components/observer_component.h"
 #include "dds/reader.h"
 #include "dds/topics.h"
 #include "dds/writer.h"
-#include "experiment/experiment_config.h"
 #include "idl/DisturbanceEstimate.h"
 #include "idl/RigState.h"
-#include "runtime/realtime.h"
 #include "runtime/stop_signals.h"
 #include "service/bus_qos.h"
-#include "service/heartbeat.h"
-#include "service/realtime_process.h"
+#include "service/component_configs.h"
 #include "service/service_args.h"
-#include "service/system_config.h"
+#include "service/service_process.h"
 
 namespace {
 
@@ -30,6 +23,7 @@ constexpr const char* kUsage =
     "OBSERVER.yaml]\n"
     "The FESO (eq. 8 of the paper) on servo/rig/state: publishes servo::DisturbanceEstimate\n"
     "(z1..z5 and the compensation current -z5/b0) on servo/observer/estimate every cycle.\n";
+constexpr const char* kProgram = "servo-observer";
 
 }  // namespace
 
@@ -40,70 +34,40 @@ int run_observer(int argc, char** argv) {
   const service::ServiceArgs args = service::parse_service_args(argc, argv, kUsage);
   service::SystemConfig system;
   experiment::ExperimentConfig e;
-  long gap_reset_periods = 5;
-  try {
-    system = service::load_system(args.system);
-    const config::ConfigNode own =
-        config::ConfigNode::load(args.config.empty() ? system.observer_config : args.config);
-    gap_reset_periods = own.integer_in("gap_reset_periods", 1, 100000);
-    own.finish();
-    e = experiment::load_experiment(args.experiment);
-  } catch (const std::exception& ex) {
-    spdlog::error("servo-observer: refused configuration: {}", ex.what());
+  service::ObserverServiceConfig own;
+  if (!service::load_configuration(kProgram, [&] {
+        system = service::load_system(args.system);
+        own = service::load_observer_service_config(args.config.empty() ? system.observer_config
+                                                                        : args.config);
+        e = experiment::load_experiment(args.experiment);
+      }))
     return 2;
-  }
-  runtime::install_stop_signal_handlers();
-  try {
-    service::prepare_dds_threads(system, service::CyclePath::kBeside);
-    dds::ParticipantOptions po;
-    po.name = "observer";
-    po.profile_file = system.dds_profile;
-    dds::Participant participant(po);
-    dds::Reader<RigState> state_reader(participant, dds::topics::kRigState,
+  return service::run_guarded(kProgram, [&] {
+    service::ServiceProcess process(system, "observer", service::CyclePath::kBeside);
+    dds::Reader<RigState> state_reader(process.participant(), dds::topics::kRigState,
                                        service::bus_qos(system.mode));
-    dds::Writer<DisturbanceEstimate> estimate_writer(participant, dds::topics::kDisturbanceEstimate,
-                                                     service::bus_qos(system.mode));
-    service::Heartbeat heartbeat(participant, "observer");
-    const auto startup = duration_cast<nanoseconds>(duration<double>(system.startup_timeout));
-    if (!state_reader.wait_for_matched(1, startup) ||
-        !estimate_writer.wait_for_matched(static_cast<int>(system.controllers.size()), startup)) {
-      spdlog::error("servo-observer: endpoints not matched within {} s", system.startup_timeout);
+    dds::Writer<DisturbanceEstimate> estimate_writer(
+        process.participant(), dds::topics::kDisturbanceEstimate, service::bus_qos(system.mode));
+    const int controllers = static_cast<int>(system.controllers.size());
+    if (!process.wait_matched(
+            {service::matched("RigState writer", state_reader),
+             service::matched("DisturbanceEstimate readers", estimate_writer, controllers)}))
       return 1;
-    }
-    heartbeat.set_ready(true);
-    service::enter_control_loop(system, service::CyclePath::kBeside);
+    process.enter_loop();
 
-    Feso feso(e.observer);
+    components::ObserverComponent observer(e.observer, e.base_period, own.gap_reset_periods);
     RigState state;
-    DisturbanceEstimate estimate;
-    bool started = false;
-    unsigned long long last_cycle = 0;
     while (!runtime::stop_requested()) {
       if (!state_reader.wait_take(state, milliseconds(50))) continue;
-      // The first sample, or one after a gap, starts the estimate afresh.
-      const bool gap = started && state.cycle() > last_cycle + static_cast<unsigned long long>(
-                                                                   gap_reset_periods);
-      if (!started || gap || state.cycle() <= last_cycle) {
-        if (gap)
-          spdlog::warn("servo-observer: {} cycles missing, observer reset",
-                       state.cycle() - last_cycle);
-        feso.reset(state.load_position());
-        started = true;
-      } else {
-        const double dt = static_cast<double>(state.cycle() - last_cycle) * e.base_period;
-        feso.step(state.load_position(), state.measured_current(), dt);
-      }
-      last_cycle = state.cycle();
-      estimate = bridge::to_idl(state.cycle(), state.time_s(), feso.estimate(),
-                                feso.compensation_current());
-      estimate_writer.write(estimate);
-      heartbeat.set_cycle(state.cycle());
+      const unsigned long resets = observer.resets();
+      const components::EstimateSample estimate = observer.step(bridge::from_idl(state));
+      if (observer.resets() != resets && observer.last_gap() > 0)
+        spdlog::warn("{}: {} cycles missing, observer reset", kProgram, observer.last_gap());
+      estimate_writer.write(bridge::to_idl(estimate));
+      process.heartbeat().set_cycle(state.cycle());
     }
-  } catch (const std::exception& ex) {
-    spdlog::error("servo-observer: {}", ex.what());
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }
 
 }  // namespace servo

@@ -4,34 +4,27 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
-#include <cmath>
 #include <limits>
 #include <memory>
 
-#include "bridge/control_conversions.h"
-#include "config/config_node.h"
-#include "dds/participant.h"
+#include "bridge/component_conversions.h"
+#include "components/supervisor_component.h"
 #include "dds/reader.h"
 #include "dds/topics.h"
 #include "dds/writer.h"
-#include "experiment/experiment_config.h"
 #include "idl/ControllerOutput.h"
 #include "idl/DriveCommand.h"
 #include "idl/OperatorCommand.h"
 #include "idl/Reference.h"
 #include "idl/RigState.h"
 #include "idl/SupervisorStatus.h"
-#include "runtime/latency_statistics.h"
-#include "runtime/realtime.h"
 #include "runtime/stop_signals.h"
 #include "service/bus_qos.h"
-#include "service/heartbeat.h"
-#include "service/realtime_process.h"
+#include "service/component_configs.h"
 #include "service/service_args.h"
-#include "service/system_config.h"
-#include "supervision/supervisor_core.h"
+#include "service/service_process.h"
+#include "service/supervisor_log.h"
 
-namespace servo {
 namespace {
 
 constexpr const char* kUsage =
@@ -42,163 +35,70 @@ constexpr const char* kUsage =
     "publishes servo::DriveCommand on servo/rig/command and servo::SupervisorStatus on\n"
     "servo/supervisor/status every cycle. States IDLE, ARMED, RUNNING, FAULT; operator\n"
     "commands on servo/operator/command (servoctl). --id names the controller that starts.\n";
-
-struct SupervisorServiceConfig {
-  int watchdog_periods = 5;
-  std::string fallback;
-  bool auto_run = true;
-  double reject_current = 1000.0;
-  double output_wait_fraction = 0.6;
-};
-
-SupervisorServiceConfig load_own(const std::string& path) {
-  const config::ConfigNode root = config::ConfigNode::load(path);
-  SupervisorServiceConfig c;
-  c.watchdog_periods = static_cast<int>(root.integer_in("watchdog_periods", 1, 100000));
-  c.fallback = root.text("fallback_controller", "");
-  c.auto_run = root.choice("start", {"auto", "operator"}) == "auto";
-  c.reject_current = root.positive("reject_current_above_a");
-  c.output_wait_fraction = root.number_in("output_wait_fraction_of_period", 0.0, 1.0);
-  root.finish();
-  return c;
-}
-
-SupervisorState to_idl(supervision::SupervisorState s) {
-  switch (s) {
-    case supervision::SupervisorState::kIdle:
-      return SUPERVISOR_IDLE;
-    case supervision::SupervisorState::kArmed:
-      return SUPERVISOR_ARMED;
-    case supervision::SupervisorState::kRunning:
-      return SUPERVISOR_RUNNING;
-    case supervision::SupervisorState::kFault:
-      return SUPERVISOR_FAULT;
-  }
-  return SUPERVISOR_FAULT;
-}
-
-supervision::OperatorAction from_idl(OperatorAction a) {
-  switch (a) {
-    case OPERATOR_ARM:
-      return supervision::OperatorAction::kArm;
-    case OPERATOR_START:
-      return supervision::OperatorAction::kStart;
-    case OPERATOR_DISARM:
-      return supervision::OperatorAction::kDisarm;
-    case OPERATOR_RESET_FAULT:
-      return supervision::OperatorAction::kResetFault;
-    case OPERATOR_SWITCH_CONTROLLER:
-      return supervision::OperatorAction::kSwitchController;
-    default:
-      return supervision::OperatorAction::kNone;
-  }
-}
+constexpr const char* kProgram = "servo-supervisor";
 
 }  // namespace
+
+namespace servo {
 
 int run_supervisor(int argc, char** argv) {
   using namespace std::chrono;
   const service::ServiceArgs args = service::parse_service_args(argc, argv, kUsage, true);
   service::SystemConfig system;
   experiment::ExperimentConfig e;
-  SupervisorServiceConfig own;
+  service::SupervisorServiceConfig own;
   supervision::SupervisorConfig core_config;
-  try {
-    system = service::load_system(args.system);
-    const std::string own_file = args.config.empty() ? system.supervisor_config : args.config;
-    own = load_own(own_file);
-    e = experiment::load_experiment(args.experiment);
-    core_config.limits = e.limits;
-    core_config.period = e.base_period;
-    core_config.overspeed_trip_time = e.overspeed_trip_time;
-    core_config.watchdog_periods = own.watchdog_periods;
-    core_config.controllers = system.controllers;
-    core_config.initial_controller = args.id;
-    core_config.fallback_controller = own.fallback;
-    core_config.reject_current = own.reject_current;
-    core_config.auto_run = own.auto_run;
-    for (const auto& sw : e.switches)
-      core_config.scripted_switches.push_back(
-          {static_cast<unsigned long long>(sw.cycle), sw.controller});
-    try {
-      supervision::validate(core_config);
-    } catch (const std::invalid_argument& ex) {
-      throw config::ConfigError(own_file, "", ex.what());
-    }
-  } catch (const std::exception& ex) {
-    spdlog::error("servo-supervisor: refused configuration: {}", ex.what());
+  if (!service::load_configuration(kProgram, [&] {
+        system = service::load_system(args.system);
+        own = service::load_supervisor_service_config(args.config.empty() ? system.supervisor_config
+                                                                          : args.config);
+        e = experiment::load_experiment(args.experiment);
+        core_config = service::supervisor_core_config(system, e, own, args.id);
+      }))
     return 2;
-  }
-  runtime::install_stop_signal_handlers();
-  try {
-    service::prepare_dds_threads(system);
-    dds::ParticipantOptions po;
-    po.name = "supervisor";
-    po.profile_file = system.dds_profile;
-    dds::Participant participant(po);
-    dds::Reader<RigState> state_reader(participant, dds::topics::kRigState,
-                                       service::bus_qos(system.mode));
-    dds::Reader<OperatorCommand> operator_reader(participant, dds::topics::kOperatorCommand,
-                                                 service::bus_qos(system.mode));
+  return service::run_guarded(kProgram, [&] {
+    service::ServiceProcess process(system, "supervisor");
+    dds::Participant& participant = process.participant();
+    const dds::EndpointQos qos = service::bus_qos(system.mode);
+    dds::Reader<RigState> state_reader(participant, dds::topics::kRigState, qos);
+    dds::Reader<OperatorCommand> operator_reader(participant, dds::topics::kOperatorCommand, qos);
     std::vector<std::unique_ptr<dds::Reader<ControllerOutput>>> outputs;
     for (const auto& id : system.controllers)
       outputs.push_back(std::make_unique<dds::Reader<ControllerOutput>>(
-          participant, dds::topics::controller_output(id), service::bus_qos(system.mode)));
-    dds::Writer<Reference> reference_writer(participant, dds::topics::kReference,
-                                            service::bus_qos(system.mode));
-    dds::Writer<DriveCommand> command_writer(participant, dds::topics::kDriveCommand,
-                                             service::bus_qos(system.mode));
-    dds::Writer<SupervisorStatus> status_writer(participant, dds::topics::kSupervisorStatus,
-                                                service::bus_qos(system.mode));
-    service::Heartbeat heartbeat(participant, "supervisor");
-    const auto startup = duration_cast<nanoseconds>(duration<double>(system.startup_timeout));
+          participant, dds::topics::controller_output(id), qos));
+    dds::Writer<Reference> reference_writer(participant, dds::topics::kReference, qos);
+    dds::Writer<DriveCommand> command_writer(participant, dds::topics::kDriveCommand, qos);
+    dds::Writer<SupervisorStatus> status_writer(participant, dds::topics::kSupervisorStatus, qos);
     const int n = static_cast<int>(system.controllers.size());
-    bool matched =
-        state_reader.wait_for_matched(1, startup) && command_writer.wait_for_matched(1, startup) &&
-        reference_writer.wait_for_matched(n, startup) && status_writer.wait_for_matched(n, startup);
-    for (auto& o : outputs) matched = matched && o->wait_for_matched(1, startup);
-    if (!matched) {
-      spdlog::error("servo-supervisor: endpoints not matched within {} s", system.startup_timeout);
-      return 1;
-    }
-    heartbeat.set_ready(true);
+    std::vector<service::MatchRequirement> requirements{
+        service::matched("RigState writer", state_reader),
+        service::matched("DriveCommand reader", command_writer),
+        service::matched("Reference readers", reference_writer, n),
+        service::matched("SupervisorStatus readers", status_writer, n)};
+    for (size_t i = 0; i < outputs.size(); ++i)
+      requirements.push_back(
+          service::matched("ControllerOutput writer of " + system.controllers[i], *outputs[i]));
+    if (!process.wait_matched(requirements)) return 1;
     const bool lockstep = system.mode == service::SystemConfig::Mode::kLockstep;
-    service::enter_control_loop(system);
+    process.enter_loop();
 
-    supervision::SupervisorCore core(core_config);
-    const int fallback = core.controller_index(core_config.fallback_controller);
-    int driving = core.controller_index(args.id);  // who drives the cycle being decided
-    runtime::LatencyStatistics latency(2000);
-    runtime::LatencyStatistics::Summary timing;
+    components::SupervisorComponent supervisor(core_config, e.reference, e.base_period);
+    service::SupervisorLog log(kProgram, supervisor.core());
     RigState state;
-    Reference reference;
-    DriveCommand command;
-    SupervisorStatus status;
+    components::ReferenceMessage reference;
     OperatorCommand op;
     std::string op_controller;
-    std::vector<ControllerOutput> latest(outputs.size());
-    for (auto& l : latest) l.cycle(std::numeric_limits<unsigned long long>::max());
-    const auto wait =
-        lockstep ? duration_cast<steady_clock::duration>(duration<double>(system.lockstep_timeout))
-                 : duration_cast<steady_clock::duration>(
-                       duration<double>(own.output_wait_fraction * e.base_period));
+    constexpr unsigned long long kNoCycle = std::numeric_limits<unsigned long long>::max();
+    std::vector<components::ControllerOutputSample> latest(outputs.size());
+    for (auto& l : latest) l.cycle = kNoCycle;
+    components::SupervisorCycleOutputs out;
+    const auto wait = lockstep ? duration_cast<steady_clock::duration>(process.lockstep_timeout())
+                               : duration_cast<steady_clock::duration>(
+                                     duration<double>(own.output_wait_fraction * e.base_period));
     const auto rig_wait = lockstep
                               ? milliseconds(50)
                               : duration_cast<milliseconds>(duration<double>(e.base_period * 2));
     unsigned long long cycle = 0;
-    unsigned long switches_logged = 0;
-    // The reference is a function of time: Reference(k + 1) goes out right
-    // after the decision of cycle k, so the controllers have it before
-    // RigState(k + 1) arrives and the supervisor is off the first half of
-    // the next cycle's critical path. The time is cycle * period, the same
-    // arithmetic as the rig's clock.
-    unsigned long long next_reference = std::numeric_limits<unsigned long long>::max();
-    auto publish_reference = [&](unsigned long long k) {
-      const double tk = static_cast<double>(k) * e.base_period;
-      const ReferenceSample r = e.reference.at(tk);
-      reference = bridge::to_idl(k, tk, r);
-      reference_writer.write(reference);
-    };
     // Lockstep waits for every controller each cycle; one that has been
     // silent for the watchdog's N periods is only polled after that, so a
     // dead process costs the run N timeouts, not one a cycle.
@@ -219,19 +119,14 @@ int run_supervisor(int argc, char** argv) {
       } else {
         ++cycle;
       }
-      const double t = static_cast<double>(cycle) * e.base_period;
-      // Reference(k) normally went out with the decision of cycle k - 1; the
-      // first cycle (or one after a gap) sends it now.
-      if (got_state && next_reference != cycle) publish_reference(cycle);
-      if (got_state) {
-        if (state.command_latency_us() > 0.0)
-          latency.record(nanoseconds(static_cast<int64_t>(state.command_latency_us() * 1e3)));
-      }
-      supervision::SupervisorInputs in;
+      if (got_state && supervisor.reference_due(cycle, reference))
+        reference_writer.write(bridge::to_idl(reference));
+      components::SupervisorCycleInputs in;
       in.cycle = cycle;
-      in.rig.present = got_state;
-      in.rig.cycle = cycle;
-      in.rig.motor_speed = state.motor_speed();
+      in.rig_present = got_state;
+      in.motor_speed = state.motor_speed();
+      in.rig_deadline_misses = state.deadline_misses();
+      in.command_latency_us = state.command_latency_us();
       // Every controller's output for this cycle, until the deadline.
       const auto deadline = steady_clock::now() + wait;
       for (size_t i = 0; i < outputs.size(); ++i) {
@@ -239,93 +134,42 @@ int run_supervisor(int argc, char** argv) {
         // waiting for; the others are taken as they come, so the slowest
         // shadow controller never delays the command.
         const int index = static_cast<int>(i);
-        const bool needed = lockstep || index == driving || index == fallback;
+        const bool needed =
+            lockstep || index == supervisor.driving() || index == supervisor.fallback();
         const bool poll_only = silent[i] >= own.watchdog_periods || !needed;
-        while (latest[i].cycle() != cycle) {
+        while (latest[i].cycle != cycle) {
           const auto now = steady_clock::now();
+          ControllerOutput o;
           if (now >= deadline || poll_only) {
-            ControllerOutput o;
             while (outputs[i]->take(o))
-              if (o.cycle() <= cycle) latest[i] = o;
+              if (o.cycle() <= cycle) latest[i] = bridge::to_sample(o);
             break;
           }
-          ControllerOutput o;
           if (outputs[i]->wait_take(
                   o, std::min<steady_clock::duration>(deadline - now, milliseconds(20)))) {
-            if (o.cycle() <= cycle) latest[i] = o;
+            if (o.cycle() <= cycle) latest[i] = bridge::to_sample(o);
             if (o.cycle() >= cycle) break;
           }
         }
-        auto& c = in.controllers[i];
-        c.present = latest[i].cycle() == cycle;
-        silent[i] = c.present ? 0 : silent[i] + 1;
-        c.cycle = latest[i].cycle();
-        c.current_command = latest[i].current_command();
-        c.speed_command = latest[i].speed_command();
-        c.valid = latest[i].valid();
+        const bool present = latest[i].cycle == cycle;
+        silent[i] = present ? 0 : silent[i] + 1;
+        in.outputs[i] = latest[i].cycle == kNoCycle ? nullptr : &latest[i];
       }
       if (operator_reader.take(op)) {
-        in.request.action = from_idl(op.action());
+        in.request.action = bridge::from_idl(op.action());
         op_controller = op.controller_id().to_string();
         in.request.controller_id = op_controller;
-        spdlog::info("servo-supervisor: operator {} {} at cycle {}", static_cast<int>(op.action()),
-                     op_controller, cycle);
-        // Every service reads the experiment at start (the rig its plant,
-        // the controllers their gains): one process cannot swap it alone.
-        if (op.action() == OPERATOR_LOAD_EXPERIMENT)
-          spdlog::warn(
-              "servo-supervisor: OPERATOR_LOAD_EXPERIMENT '{}' refused at cycle {}: experiments "
-              "are loaded when the services start; restart them with --experiment (or "
-              "SERVO_EXPERIMENT under systemd)",
-              op.experiment_path().to_string(), cycle);
+        log.operator_command(op, cycle);
       }
-      const supervision::SupervisorDecision d = core.step(in);
-      driving = d.next_controller;
-      command = bridge::to_idl(cycle, t, d.current, d.enable);
-      command_writer.write(command);
-      publish_reference(cycle + 1);
-      next_reference = cycle + 1;
-
-      const auto& log = core.switch_log();
-      for (; switches_logged < log.total(); ++switches_logged) {
-        const auto& rec = log[log.size() - static_cast<int>(log.total() - switches_logged)];
-        spdlog::info("servo-supervisor: switch at cycle {}: {} -> {} ({})", rec.cycle,
-                     core.controller_id(rec.from).c_str(), core.controller_id(rec.to).c_str(),
-                     supervision::to_string(rec.cause));
-      }
-      if (d.fault_entered)
-        spdlog::error("servo-supervisor: FAULT at cycle {}: {}", cycle, d.status.fault_reason);
-      if (cycle % 100 == 0) timing = latency.summary();
-      const auto& snap = d.status;
-      status.cycle(cycle);
-      status.time_s(t);
-      // Like active_controller, the state is the one in force from the next
-      // cycle: a start decided now runs from k + 1, and the incoming
-      // controller seeds itself on this status before it computes k + 1.
-      const bool starts_next =
-          d.seed_controller >= 0 && snap.state == supervision::SupervisorState::kArmed;
-      status.state(to_idl(starts_next ? supervision::SupervisorState::kRunning : snap.state));
-      // Who drives from the next cycle: an incoming controller seeds on it.
-      status.active_controller(std::string(core.controller_id(d.next_controller).view()));
-      status.current_limit_hits(static_cast<uint32_t>(snap.current_limit_hits));
-      status.speed_limit_hits(static_cast<uint32_t>(snap.speed_limit_hits));
-      status.rejected_samples(static_cast<uint32_t>(snap.rejected_samples));
-      status.trips(static_cast<uint32_t>(snap.trips));
-      status.switches(static_cast<uint32_t>(snap.switches));
-      status.fault_reason(std::string(snap.fault_reason));
-      status.deadline_misses(got_state ? state.deadline_misses() : status.deadline_misses());
-      status.latency_min_us(runtime::to_microseconds(timing.min));
-      status.latency_median_us(runtime::to_microseconds(timing.median));
-      status.latency_p99_us(runtime::to_microseconds(timing.p99));
-      status.latency_max_us(runtime::to_microseconds(timing.max));
-      status_writer.write(status);
-      heartbeat.set_cycle(cycle);
+      supervisor.step(in, out);
+      command_writer.write(bridge::to_idl(out.command));
+      reference_writer.write(bridge::to_idl(out.next_reference));
+      log.decision(out.decision, cycle);
+      status_writer.write(bridge::to_idl(out.status));
+      process.heartbeat().set_cycle(cycle);
     }
-  } catch (const std::exception& ex) {
-    spdlog::error("servo-supervisor: {}", ex.what());
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }
 
 }  // namespace servo

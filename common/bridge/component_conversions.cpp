@@ -1,0 +1,151 @@
+#include "bridge/component_conversions.h"
+
+#include "bridge/control_conversions.h"
+
+namespace servo::bridge {
+
+servo::RigState to_idl(const RigSample& sample, const components::DriveSideStatus& drive,
+                       std::uint32_t deadline_misses, double command_latency_us) {
+  servo::RigState m = to_idl(sample, drive.rejected_commands);
+  m.truth_valid(drive.truth_valid);
+  if (!drive.truth_valid) {
+    m.true_disturbance_torque(0.0);
+    m.true_lumped_disturbance(0.0);
+  }
+  m.deadline_misses(deadline_misses);
+  m.command_latency_us(command_latency_us);
+  return m;
+}
+
+servo::DisturbanceEstimate to_idl(const components::EstimateSample& e) {
+  return to_idl(e.cycle, e.time_s, e.z, e.compensation_current);
+}
+
+servo::Reference to_idl(const components::ReferenceMessage& r) {
+  return to_idl(r.cycle, r.time_s, r.value);
+}
+
+servo::ControllerOutput to_idl(const components::ControllerOutputSample& o) {
+  servo::ControllerOutput m = to_idl(o.cycle, o.time_s, o.controller_id.view(), o.outputs);
+  m.valid(o.valid);
+  return m;
+}
+
+servo::DriveCommand to_idl(const components::DriveCommandSample& c) {
+  servo::DriveCommand m = to_idl(c.cycle, c.time_s, c.current_command, c.enable);
+  m.mode(c.current_mode ? servo::DRIVE_CURRENT : servo::DRIVE_DISABLED);
+  return m;
+}
+
+servo::SupervisorState to_idl(supervision::SupervisorState s) {
+  switch (s) {
+    case supervision::SupervisorState::kIdle:
+      return SUPERVISOR_IDLE;
+    case supervision::SupervisorState::kArmed:
+      return SUPERVISOR_ARMED;
+    case supervision::SupervisorState::kRunning:
+      return SUPERVISOR_RUNNING;
+    case supervision::SupervisorState::kFault:
+      return SUPERVISOR_FAULT;
+  }
+  return SUPERVISOR_FAULT;
+}
+
+supervision::SupervisorState from_idl(servo::SupervisorState s) {
+  switch (s) {
+    case SUPERVISOR_IDLE:
+      return supervision::SupervisorState::kIdle;
+    case SUPERVISOR_ARMED:
+      return supervision::SupervisorState::kArmed;
+    case SUPERVISOR_RUNNING:
+      return supervision::SupervisorState::kRunning;
+    case SUPERVISOR_FAULT:
+      return supervision::SupervisorState::kFault;
+  }
+  return supervision::SupervisorState::kFault;
+}
+
+supervision::OperatorAction from_idl(servo::OperatorAction a) {
+  switch (a) {
+    case OPERATOR_ARM:
+      return supervision::OperatorAction::kArm;
+    case OPERATOR_START:
+      return supervision::OperatorAction::kStart;
+    case OPERATOR_DISARM:
+      return supervision::OperatorAction::kDisarm;
+    case OPERATOR_RESET_FAULT:
+      return supervision::OperatorAction::kResetFault;
+    case OPERATOR_SWITCH_CONTROLLER:
+      return supervision::OperatorAction::kSwitchController;
+    default:
+      return supervision::OperatorAction::kNone;
+  }
+}
+
+servo::SupervisorStatus to_idl(const components::SupervisorStatusSample& s) {
+  const supervision::SupervisorStatusSnapshot& snap = s.snapshot;
+  servo::SupervisorStatus m;
+  m.cycle(snap.cycle);
+  m.time_s(snap.time_s);
+  m.state(to_idl(s.announced_state));
+  m.active_controller(std::string(s.announced_controller.view()));
+  m.current_limit_hits(static_cast<uint32_t>(snap.current_limit_hits));
+  m.speed_limit_hits(static_cast<uint32_t>(snap.speed_limit_hits));
+  m.rejected_samples(static_cast<uint32_t>(snap.rejected_samples));
+  m.trips(static_cast<uint32_t>(snap.trips));
+  m.switches(static_cast<uint32_t>(snap.switches));
+  m.fault_reason(std::string(snap.fault_reason));
+  m.deadline_misses(s.deadline_misses);
+  m.latency_min_us(s.latency_min_us);
+  m.latency_median_us(s.latency_median_us);
+  m.latency_p99_us(s.latency_p99_us);
+  m.latency_max_us(s.latency_max_us);
+  return m;
+}
+
+components::EstimateSample to_sample(const servo::DisturbanceEstimate& m) {
+  components::EstimateSample e;
+  e.cycle = m.cycle();
+  e.time_s = m.time_s();
+  e.z = {m.z1(), m.z2(), m.z3(), m.z4(), m.z5()};
+  e.compensation_current = m.compensation_current();
+  return e;
+}
+
+components::ReferenceMessage to_sample(const servo::Reference& m) {
+  return components::ReferenceMessage{m.cycle(), m.time_s(), from_idl(m)};
+}
+
+components::ControllerOutputSample to_sample(const servo::ControllerOutput& m) {
+  components::ControllerOutputSample o;
+  o.cycle = m.cycle();
+  o.time_s = m.time_s();
+  o.controller_id = supervision::ControllerId(
+      std::string_view(m.controller_id().c_str(), m.controller_id().size()));
+  o.outputs = from_idl(m);
+  o.valid = m.valid();
+  return o;
+}
+
+components::DriveCommandSample to_sample(const servo::DriveCommand& m) {
+  components::DriveCommandSample c;
+  c.cycle = m.cycle();
+  c.time_s = m.time_s();
+  c.current_command = m.current_command();
+  c.enable = m.enable();
+  c.current_mode = m.mode() == servo::DRIVE_CURRENT;
+  return c;
+}
+
+components::SupervisorStatusSample to_sample(const servo::SupervisorStatus& m) {
+  components::SupervisorStatusSample s;
+  s.snapshot.cycle = m.cycle();
+  s.snapshot.time_s = m.time_s();
+  s.announced_state = from_idl(m.state());
+  s.announced_controller = supervision::ControllerId(
+      std::string_view(m.active_controller().c_str(), m.active_controller().size()));
+  s.deadline_misses = m.deadline_misses();
+  return s;
+}
+
+}  // namespace servo::bridge

@@ -1,0 +1,43 @@
+// The components' samples (common/components/cycle_samples.h, rig.h) to and
+// from the generated IDL messages. One mapping for the service mains,
+// servo-node's publisher and the tests; SI units throughout.
+#pragma once
+#include <string>
+
+#include "components/cycle_samples.h"
+#include "components/rig.h"
+#include "idl/ControllerOutput.h"
+#include "idl/DisturbanceEstimate.h"
+#include "idl/DriveCommand.h"
+#include "idl/OperatorCommand.h"
+#include "idl/Reference.h"
+#include "idl/RigState.h"
+#include "idl/SupervisorStatus.h"
+#include "supervision/supervisor_inputs.h"
+
+namespace servo::bridge {
+
+// RigState: the sample, what the drive side reports, and the real-time
+// loop's timing (0 in lockstep).
+servo::RigState to_idl(const RigSample& sample, const components::DriveSideStatus& drive,
+                       std::uint32_t deadline_misses, double command_latency_us);
+servo::DisturbanceEstimate to_idl(const components::EstimateSample& estimate);
+servo::Reference to_idl(const components::ReferenceMessage& reference);
+servo::ControllerOutput to_idl(const components::ControllerOutputSample& output);
+servo::DriveCommand to_idl(const components::DriveCommandSample& command);
+servo::SupervisorStatus to_idl(const components::SupervisorStatusSample& status);
+
+components::EstimateSample to_sample(const servo::DisturbanceEstimate& message);
+components::ReferenceMessage to_sample(const servo::Reference& message);
+components::ControllerOutputSample to_sample(const servo::ControllerOutput& message);
+components::DriveCommandSample to_sample(const servo::DriveCommand& message);
+// What a controller needs of the status: cycle, announced state and
+// controller (the counters are not carried back).
+components::SupervisorStatusSample to_sample(const servo::SupervisorStatus& message);
+
+supervision::SupervisorState from_idl(servo::SupervisorState state);
+servo::SupervisorState to_idl(supervision::SupervisorState state);
+// kNone for actions the supervisor does not take (OPERATOR_LOAD_EXPERIMENT).
+supervision::OperatorAction from_idl(servo::OperatorAction action);
+
+}  // namespace servo::bridge

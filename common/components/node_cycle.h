@@ -1,0 +1,68 @@
+#pragma once
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "components/controller_component.h"
+#include "components/observer_component.h"
+#include "components/rig.h"
+#include "components/supervisor_component.h"
+
+namespace servo::components {
+
+// Everything one cycle of servo-node exchanged: what the services publish
+// on their topics for cycle k. Fixed size, copied into the publisher's
+// queue as a whole.
+struct NodeCycleRecord {
+  RigSample rig;
+  DriveSideStatus drive;
+  std::uint32_t deadline_misses = 0;  // the real-time loop's, up to this cycle
+  double command_latency_us = 0.0;    // of the previous cycle, 0 in lockstep
+  EstimateSample estimate;            // the observer's, on RigState(k)
+  ReferenceMessage reference;         // Reference(k)
+  std::array<ControllerOutputSample, supervision::kMaxControllers> outputs{};
+  std::array<bool, supervision::kMaxControllers> output_present{};
+  int controller_count = 0;
+  DriveCommandSample command;
+  SupervisorStatusSample status;
+  bool fault_entered = false;
+  supervision::OperatorOutcome operator_outcome = supervision::OperatorOutcome::kNone;
+};
+
+// The cycle of servo-node: the components of every service called in the
+// order the services run over DDS, with no DDS in between:
+//   rig sample k -> every controller (Reference(k), the estimate of k - 1,
+//   the status after k - 1) -> observer on sample k -> supervisor -> rig.
+// Every sample a controller gets is the one its service would wait for, so
+// a lockstep run over DDS and this cycle compute the same numbers. Pure:
+// no DDS, clocks or I/O, and step() allocates nothing.
+class NodeCycle {
+ public:
+  NodeCycle(Rig& rig, ObserverComponent observer, std::vector<ControllerComponent> controllers,
+            SupervisorComponent supervisor);
+
+  // One cycle; `request` is the operator's, applied at this cycle boundary.
+  const NodeCycleRecord& step(const supervision::OperatorRequest& request);
+  const NodeCycleRecord& last() const { return record_; }
+  std::uint64_t next_cycle() const { return rig_.next_cycle(); }
+  const SupervisorComponent& supervisor() const { return supervisor_; }
+  // The release-to-command latency and deadline misses the rig reports in
+  // the next RigState, set by the real-time loop around step().
+  void set_timing(std::uint32_t deadline_misses, double command_latency_us);
+
+ private:
+  Rig& rig_;
+  ObserverComponent observer_;
+  std::vector<ControllerComponent> controllers_;
+  SupervisorComponent supervisor_;
+  NodeCycleRecord record_;
+  bool have_previous_ = false;
+  EstimateSample previous_estimate_;
+  SupervisorStatusSample previous_status_;
+  ReferenceMessage next_reference_;
+  bool have_next_reference_ = false;
+  std::uint32_t deadline_misses_ = 0;
+  double command_latency_us_ = 0.0;
+};
+
+}  // namespace servo::components

@@ -1,0 +1,67 @@
+#pragma once
+#include <array>
+
+#include "components/cycle_samples.h"
+#include "components/rig.h"
+#include "control/reference.h"
+#include "runtime/latency_statistics.h"
+#include "supervision/supervisor_core.h"
+
+namespace servo::components {
+
+// What the supervisor has for cycle k.
+struct SupervisorCycleInputs {
+  std::uint64_t cycle = 0;
+  bool rig_present = false;  // RigState(k) arrived
+  double motor_speed = 0.0;  // rad/s, of RigState(k) (ignored when absent)
+  std::uint32_t rig_deadline_misses = 0;
+  double command_latency_us = 0.0;  // RigState's release-to-command latency, 0: none
+  // The newest output of each controller (indexed like the system's list),
+  // nullptr when none: only those stamped k count.
+  std::array<const ControllerOutputSample*, supervision::kMaxControllers> outputs{};
+  supervision::OperatorRequest request;
+};
+
+struct SupervisorCycleOutputs {
+  DriveCommandSample command;
+  SupervisorStatusSample status;
+  ReferenceMessage next_reference;  // Reference(k + 1), out with the decision
+  supervision::SupervisorDecision decision;
+};
+
+// servo-supervisor's cycle: the reference (a function of time, so
+// Reference(k + 1) goes out with the decision of k and the controllers have
+// it before RigState(k + 1)), the core's decision (active controller,
+// limits, watchdog, trips), the DriveCommand and the status.
+class SupervisorComponent {
+ public:
+  SupervisorComponent(const supervision::SupervisorConfig& config,
+                      const ReferenceProfile& reference, double period);
+
+  // Reference(k) normally went out with the decision of k - 1. When it did
+  // not (the first cycle, or after a gap), it is due now, before the
+  // controllers' outputs of k are awaited: true, and `out` holds it.
+  bool reference_due(std::uint64_t cycle, ReferenceMessage& out) const;
+  void step(const SupervisorCycleInputs& in, SupervisorCycleOutputs& out);
+
+  const supervision::SupervisorCore& core() const { return core_; }
+  // Who drives the cycle being decided next, and the fallback (-1: none):
+  // the only controllers worth waiting for in real time.
+  int driving() const { return driving_; }
+  int fallback() const { return fallback_; }
+
+ private:
+  ReferenceMessage reference_at(std::uint64_t cycle) const;
+
+  supervision::SupervisorCore core_;
+  ReferenceProfile reference_;
+  double period_;
+  int driving_ = 0;
+  int fallback_ = -1;
+  std::uint64_t next_reference_cycle_ = ~std::uint64_t{0};
+  runtime::LatencyStatistics latency_;
+  runtime::LatencyStatistics::Summary timing_{};
+  std::uint32_t deadline_misses_ = 0;
+};
+
+}  // namespace servo::components

@@ -1,0 +1,88 @@
+#include "service/component_configs.h"
+
+#include <stdexcept>
+
+#include "config/config_node.h"
+#include "experiment/parameter_files.h"
+
+namespace servo::service {
+
+components::DriveSideConfig load_drive_side_config(const std::string& path) {
+  const config::ConfigNode root = config::ConfigNode::load(path);
+  components::DriveSideConfig c;
+  c.command_timeout_periods = static_cast<int>(root.integer_in("command_timeout_periods", 1, 1000));
+  c.reject_current_above = root.positive("reject_current_above_a");
+  root.finish();
+  return c;
+}
+
+ObserverServiceConfig load_observer_service_config(const std::string& path) {
+  const config::ConfigNode root = config::ConfigNode::load(path);
+  ObserverServiceConfig c;
+  c.gap_reset_periods = root.integer_in("gap_reset_periods", 1, 100000);
+  root.finish();
+  return c;
+}
+
+ControllerServiceConfig load_controller_service_config(const std::string& path) {
+  using Kind = components::ControllerFaultInjection::Kind;
+  const config::ConfigNode root = config::ConfigNode::load(path);
+  ControllerServiceConfig c;
+  c.input_wait_fraction = root.number_in("input_wait_fraction_of_period", 0.0, 1.0);
+  const std::string f = root.choice("fault_injection", {"none", "huge_current", "nan"});
+  c.fault.kind = f == "none" ? Kind::kNone : (f == "nan" ? Kind::kNan : Kind::kHugeCurrent);
+  c.fault.from_cycle = static_cast<std::uint64_t>(root.integer_in("fault_from_cycle", 0, 1L << 40));
+  c.fault.current = root.number("fault_current_a");
+  root.finish();
+  return c;
+}
+
+SupervisorServiceConfig load_supervisor_service_config(const std::string& path) {
+  const config::ConfigNode root = config::ConfigNode::load(path);
+  SupervisorServiceConfig c;
+  c.file = path;
+  c.watchdog_periods = static_cast<int>(root.integer_in("watchdog_periods", 1, 100000));
+  c.fallback = root.text("fallback_controller", "");
+  c.auto_run = root.choice("start", {"auto", "operator"}) == "auto";
+  c.reject_current = root.positive("reject_current_above_a");
+  c.output_wait_fraction = root.number_in("output_wait_fraction_of_period", 0.0, 1.0);
+  root.finish();
+  return c;
+}
+
+supervision::SupervisorConfig supervisor_core_config(const SystemConfig& system,
+                                                     const experiment::ExperimentConfig& e,
+                                                     const SupervisorServiceConfig& own,
+                                                     const std::string& initial_controller) {
+  supervision::SupervisorConfig c;
+  c.limits = e.limits;
+  c.period = e.base_period;
+  c.overspeed_trip_time = e.overspeed_trip_time;
+  c.watchdog_periods = own.watchdog_periods;
+  c.controllers = system.controllers;
+  c.initial_controller = initial_controller;
+  c.fallback_controller = own.fallback;
+  c.reject_current = own.reject_current;
+  c.auto_run = own.auto_run;
+  for (const auto& sw : e.switches)
+    c.scripted_switches.push_back({static_cast<unsigned long long>(sw.cycle), sw.controller});
+  try {
+    supervision::validate(c);
+  } catch (const std::invalid_argument& ex) {
+    throw config::ConfigError(own.file, "", ex.what());
+  }
+  return c;
+}
+
+CascadeParameters controller_parameters(const experiment::ExperimentConfig& e,
+                                        const std::string& id) {
+  const experiment::ControllerSet set =
+      experiment::load_controller_set(e.controller_set_file, e.nominal, e.base_period);
+  const CascadeParameters* found = set.find(id);
+  if (!found)
+    throw config::ConfigError(e.controller_set_file, "controllers",
+                              "no controller with id '" + id + "'");
+  return *found;
+}
+
+}  // namespace servo::service

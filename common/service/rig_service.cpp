@@ -1,0 +1,158 @@
+#include "service/rig_service.h"
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+#include "bridge/component_conversions.h"
+#include "config/config_node.h"
+#include "dds/reader.h"
+#include "dds/topics.h"
+#include "dds/writer.h"
+#include "idl/DriveCommand.h"
+#include "idl/RigState.h"
+#include "runtime/monotonic_clock.h"
+#include "runtime/periodic_loop.h"
+#include "runtime/stop_signals.h"
+#include "service/bus_qos.h"
+#include "service/service_process.h"
+#include "service/service_roster.h"
+
+namespace servo::service {
+
+int run_rig_service(int argc, char** argv, const char* program, const char* usage,
+                    const RigFactory& make_rig) {
+  using namespace std::chrono;
+  const ServiceArgs args = parse_service_args(argc, argv, usage);
+  SystemConfig system;
+  experiment::ExperimentConfig e;
+  std::unique_ptr<components::Rig> rig;
+  bool refused = false;
+  if (!load_configuration(program, [&] {
+        system = load_system(args.system);
+        e = experiment::load_experiment(args.experiment);
+        if (e.kind != experiment::ExperimentConfig::Kind::kClosedLoop)
+          throw config::ConfigError(args.experiment, "kind",
+                                    "the services run closed-loop experiments");
+        if (std::fabs(e.base_period - system.period) > 1e-12)
+          throw config::ConfigError(args.experiment, "base_period_s",
+                                    "differs from the system's period_s in " + system.file);
+        const RigServiceContext context{system, e, args,
+                                        args.config.empty() ? system.rig_config : args.config};
+        try {
+          rig = make_rig(context);
+        } catch (const config::ConfigError&) {
+          throw;
+        } catch (const std::exception& ex) {
+          // A rig that cannot run here (no CAN interface, ...) is not a
+          // configuration refusal: say so, before anything runs.
+          spdlog::error("{}: cannot run: {}", program, ex.what());
+          refused = true;
+        }
+      }))
+    return 2;
+  if (refused) return 1;
+
+  return run_guarded(program, [&]() -> int {
+    ServiceProcess process(system, "rig");
+    dds::Writer<RigState> state_writer(process.participant(), dds::topics::kRigState,
+                                       bus_qos(system.mode));
+    dds::Reader<DriveCommand> command_reader(process.participant(), dds::topics::kDriveCommand,
+                                             bus_qos(system.mode));
+    ServiceRoster roster(process.participant());
+    Heartbeat& heartbeat = process.heartbeat();
+
+    std::vector<std::string> others;
+    for (const auto& n : system.service_names())
+      if (n != "rig") others.push_back(n);
+    if (!args.wait_for.empty()) others.push_back(args.wait_for);
+    // Readers: observer, supervisor and every controller take RigState.
+    const int readers = 2 + static_cast<int>(system.controllers.size());
+    if (!process.wait_matched(
+            {matched("RigState readers (" + std::to_string(readers) + ")", state_writer, readers),
+             matched("DriveCommand writer", command_reader)}))
+      return 1;
+    heartbeat.set_ready(true);
+    std::vector<std::string> missing;
+    if (!roster.wait_ready(others, process.startup_timeout(), &missing)) {
+      std::string list;
+      for (const auto& m : missing) list += " " + m;
+      spdlog::error("{}: services not ready within {} s:{}", program, system.startup_timeout, list);
+      return 1;
+    }
+
+    const long cycles = e.cycles();
+    RigState state;
+    DriveCommand command;
+    const bool lockstep = system.mode == SystemConfig::Mode::kLockstep;
+    spdlog::info("{}: {} cycles of {} s, {} mode", program, cycles, e.base_period,
+                 lockstep ? "lockstep" : "real-time");
+    // The command comes back through up to four stages (observer,
+    // controllers, supervisor, each bounded by lockstep_timeout).
+    const nanoseconds handshake = 4 * process.lockstep_timeout();
+    // Publishes the sample of cycle k and waits for its DriveCommand until
+    // `until`; true when it came.
+    auto exchange = [&](const RigSample& s, unsigned long misses, double latency_us,
+                        nanoseconds until) {
+      state = bridge::to_idl(s, rig->drive_status(), static_cast<uint32_t>(misses), latency_us);
+      state_writer.write(state);
+      heartbeat.set_cycle(s.cycle);
+      while (!runtime::stop_requested()) {
+        const nanoseconds left = until - runtime::monotonic_now();
+        if (left <= nanoseconds(0)) return false;
+        if (command_reader.wait_take(command, std::min<nanoseconds>(left, milliseconds(20))) &&
+            command.cycle() == s.cycle)
+          return true;
+      }
+      return false;
+    };
+
+    // Lockstep steps every cycle this way. Real time does so for cycle 0
+    // only: every process sends its first sample of the run then, and first
+    // sends are slow, so the periodic clock starts when that command is back.
+    const long handshake_cycles = lockstep ? cycles : 1;
+    for (long k = 0; k < handshake_cycles && !runtime::stop_requested(); ++k) {
+      const RigSample s = rig->begin_cycle();
+      if (!exchange(s, 0, 0.0, runtime::monotonic_now() + handshake)) {
+        if (runtime::stop_requested()) break;
+        spdlog::error("{}: no DriveCommand for cycle {} within {} s", program, s.cycle,
+                      4 * system.lockstep_timeout);
+        return 1;
+      }
+      const components::DriveCommandSample c = bridge::to_sample(command);
+      rig->end_cycle(&c);
+    }
+    if (!lockstep && !runtime::stop_requested() && cycles > 1) {
+      process.enter_loop();
+      runtime::PeriodicLoop::Options lo;
+      lo.period = duration_cast<nanoseconds>(duration<double>(e.base_period));
+      runtime::PeriodicLoop loop(lo);
+      unsigned long misses = 0;
+      double latency_us = 0.0;
+      loop.run(runtime::stop_flag(), [&](const runtime::CycleTiming& timing) {
+        const RigSample s = rig->begin_cycle();
+        heartbeat.set_deadline_misses(misses);
+        if (exchange(s, misses, latency_us, timing.release + lo.period * 9 / 10)) {
+          latency_us = runtime::to_microseconds(runtime::monotonic_now() - timing.release);
+          const components::DriveCommandSample c = bridge::to_sample(command);
+          rig->end_cycle(&c);
+        } else {
+          ++misses;
+          rig->end_cycle(nullptr);
+        }
+        return static_cast<long>(rig->next_cycle()) < cycles;
+      });
+      spdlog::info("{}: {} late commands, {} loop overruns", program, misses,
+                   loop.deadline_misses());
+    }
+    heartbeat.set_detail("done");
+    heartbeat.publish_now();
+    std::this_thread::sleep_for(milliseconds(100));
+    spdlog::info("{}: finished at cycle {}", program, rig->next_cycle() - 1);
+    return 0;
+  });
+}
+
+}  // namespace servo::service

@@ -1,0 +1,31 @@
+#include "service/supervisor_log.h"
+
+#include <spdlog/spdlog.h>
+
+namespace servo::service {
+
+void SupervisorLog::operator_command(const servo::OperatorCommand& op, unsigned long long cycle) {
+  spdlog::info("{}: operator {} {} at cycle {}", program_, static_cast<int>(op.action()),
+               op.controller_id().to_string(), cycle);
+  // Every service reads the experiment at start (the rig its plant, the
+  // controllers their gains): one process cannot swap it alone.
+  if (op.action() == OPERATOR_LOAD_EXPERIMENT)
+    spdlog::warn(
+        "{}: OPERATOR_LOAD_EXPERIMENT '{}' refused at cycle {}: experiments are loaded when the "
+        "services start; restart them with --experiment (or SERVO_EXPERIMENT under systemd)",
+        program_, op.experiment_path().to_string(), cycle);
+}
+
+void SupervisorLog::decision(const supervision::SupervisorDecision& d, unsigned long long cycle) {
+  const auto& log = core_.switch_log();
+  for (; switches_logged_ < log.total(); ++switches_logged_) {
+    const auto& rec = log[log.size() - static_cast<int>(log.total() - switches_logged_)];
+    spdlog::info("{}: switch at cycle {}: {} -> {} ({})", program_, rec.cycle,
+                 core_.controller_id(rec.from).c_str(), core_.controller_id(rec.to).c_str(),
+                 supervision::to_string(rec.cause));
+  }
+  if (d.fault_entered)
+    spdlog::error("{}: FAULT at cycle {}: {}", program_, cycle, d.status.fault_reason);
+}
+
+}  // namespace servo::service
