@@ -1,0 +1,34 @@
+#pragma once
+#include <memory>
+#include <string>
+
+#include "bridge/trace_session.h"
+#include "experiment/experiment_config.h"
+#include "service/system_config.h"
+#include "trace/trace_recorder.h"
+
+namespace servo::node {
+
+// servo-node's own MCAP trace of every topic (--trace FILE.mcap), fed by
+// the publisher thread from the same records it publishes: the samples are
+// stored as their wire CDR by the recorder's writer thread, as
+// servo-recorder stores what it receives over DDS.
+class NodeTrace {
+ public:
+  // Throws std::runtime_error when the file cannot be opened.
+  NodeTrace(const std::string& path, const service::SystemConfig& system,
+            const experiment::ExperimentConfig& e);
+  ~NodeTrace();
+  bridge::TraceSession& session() { return *session_; }
+  // Finishes the file and gives it its requested name; false with a message.
+  bool close(std::string* error);
+  trace::TraceCounters counters() const { return recorder_->counters(); }
+
+ private:
+  std::string path_;
+  std::unique_ptr<trace::TraceRecorder> recorder_;
+  std::unique_ptr<bridge::TraceSession> session_;
+  bool closed_ = false;
+};
+
+}  // namespace servo::node

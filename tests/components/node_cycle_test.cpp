@@ -1,0 +1,66 @@
+// servo-node's cycle reproduces servo-experiment's in-process run exactly,
+// for every controller as the active one, the others shadowing it; and a
+// whole node cycle allocates nothing.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "allocation_counter.h"
+#include "experiment/scores.h"
+#include "node_test_support.h"
+
+namespace servo::components {
+namespace {
+
+TEST(NodeCycle, LockstepReproducesTheInProcessRunForEveryController) {
+  const experiment::ExperimentConfig e =
+      experiment::load_experiment(test::config_path("experiments/sine.yaml"));
+  int compared = 0;
+  for (const auto& params : e.controllers) {
+    const experiment::Trace reference = experiment::run_closed_loop(e, params);
+    test::Node node("system/sim_node_lockstep.yaml", "experiments/sine.yaml", params.id);
+    ASSERT_EQ(static_cast<long>(reference.size()), node.e.cycles());
+    experiment::Trace trace;
+    double worst = 0.0, worst_current = 0.0;
+    for (std::size_t k = 0; k < reference.size(); ++k) {
+      const NodeCycleRecord& r = node.cycle->step({});
+      ASSERT_EQ(r.rig.cycle, k);
+      worst = std::max(worst, std::fabs(r.rig.measured.load_position - reference[k].load_position));
+      worst_current = std::max(worst_current,
+                               std::fabs(r.command.current_command - reference[k].current_command));
+      experiment::TraceRow row = reference[k];
+      row.load_position = r.rig.measured.load_position;
+      trace.push_back(row);
+    }
+    EXPECT_LE(worst, 1e-12) << params.id;
+    EXPECT_LE(worst_current, 1e-12) << params.id;
+    const experiment::Score a = experiment::score_tracking(e, params.id, reference);
+    const experiment::Score b = experiment::score_tracking(e, params.id, trace);
+    EXPECT_DOUBLE_EQ(a.get("rmse_deg"), b.get("rmse_deg")) << params.id;
+    ++compared;
+  }
+  EXPECT_EQ(compared, 4);
+}
+
+TEST(NodeCycle, AWholeCycleAllocatesNothing) {
+  test::Node node("system/sim_node_lockstep.yaml", "experiments/step_disturbance.yaml",
+                  "dsftsc_feso");
+  for (int i = 0; i < 100; ++i) node.cycle->step({});  // warm up
+  const servo::test::AllocationCount counter;
+  supervision::OperatorRequest request;
+  for (int i = 0; i < 4000; ++i) {
+    // A switch and back on the way, through the operator's mailbox path.
+    if (i == 1000 || i == 2500) {
+      request.action = supervision::OperatorAction::kSwitchController;
+      request.controller_id = i == 1000 ? "pid" : "dsftsc_feso";
+    } else {
+      request = {};
+    }
+    node.cycle->step(request);
+  }
+  EXPECT_EQ(counter.count(), 0);
+  EXPECT_GE(node.cycle->last().status.snapshot.switches, 2u);
+}
+
+}  // namespace
+}  // namespace servo::components
