@@ -50,6 +50,7 @@ LatencyStatistics::Summary LatencyStatistics::summary() const {
   };
   result.median = nearest_rank(5'000);
   result.p99 = nearest_rank(9'900);
+  result.p999 = nearest_rank(9'990);
   result.min = std::chrono::nanoseconds(*std::min_element(begin, end));
   result.max = std::chrono::nanoseconds(*std::max_element(begin, end));
   return result;

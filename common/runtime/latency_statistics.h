@@ -19,6 +19,7 @@ class LatencyStatistics {
     std::chrono::nanoseconds min{0};
     std::chrono::nanoseconds median{0};
     std::chrono::nanoseconds p99{0};
+    std::chrono::nanoseconds p999{0};  // 99.9th percentile
     std::chrono::nanoseconds max{0};
     std::chrono::nanoseconds lifetime_max{0};
   };

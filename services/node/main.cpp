@@ -271,10 +271,10 @@ int run_node(int argc, char** argv) {
       const auto s = latency.summary();
       spdlog::info(
           "{}: {} deadline misses in {} cycles, {} loop overruns; release-to-command latency "
-          "min {:.1f} median {:.1f} p99 {:.1f} max {:.1f} us",
+          "min {:.1f} median {:.1f} p99 {:.1f} p99.9 {:.1f} max {:.1f} us",
           kProgram, misses, loop.cycles(), loop.deadline_misses(), runtime::to_microseconds(s.min),
           runtime::to_microseconds(s.median), runtime::to_microseconds(s.p99),
-          runtime::to_microseconds(s.max));
+          runtime::to_microseconds(s.p999), runtime::to_microseconds(s.max));
     }
     runtime::make_current_thread_normal();
     control_done.store(true, std::memory_order_release);

@@ -59,7 +59,9 @@ TEST(NodeCycle, AWholeCycleAllocatesNothing) {
     node.cycle->step(request);
   }
   EXPECT_EQ(counter.count(), 0);
-  EXPECT_GE(node.cycle->last().status.snapshot.switches, 2u);
+  EXPECT_GE(node.cycle->last().status.snapshot.switches, 2u)
+      << supervision::to_string(node.cycle->last().status.snapshot.state) << " "
+      << node.cycle->last().status.snapshot.fault_reason;
 }
 
 }  // namespace

@@ -13,50 +13,10 @@ trace="$out/run_dsftsc_feso.mcap"
 [ ! -e "$out/run_dsftsc_feso_000.mcap" ] || fail "the recording was not renamed"
 grep "servo-recorder: .* samples received" "$log" || fail "the recorder did not report its counts"
 
-# The run's CSV as check_trace expectations (topic,sequence,field,value), values copied verbatim
-# (%.17g: exact doubles), and the message count of every topic.
-python3 - "$out/dsftsc_feso.csv" "$scratch/expected.csv" "$scratch/counts.json" <<'PY'
-import csv, json, sys
-from decimal import Decimal
-rows = list(csv.DictReader(open(sys.argv[1])))
-cycles = len(rows)
-assert cycles == 3000, cycles
-outputs = [f"servo/controller/{c}/output" for c in ("dsftsc_feso", "dsftsc", "dsc", "pid")]
-fields = {
-    "servo/rig/state": [("load_position", "load_position"), ("motor_position", "motor_position"),
-                        ("load_speed", "load_speed"), ("motor_speed", "motor_speed"),
-                        ("true_lumped_disturbance", "lumped_disturbance"),
-                        ("true_disturbance_torque", "disturbance_torque")],
-    "servo/reference": [("position", "reference")],
-    "servo/observer/estimate": [("z5", "disturbance_estimate")],
-    "servo/rig/command": [("current_command", "current_command")],
-    # The driving controller's output is what the CSV's controller columns hold.
-    outputs[0]: [("speed_command", "speed_command"), ("current_command", "controller_current"),
-                 ("position_error", "error"), ("compensation_current", "compensation_current"),
-                 ("rho1", "rho1"), ("rho2", "rho2"), ("sigma0", "sigma0"),
-                 ("epsilon", "epsilon"), ("varsigma", "varsigma")],
-    "servo/supervisor/status": [],
-}
-for topic in outputs[1:]:
-    fields[topic] = []
-with open(sys.argv[2], "w") as f:
-    f.write("topic,sequence,field,value\n")
-    for k, row in enumerate(rows):
-        log_time = int(Decimal(row["t"]) * 1000000000)  # t is %.6f: exact in ns
-        for topic, pairs in fields.items():
-            f.write(f"{topic},{k},cycle,{k}\n")
-            f.write(f"{topic},{k},@log_time,{log_time}\n")
-            f.write(f"{topic},{k},@publish_time,{log_time}\n")
-            for field, column in pairs:
-                f.write(f"{topic},{k},{field},{row[column]}\n")
-        f.write(f"servo/supervisor/status,{k},active_controller,dsftsc_feso\n")
-    # Reference(k + 1) goes out with the decision of cycle k: the last cycle's is one more.
-    f.write(f"servo/reference,{cycles},cycle,{cycles}\n")
-    f.write(f"servo/reference,{cycles},@log_time,{cycles * 1000000}\n")
-counts = {topic: cycles for topic in fields}
-counts["servo/reference"] = cycles + 1
-json.dump(counts, open(sys.argv[3], "w"))
-PY
+# The run's CSV as check_trace expectations (topic,sequence,field,value) and the message count of
+# every topic.
+[ "$(python3 "$checks/expected_from_csv.py" "$out/dsftsc_feso.csv" "$scratch/expected.csv" \
+  "$scratch/counts.json" dsftsc_feso --reference-ahead)" = 3000 ] || fail "the run has not 3000 cycles"
 
 # On failure, the first gaps on each topic say which cycles were lost.
 gaps() {

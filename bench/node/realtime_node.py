@@ -1,0 +1,162 @@
+"""Driver of bench/node/realtime_node.sh: runs the programs, prints markdown tables."""
+import argparse
+import json
+import os
+import re
+import subprocess
+import sys
+import tempfile
+import time
+
+LATENCY = re.compile(
+    r"(\d+) deadline misses in (\d+) cycles, (\d+) loop overruns; release-to-command latency "
+    r"min ([\d.]+) median ([\d.]+) p99 ([\d.]+) p99.9 ([\d.]+) max ([\d.]+) us")
+TRACE = re.compile(r"trace .*: (\d+) samples written, (\d+) dropped")
+RECORDER = re.compile(r"(\d+) samples received .* ([\d.]+) s CPU")
+
+
+def run(cmd, log, env, timeout):
+    """Runs cmd to completion; returns (exit code, user+system CPU seconds)."""
+    with open(log, "w") as out:
+        p = subprocess.Popen(cmd, stdout=out, stderr=subprocess.STDOUT, env=env)
+        start = time.monotonic()
+        while True:
+            pid, status, usage = os.wait4(p.pid, os.WNOHANG)
+            if pid:
+                return os.waitstatus_to_exitcode(status), usage.ru_utime + usage.ru_stime
+            if time.monotonic() - start > timeout:
+                p.kill()
+                pid, status, usage = os.wait4(p.pid, 0)
+                raise SystemExit(f"{cmd[0]} did not finish within {timeout} s; see {log}")
+            time.sleep(0.05)
+
+
+def rss_kib(pid):
+    with open(f"/proc/{pid}/status") as f:
+        for line in f:
+            if line.startswith("VmRSS:"):
+                return int(line.split()[1])
+    return 0
+
+
+def node_summary(log):
+    text = open(log).read()
+    m = LATENCY.search(text)
+    if not m:
+        raise SystemExit(f"no latency summary in {log}:\n{text[-2000:]}")
+    return m
+
+
+def compositions(a, env, out):
+    sine = "config/experiments/sine.yaml"
+    ids = "dsftsc_feso,pid"
+    code, _ = run([f"{a.bin}/servo-experiment", "--config", sine, "--out", f"{out}/lockstep",
+                   "--controllers", ids, "--quiet"], f"{out}/lockstep.log", env, 300)
+    if code:
+        raise SystemExit(f"servo-experiment failed; see {out}/lockstep.log")
+    lock = json.load(open(f"{out}/lockstep/metrics.json"))["controllers"]
+    rows = []
+    for label, system in (("processes", "config/system/sim_realtime.yaml"),
+                          ("servo-node", "config/system/sim_node_realtime.yaml")):
+        d = f"{out}/{label}"
+        code, _ = run([f"{a.bin}/servo-launch", "--system", system, "--experiment", sine, "--out", d,
+                       "--controllers", ids], f"{d}.log", env, 600)
+        if code:
+            raise SystemExit(f"servo-launch {system} failed; see {d}.log")
+        rt = json.load(open(f"{d}/metrics.json"))["controllers"]
+        timing = json.load(open(f"{d}/timing.json"))["runs"]
+        for cid, t in timing.items():
+            r, l = rt[cid]["rmse_deg"], lock[cid]["rmse_deg"]
+            p999 = t.get("latency_p999_us")
+            rows.append(
+                f"| {label} | {cid} | {t['deadline_misses']} of {t['cycles']} | "
+                f"{t['latency_min_us']:.0f} / {t['latency_median_us']:.0f} / {t['latency_p99_us']:.0f} / "
+                f"{'%.0f' % p999 if p999 is not None else '-'} / {t['latency_max_us']:.0f} | "
+                f"{r:.5f} | {l:.5f} | {r / l:.3f} |")
+    print("| composition | controller | deadline misses | latency min / median / p99 / p99.9 / max (us) "
+          "| RMSE real time (deg) | RMSE lockstep (deg) | ratio |")
+    print("|---|---|---|---|---|---|---|---|")
+    print("\n".join(rows))
+
+
+def recording(a, env, out):
+    """CPU per recorded sample: servo-recorder over DDS against the node's own --trace."""
+    sine = "config/experiments/sine.yaml"
+    system = "config/system/sim_node_realtime.yaml"
+    node = [f"{a.bin}/servo-node", "--system", system, "--experiment", sine, "--id", "dsftsc_feso"]
+    _, bare_cpu = run(node, f"{out}/node_bare.log", env, 120)
+    _, traced_cpu = run(node + ["--trace", f"{out}/node.mcap"], f"{out}/node_trace.log", env, 120)
+    m = TRACE.search(open(f"{out}/node_trace.log").read())
+    written = int(m.group(1)) if m else 0
+    # servo-recorder beside an untraced node, which waits for it before cycle 0.
+    rec_log = f"{out}/recorder.log"
+    with open(rec_log, "w") as rl:
+        rec = subprocess.Popen([f"{a.bin}/servo-recorder", "--system", system, "--experiment", sine,
+                                "--out", f"{out}/recorder.mcap"], stdout=rl, stderr=subprocess.STDOUT,
+                               env=env)
+        try:
+            run(node + ["--wait-for", "recorder"], f"{out}/node_recorded.log", env, 120)
+            time.sleep(0.5)
+        finally:
+            rec.terminate()
+            rec.wait(timeout=30)
+    r = RECORDER.search(open(rec_log).read())
+    print()
+    print("| recording | samples | CPU (s) | CPU per sample (us) |")
+    print("|---|---|---|---|")
+    if r:
+        received, cpu = int(r.group(1)), float(r.group(2))
+        print(f"| servo-recorder (over DDS) | {received} | {cpu:.2f} | {cpu / max(received, 1) * 1e6:.1f} |")
+    else:
+        print(f"| servo-recorder (over DDS) | ? | ? | ? (no summary in {rec_log}) |")
+    extra = traced_cpu - bare_cpu
+    print(f"| servo-node --trace (CPU of the node with trace minus without) | {written} | {extra:.2f} | "
+          f"{extra / max(written, 1) * 1e6:.1f} |")
+
+
+def soak(a, env, out):
+    cmd = [f"{a.bin}/servo-node", "--system", "config/system/sim_node_realtime.yaml", "--experiment",
+           "bench/configs/sine_soak.yaml", "--id", "dsftsc_feso"]
+    log = f"{out}/soak.log"
+    with open(log, "w") as f:
+        p = subprocess.Popen(cmd, stdout=f, stderr=subprocess.STDOUT, env=env)
+        time.sleep(5)
+        rss_start = rss_kib(p.pid)
+        last = rss_start
+        while p.poll() is None:
+            try:
+                last = rss_kib(p.pid)
+            except OSError:
+                break
+            time.sleep(1)
+        if p.wait() != 0:
+            raise SystemExit(f"servo-node failed; see {log}")
+    m = node_summary(log)
+    print("| run | deadline misses | loop overruns | latency min / median / p99 / p99.9 / max (us) "
+          "| RSS at 5 s / at the end (MiB) |")
+    print("|---|---|---|---|---|")
+    print(f"| servo-node, sine 600 s | {m.group(1)} of {m.group(2)} | {m.group(3)} | "
+          f"{float(m.group(4)):.0f} / {float(m.group(5)):.0f} / {float(m.group(6)):.0f} / "
+          f"{float(m.group(7)):.0f} / {float(m.group(8)):.0f} | {rss_start / 1024:.1f} / {last / 1024:.1f} |")
+
+
+def main():
+    p = argparse.ArgumentParser()
+    p.add_argument("--root", required=True)
+    p.add_argument("--build", default=None)
+    p.add_argument("--soak", action="store_true")
+    a = p.parse_args()
+    a.bin = os.path.join(a.build or os.path.join(a.root, "build"), "bin")
+    os.chdir(a.root)
+    env = dict(os.environ)
+    env.setdefault("SERVO_DDS_DOMAIN", "191")
+    with tempfile.TemporaryDirectory(prefix="servo-node-bench.") as out:
+        if a.soak:
+            soak(a, env, out)
+        else:
+            compositions(a, env, out)
+            recording(a, env, out)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Real time at 1 kHz, the two compositions side by side (a benchmark, not a
+# test: the numbers depend on the machine and its load).
+#   bash bench/node/realtime_node.sh [--build DIR]          10 s sine on sim_realtime (processes)
+#                                                           and sim_node_realtime (servo-node):
+#                                                           misses, latency percentiles, RMSE
+#                                                           against lockstep, recording CPU
+#   bash bench/node/realtime_node.sh --soak [--build DIR]   600 000 cycles of servo-node: misses,
+#                                                           latency percentiles, RSS start/end
+set -euo pipefail
+root=$(cd "$(dirname "$0")/../.." && pwd)
+exec python3 "$root/bench/node/realtime_node.py" --root "$root" "$@"

@@ -1,0 +1,198 @@
+// Each component alone: one cycle's inputs in, its outputs checked.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "components/controller_component.h"
+#include "components/observer_component.h"
+#include "components/simulated_rig.h"
+#include "components/supervisor_component.h"
+#include "node_test_support.h"
+
+namespace servo::components {
+namespace {
+
+experiment::ExperimentConfig sine() {
+  return experiment::load_experiment(test::config_path("experiments/sine.yaml"));
+}
+
+SimulatedRig make_rig(const experiment::ExperimentConfig& e, DriveSideConfig drive = {}) {
+  return SimulatedRig(e.truth, e.disturbances, e.base_period, e.observer.b0, e.limits, drive,
+                      experiment::initial_state(e));
+}
+
+DriveCommandSample command(std::uint64_t cycle, double current, bool enable = true) {
+  DriveCommandSample c;
+  c.cycle = cycle;
+  c.current_command = current;
+  c.enable = enable;
+  c.current_mode = enable;
+  return c;
+}
+
+TEST(SimulatedRig, AppliesWhatTheDriveAcceptsAndCountsWhatItRefuses) {
+  const experiment::ExperimentConfig e = sine();
+  SimulatedRig rig = make_rig(e);
+  EXPECT_EQ(rig.next_cycle(), 0u);
+  EXPECT_EQ(rig.begin_cycle().cycle, 0u);  // cycle 0 is sampled without advancing
+  const DriveCommandSample accepted = command(0, 2.0);
+  rig.end_cycle(&accepted);
+  EXPECT_DOUBLE_EQ(rig.begin_cycle().measured_current, 2.0);
+  const DriveCommandSample disabled = command(1, 2.0, false);
+  rig.end_cycle(&disabled);
+  EXPECT_DOUBLE_EQ(rig.begin_cycle().measured_current, 0.0);
+  const DriveCommandSample implausible = command(2, 5000.0);
+  rig.end_cycle(&implausible);
+  EXPECT_DOUBLE_EQ(rig.begin_cycle().measured_current, 0.0);
+  const DriveCommandSample nan = command(3, std::numeric_limits<double>::quiet_NaN());
+  rig.end_cycle(&nan);
+  EXPECT_DOUBLE_EQ(rig.begin_cycle().measured_current, 0.0);
+  EXPECT_EQ(rig.drive_status().rejected_commands, 2u);
+  const DriveCommandSample clamped = command(4, 50.0);
+  rig.end_cycle(&clamped);
+  EXPECT_DOUBLE_EQ(rig.begin_cycle().measured_current, e.limits.current_limit);
+}
+
+TEST(SimulatedRig, HoldsALateCommandThenStopsTheMotor) {
+  const experiment::ExperimentConfig e = sine();
+  DriveSideConfig drive;
+  drive.command_timeout_periods = 3;
+  SimulatedRig rig = make_rig(e, drive);
+  rig.begin_cycle();
+  const DriveCommandSample c = command(0, 1.5);
+  rig.end_cycle(&c);
+  std::vector<double> applied;
+  for (int i = 0; i < 5; ++i) {
+    applied.push_back(rig.begin_cycle().measured_current);
+    rig.end_cycle(nullptr);
+  }
+  // Cycle 1 ran the command; the next two missing periods hold it, the third stops.
+  EXPECT_EQ(applied, (std::vector<double>{1.5, 1.5, 1.5, 0.0, 0.0}));
+}
+
+TEST(ObserverComponent, IntegratesContiguousSamplesAndRestartsAfterAGap) {
+  const experiment::ExperimentConfig e = sine();
+  ObserverComponent observer(e.observer, e.base_period, 5);
+  Feso direct(e.observer);
+  RigSample s;
+  s.measured.load_position = 0.3;
+  direct.reset(0.3);
+  observer.step(s);
+  for (std::uint64_t k = 1; k < 50; ++k) {
+    s.cycle = k;
+    s.measured.load_position = 0.3 + 1e-3 * static_cast<double>(k);
+    s.measured_current = 0.5;
+    direct.step(s.measured.load_position, s.measured_current, e.base_period);
+    const EstimateSample z = observer.step(s);
+    ASSERT_EQ(z.z, direct.estimate());
+    EXPECT_EQ(z.cycle, k);
+  }
+  EXPECT_EQ(observer.resets(), 1u);
+  s.cycle = 60;  // 11 cycles missing
+  s.measured.load_position = 1.0;
+  const EstimateSample after = observer.step(s);
+  EXPECT_EQ(observer.resets(), 2u);
+  EXPECT_EQ(observer.last_gap(), 11u);
+  EXPECT_DOUBLE_EQ(after.z[0], 1.0);
+  EXPECT_DOUBLE_EQ(after.z[4], 0.0);
+}
+
+TEST(ControllerComponent, DrivesOnlyWhenTheStatusSaysSoAndSeedsWhenItStarts) {
+  const experiment::ExperimentConfig e = sine();
+  ControllerComponent pid(service::controller_parameters(e, "pid"), e.base_period);
+  ControllerOutputSample out;
+  ControllerCycleInputs in;
+  in.rig.measured.load_position = e.reference.at(0).position;
+  EXPECT_FALSE(pid.step(in, out)) << "no Reference: nothing to compute";
+  ReferenceMessage r{0, 0.0, e.reference.at(0.0)};
+  in.reference = &r;
+  ASSERT_TRUE(pid.step(in, out));
+  EXPECT_TRUE(pid.driving()) << "every instance runs cycle 0";
+  EXPECT_EQ(out.controller_id.view(), "pid");
+  SupervisorStatusSample status;
+  status.announced_state = supervision::SupervisorState::kRunning;
+  status.announced_controller = supervision::ControllerId("dsftsc_feso");
+  in.status = &status;
+  for (std::uint64_t k = 1; k < 5; ++k) {
+    in.rig.cycle = k;
+    status.snapshot.cycle = k - 1;
+    r = {k, static_cast<double>(k) * e.base_period, e.reference.at(static_cast<double>(k) * 1e-3)};
+    ASSERT_TRUE(pid.step(in, out));
+    EXPECT_FALSE(pid.driving());
+    EXPECT_FALSE(pid.seeded_last_step());
+  }
+  status.announced_controller = supervision::ControllerId("pid");
+  in.rig.cycle = 5;
+  in.rig.measured_current = 0.7;
+  status.snapshot.cycle = 4;
+  ASSERT_TRUE(pid.step(in, out));
+  EXPECT_TRUE(pid.driving());
+  EXPECT_TRUE(pid.seeded_last_step());
+  // A stale status (not of k - 1) changes nothing.
+  in.rig.cycle = 7;
+  status.announced_controller = supervision::ControllerId("dsftsc_feso");
+  ASSERT_TRUE(pid.step(in, out));
+  EXPECT_TRUE(pid.driving());
+}
+
+TEST(ControllerComponent, InjectsTheConfiguredFault) {
+  const experiment::ExperimentConfig e = sine();
+  ControllerFaultInjection fault;
+  fault.kind = ControllerFaultInjection::Kind::kNan;
+  fault.from_cycle = 3;
+  ControllerComponent c(service::controller_parameters(e, "pid"), e.base_period, fault);
+  ControllerCycleInputs in;
+  ReferenceMessage r{0, 0.0, e.reference.at(0.0)};
+  in.reference = &r;
+  ControllerOutputSample out;
+  for (std::uint64_t k = 0; k < 5; ++k) {
+    in.rig.cycle = k;
+    ASSERT_TRUE(c.step(in, out));
+    EXPECT_EQ(std::isnan(out.outputs.current_command), k >= 3) << k;
+  }
+}
+
+TEST(SupervisorComponent, SendsTheReferenceAheadAndAnnouncesWhoDrives) {
+  const experiment::ExperimentConfig e = sine();
+  const service::SystemConfig system =
+      service::load_system(test::config_path("system/sim_node_lockstep.yaml"));
+  const auto own = service::load_supervisor_service_config(system.supervisor_config);
+  SupervisorComponent supervisor(service::supervisor_core_config(system, e, own, "dsftsc_feso"),
+                                 e.reference, e.base_period);
+  ReferenceMessage now;
+  ASSERT_TRUE(supervisor.reference_due(0, now)) << "the first Reference goes out at once";
+  EXPECT_EQ(now.cycle, 0u);
+  ControllerOutputSample o;
+  o.cycle = 0;
+  o.controller_id = supervision::ControllerId("dsftsc_feso");
+  o.outputs.current_command = 3.0;
+  SupervisorCycleInputs in;
+  in.cycle = 0;
+  in.rig_present = true;
+  in.outputs[0] = &o;
+  SupervisorCycleOutputs out;
+  supervisor.step(in, out);
+  EXPECT_EQ(out.next_reference.cycle, 1u);
+  EXPECT_DOUBLE_EQ(out.next_reference.value.position, e.reference.at(1e-3).position);
+  EXPECT_FALSE(supervisor.reference_due(1, now)) << "Reference(1) went out with decision 0";
+  EXPECT_TRUE(out.command.enable);
+  EXPECT_DOUBLE_EQ(out.command.current_command, 3.0);
+  EXPECT_EQ(out.status.announced_controller.view(), "dsftsc_feso");
+  EXPECT_EQ(out.status.announced_state, supervision::SupervisorState::kRunning);
+  // A controller sample of another cycle does not count: the watchdog holds,
+  // then hands over to the fallback, whose samples are fresh.
+  ControllerOutputSample pid;
+  pid.controller_id = supervision::ControllerId("pid");
+  in.outputs[static_cast<std::size_t>(supervisor.fallback())] = &pid;
+  for (std::uint64_t k = 1; k < 10; ++k) {
+    in.cycle = k;
+    pid.cycle = k;
+    supervisor.step(in, out);
+  }
+  EXPECT_EQ(supervisor.driving(), supervisor.fallback());
+  EXPECT_EQ(out.status.announced_controller.view(), "pid");
+}
+
+}  // namespace
+}  // namespace servo::components
