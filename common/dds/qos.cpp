@@ -45,6 +45,11 @@ fdds::DataWriterQos make_writer_qos(const EndpointQos& qos) {
   fdds::DataWriterQos out;
   apply_common(qos, out);
   out.publish_mode().kind = fdds::SYNCHRONOUS_PUBLISH_MODE;
+  if (qos.heartbeat_period.count() > 0) {
+    const auto ns = qos.heartbeat_period.count();
+    out.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(
+        static_cast<int32_t>(ns / 1'000'000'000), static_cast<uint32_t>(ns % 1'000'000'000));
+  }
   return out;
 }
 

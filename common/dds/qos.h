@@ -23,6 +23,10 @@ struct EndpointQos {
   DataSharing data_sharing = DataSharing::kOff;
   // How long a reliable write may block on a full history.
   std::chrono::nanoseconds max_blocking_time = std::chrono::milliseconds(1);
+  // Reliable writers: how often they ask readers to acknowledge; 0 keeps
+  // Fast DDS's default (3 s). A writer that waits for acknowledgements
+  // (servo-node's lockstep pacing) waits up to this long for each.
+  std::chrono::nanoseconds heartbeat_period{0};
 };
 
 // Volatile, keep-last, resource limits sized to depth, preallocated memory.

@@ -230,15 +230,22 @@ RunResult run_once(const service::SystemConfig& system, const experiment::Experi
   }
   // A controller may be lost only once the run has started.
   auto heartbeat_ready = [&](const ChildProcess*) { return run_started; };
-  children.push_back(std::make_unique<ChildProcess>("servo-supervisor", bin + "/servo-supervisor",
-                                                    with({"--id", active})));
-  children.push_back(
-      std::make_unique<ChildProcess>("servo-observer", bin + "/servo-observer", with({})));
-  for (const auto& id : system.controllers)
+  if (system.composition == service::SystemConfig::Composition::kSingleProcess) {
+    // servo-node hosts every component and answers for every service name.
     children.push_back(std::make_unique<ChildProcess>(
-        "servo-controller --id " + id, bin + "/servo-controller", with({"--id", id})));
-  children.push_back(std::make_unique<ChildProcess>(
-      system.rig_program, bin + "/" + system.rig_program, with({"--wait-for", "launch"})));
+        "servo-node", bin + "/servo-node", with({"--id", active, "--wait-for", "launch"})));
+  } else {
+    children.push_back(std::make_unique<ChildProcess>(
+        "servo-supervisor", bin + "/servo-supervisor", with({"--id", active})));
+    children.push_back(
+        std::make_unique<ChildProcess>("servo-observer", bin + "/servo-observer", with({})));
+    for (const auto& id : system.controllers)
+      children.push_back(std::make_unique<ChildProcess>(
+          "servo-controller --id " + id, bin + "/servo-controller", with({"--id", id})));
+    children.push_back(std::make_unique<ChildProcess>(
+        system.rig_program, bin + "/" + system.rig_program, with({"--wait-for", "launch"})));
+  }
+  // The clock of the run: the rig, or the node that hosts it.
   ChildProcess& rig = *children.back();
 
   auto fail = [&](const std::string& why) {

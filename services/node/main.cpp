@@ -140,7 +140,8 @@ int run_node(int argc, char** argv) {
     dds::Participant& participant = process.participant();
     // Lockstep delivers every sample (reliable, paced by acknowledgements);
     // real time is best effort like the services.
-    const dds::EndpointQos qos = service::bus_qos(system.mode, lockstep ? 64 : 8);
+    dds::EndpointQos qos = service::bus_qos(system.mode, lockstep ? 64 : 8);
+    qos.heartbeat_period = milliseconds(1);
     node::NodePublisher publisher(participant, system, qos);
     if (trace) publisher.set_trace(&trace->session());
     dds::Reader<OperatorCommand> operator_reader(participant, dds::topics::kOperatorCommand,

@@ -4,7 +4,7 @@ set(service_test_env
   "SERVO_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   "SERVO_SOURCE=${SERVO_SOURCE_DIR}")
 set(service_programs servo-experiment servo-launch servo-rig-sim servo-observer servo-controller
-    servo-supervisor)
+    servo-supervisor servo-node)
 
 function(add_service_test name script domain timeout)
   add_test(NAME services.${name}
@@ -16,6 +16,8 @@ function(add_service_test name script domain timeout)
 endfunction()
 
 add_service_test(lockstep_reproduces_in_process lockstep_equivalence.sh 150 600)
+add_service_test(node_lockstep_reproduces_in_process lockstep_equivalence.sh 157 300
+                 config/system/sim_node_lockstep.yaml)
 add_service_test(scripted_switch_is_bumpless scripted_switch.sh 151 300)
 add_service_test(bad_controller_is_clamped_then_trips bad_controller.sh 152 300)
 add_service_test(killed_controller_falls_back killed_controller.sh 153 300)

@@ -1,9 +1,11 @@
-# servo-launch on sim_lockstep with sine.yaml gives the same load position as
+# servo-launch on sim_lockstep (or the system file given: sim_node_lockstep
+# for servo-node) with sine.yaml gives the same load position as
 # servo-experiment at every sample (|diff| <= 1e-12 rad), for every
 # controller, and the same metrics.
 source "$(dirname "$0")/common.sh"
+system=${1:-config/system/sim_lockstep.yaml}
 "$SERVO_BIN/servo-experiment" --config config/experiments/sine.yaml --out "$scratch/inproc" --quiet
-timeout 500 "$SERVO_BIN/servo-launch" --system config/system/sim_lockstep.yaml \
+timeout 500 "$SERVO_BIN/servo-launch" --system "$system" \
   --experiment config/experiments/sine.yaml --out "$scratch/dds"
 python3 - "$scratch" <<'PY'
 import csv, json, sys
