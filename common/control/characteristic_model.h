@@ -16,12 +16,24 @@ struct ParameterBox {
                                      double sigma0_floor);
 };
 
+// What a ParameterBox is derived from, kept so that another period can
+// derive its own box.
+struct ParameterInterval {
+  double varpi = 50.0;  // 1/s
+  double o1 = 0.0, o2 = 0.0, o3 = 0.0;
+  double sigma0_floor = 1e-6;
+  ParameterBox box(double dt) const {
+    return ParameterBox::from_bandwidth(varpi, dt, o1, o2, o3, sigma0_floor);
+  }
+};
+
 struct CharacteristicModelParameters {
   double gamma1 = 0.2;       // Gamma_1, weight of the model estimation error
   double gamma2 = 0.05;      // Gamma_2, weight of the switching surface
   double eta = 0.95;         // eta > 0 regularises the normalisation
   double dead_zone = 0.005;  // iota of e_m, in model units of x
   ParameterBox box;
+  ParameterInterval interval;  // what `box` was derived from, when read from a file
   Eigen::Vector3d initial{1.9, -0.9, 1e-3};
 };
 

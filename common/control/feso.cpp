@@ -26,6 +26,10 @@ std::string feso_parameter_violation(const FesoParameters& p) {
     why << "max_bandwidth must be a finite value >= 0, got " << p.max_bandwidth;
     return why.str();
   }
+  if (p.compensation_delay_cycles != 0 && p.compensation_delay_cycles != 1) {
+    why << "compensation_delay_cycles must be 0 or 1, got " << p.compensation_delay_cycles;
+    return why.str();
+  }
   if (p.substeps < 1) {
     why << "substeps must be at least 1, got " << p.substeps;
     return why.str();
@@ -71,31 +75,49 @@ void Feso::step(double position, double current, double dt) {
   const int n = p_.substeps;
   const double h = dt / n;
   const double drive = p_.b0 * current;
-  const auto& g = p_.gains;
+  const bool newest = p_.update == FesoUpdate::kNewestMeasurement;
   for (int i = 1; i <= n; ++i) {
-    const double measured = last_position_ + (position - last_position_) * (i - 1) / n;
-    const double e = z_[0] - measured;
-    // |e|^{gamma_i} = |e|^gamma * (|e|^{gamma-1})^{i-1}: one pow per sub-step.
-    double inj[5] = {0, 0, 0, 0, 0};
-    const double mag = std::fabs(e);
-    if (mag > 0.0) {
-      const bool linear = mag < zone_;
-      const double base = linear ? zone_base_ : std::pow(mag, p_.gamma);
-      const double ratio = linear ? zone_ratio_ : base / mag;
-      double term = linear ? base * e / zone_ : (e > 0.0 ? base : -base);
-      for (int k = 0; k < 5; ++k) {
-        inj[k] = g[k] * term;
-        term *= ratio;
-      }
-    }
+    // The measurement at the start of the sub-step, or at its end.
+    const int at = newest ? i : i - 1;
+    const double measured = last_position_ + (position - last_position_) * at / n;
     const std::array<double, 5> z = z_;
-    z_[0] += h * (z[1] - inj[0]);
-    z_[1] += h * (z[2] - inj[1]);
-    z_[2] += h * (z[3] - inj[2]);
-    z_[3] += h * (z[4] + drive - inj[3]);
-    z_[4] += h * (-inj[4]);
+    if (newest) {
+      // Predict with the model part of eq. (8), then correct with y(k).
+      std::array<double, 5> predicted = z;
+      predicted[0] += h * z[1];
+      predicted[1] += h * z[2];
+      predicted[2] += h * z[3];
+      predicted[3] += h * (z[4] + drive);
+      double inj[5];
+      injections(predicted[0] - measured, inj);
+      for (int k = 0; k < 5; ++k) z_[k] = predicted[k] - h * inj[k];
+    } else {
+      double inj[5];
+      injections(z[0] - measured, inj);
+      z_[0] += h * (z[1] - inj[0]);
+      z_[1] += h * (z[2] - inj[1]);
+      z_[2] += h * (z[3] - inj[2]);
+      z_[3] += h * (z[4] + drive - inj[3]);
+      z_[4] += h * (-inj[4]);
+    }
   }
   last_position_ = position;
+}
+
+void Feso::injections(double e, double inj[5]) const {
+  // h_i sig^{gamma_i}(e), linear inside the zone.
+  // |e|^{gamma_i} = |e|^gamma * (|e|^{gamma-1})^{i-1}: one pow per sub-step.
+  for (int k = 0; k < 5; ++k) inj[k] = 0.0;
+  const double mag = std::fabs(e);
+  if (!(mag > 0.0)) return;
+  const bool linear = mag < zone_;
+  const double base = linear ? zone_base_ : std::pow(mag, p_.gamma);
+  const double ratio = linear ? zone_ratio_ : base / mag;
+  double term = linear ? base * e / zone_ : (e > 0.0 ? base : -base);
+  for (int k = 0; k < 5; ++k) {
+    inj[k] = p_.gains[k] * term;
+    term *= ratio;
+  }
 }
 
 }  // namespace servo

@@ -9,6 +9,16 @@ namespace servo {
 //   z5'  = -h5 sig^{gamma_5}(z1 - x1),  gamma_i = i*gamma - (i - 1).
 // z1..z4 estimate theta_d and its first three derivatives, z5 the lumped
 // disturbance f; the compensation is u_c = -z5 / b0 (eq. 20).
+
+// Which measurement a sample's update injects.
+//  - kPreviousMeasurement: explicit Euler from z(k-1) with the error
+//    z1(k-1) - y(k-1); z(k) then knows nothing of y(k) (one sample behind).
+//  - kNewestMeasurement: "update on arrival" (the current-estimator form):
+//    the model part of eq. (8) predicts z(k) from z(k-1) and u(k-1), then the
+//    injections correct it with the error z1_predicted(k) - y(k). Same cost
+//    (one fractional power a sub-step), same continuous-time limit.
+enum class FesoUpdate { kPreviousMeasurement, kNewestMeasurement };
+
 struct FesoParameters {
   std::array<double, 5> gains{250.0, 2.5e4, 1.25e6, 3.125e7, 3.125e8};  // h1..h5
   double gamma = 11.0 / 13.0;
@@ -23,6 +33,12 @@ struct FesoParameters {
   // the error at which the bandwidth would exceed it, with the gains the
   // fractional powers have there; 0 keeps eq. (8) exact at every error.
   double max_bandwidth = 0.0;  // rad/s
+  FesoUpdate update = FesoUpdate::kPreviousMeasurement;
+  // Cycles between the observer's update on RigState(k) and the controller
+  // that compensates with it: 1 (the controllers of cycle k use z(k-1), the
+  // observer off the critical path) or 0 (they use z(k)). Read by the loops
+  // that compose observer and controller, not by Feso itself.
+  int compensation_delay_cycles = 1;
   // The error below which the injections are linear (rad), 0 when none.
   double linear_zone() const;
 };
@@ -39,7 +55,9 @@ class Feso {
   void reset(double position);
   // One observer sample of length dt: the measured position moved from the
   // previous sample to `position` while `current` was applied. Explicit
-  // Euler over `substeps` steps. What keeps it stable at the sample rate is
+  // Euler over `substeps` steps; `update` says whether each sub-step
+  // injects the measurement at its start or (predict, then correct) at its
+  // end. What keeps it stable at the sample rate is
   // the bandwidth bound (max_bandwidth), not the step: the local gain
   // h_i |e|^(gamma_i - 1) of eq. (8) grows without bound as the error
   // shrinks, and no step is small enough for an unbounded gain fed by a
@@ -52,6 +70,9 @@ class Feso {
   const FesoParameters& parameters() const { return p_; }
 
  private:
+  // h_i sig^{gamma_i}(e) of eq. (8) for the error e = z1 - y.
+  void injections(double e, double inj[5]) const;
+
   FesoParameters p_;
   std::array<double, 5> z_{};
   double zone_ = 0.0;        // linear_zone()

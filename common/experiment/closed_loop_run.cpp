@@ -35,11 +35,12 @@ ClosedLoopRun::ClosedLoopRun(const ExperimentConfig& e, const CascadeParameters&
 
 TraceRow ClosedLoopRun::step() {
   const RigSample s = rig_.sample();
-  // The controller of cycle k compensates with the estimate of cycle k - 1:
-  // over DDS the observer then runs beside the controllers instead of
-  // before them, off the cycle's critical path (see servo-observer).
-  const double compensation = observer_.compensation_current();
-  if (s.cycle > 0) observer_.step(s.measured.load_position, s.measured_current, e_.base_period);
+  // With a compensation delay of 1 (the services' timing) the controller of
+  // cycle k compensates with the estimate of cycle k - 1: over DDS the
+  // observer then runs beside the controllers instead of before them, off
+  // the cycle's critical path (see servo-observer). With 0 it uses z(k).
+  const double compensation = observer_.on_sample(s.measured.load_position, s.measured_current,
+                                                  e_.base_period, s.cycle > 0);
 
   ControlInputs in;
   in.cycle = s.cycle;
@@ -57,8 +58,8 @@ TraceRow ClosedLoopRun::step() {
   if (tripped_) current = 0.0;
   rig_.apply(current);
   last_.rig = s;
-  last_.estimate = observer_.estimate();
-  last_.compensation_current = observer_.compensation_current();
+  last_.estimate = observer_.observer().estimate();
+  last_.compensation_current = observer_.observer().compensation_current();
   last_.reference = r;
   last_.controller = out;
   last_.drive_current = current;
@@ -74,7 +75,7 @@ TraceRow ClosedLoopRun::step() {
   row.speed_command = out.speed_command;
   row.current_command = current;
   row.error = out.position_error;
-  row.disturbance_estimate = observer_.disturbance();
+  row.disturbance_estimate = observer_.observer().disturbance();
   row.lumped_disturbance = s.lumped_disturbance;
   row.compensation_current = out.compensation_current;
   row.controller_current = out.current_command;

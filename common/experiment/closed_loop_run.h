@@ -3,7 +3,7 @@
 
 #include "control/cascade_controller.h"
 #include "control/drive_limiter.h"
-#include "control/feso.h"
+#include "control/feso_compensation.h"
 #include "control/rig_simulator.h"
 #include "experiment/experiment_config.h"
 #include "experiment/trace_row.h"
@@ -25,8 +25,9 @@ struct CycleSamples {
 // The whole closed loop composed in one process, one cycle at a time, in the
 // order the services run it over DDS: the rig samples, the observer updates
 // on that sample and the current applied during the last cycle, the
-// controller computes, the limiter (supervisor side) bounds the command, and
-// the rig applies it for one period.
+// controller computes (with the estimate of this cycle or of the last one,
+// as the observer's compensation_delay_cycles says), the limiter (supervisor
+// side) bounds the command, and the rig applies it for one period.
 class ClosedLoopRun {
  public:
   ClosedLoopRun(const ExperimentConfig& e, const CascadeParameters& controller);
@@ -41,7 +42,7 @@ class ClosedLoopRun {
  private:
   const ExperimentConfig& e_;
   RigSimulator rig_;
-  Feso observer_;
+  FesoCompensation observer_;
   CascadeController controller_;
   DriveLimiter limiter_;
   long cycles_;

@@ -63,6 +63,13 @@ FesoParameters read_feso(const ConfigNode& node) {
   p.b0 = node.positive("b0");
   p.substeps = static_cast<int>(node.integer_in("substeps", 1, 1000, p.substeps));
   p.max_bandwidth = node.number_in("max_bandwidth_rad_s", 0.0, 1e6, 0.0);
+  // Absent keys keep the timing the services run today.
+  p.update = node.choice("update", {"previous_measurement", "newest_measurement"},
+                         "previous_measurement") == "newest_measurement"
+                 ? FesoUpdate::kNewestMeasurement
+                 : FesoUpdate::kPreviousMeasurement;
+  p.compensation_delay_cycles =
+      static_cast<int>(node.integer_in("compensation_delay_cycles", 0, 1, 1));
   const std::string violation = feso_parameter_violation(p);
   if (!violation.empty()) node.fail("gains", violation);
   return p;
@@ -130,9 +137,12 @@ CharacteristicModelParameters read_characteristic_model(const ConfigNode& n, dou
   p.eta = n.positive("eta");
   p.dead_zone = n.number_in("dead_zone", 0.0, kInf);
   const ConfigNode box = n.child("interval");
-  p.box = ParameterBox::from_bandwidth(
-      box.positive("varpi"), period, box.number_in("o1", 0.0, kInf), box.number_in("o2", 0.0, kInf),
-      box.number_in("o3", 0.0, kInf), box.positive("sigma0_min"));
+  p.interval.varpi = box.positive("varpi");
+  p.interval.o1 = box.number_in("o1", 0.0, kInf);
+  p.interval.o2 = box.number_in("o2", 0.0, kInf);
+  p.interval.o3 = box.number_in("o3", 0.0, kInf);
+  p.interval.sigma0_floor = box.positive("sigma0_min");
+  p.box = p.interval.box(period);
   const std::vector<double> init = n.numbers("initial", 3);
   p.initial = {init[0], init[1], init[2]};
   for (int i = 0; i < 3; ++i) {

@@ -103,6 +103,29 @@ TEST_F(ConfigRefusal, ObserverGainsViolatingEquation9AreRefused) {
   EXPECT_NE(why.find("eq. (9)"), std::string::npos) << why;
 }
 
+TEST_F(ConfigRefusal, ObserverTimingIsReadAndRefusedStrictly) {
+  // The shipped timing, then the other one, then values that do not exist.
+  ExperimentConfig e = load_experiment((dir_ / "experiments/sine.yaml").string());
+  EXPECT_EQ(e.observer.update, FesoUpdate::kPreviousMeasurement);
+  EXPECT_EQ(e.observer.compensation_delay_cycles, 1);
+  replace("observer/paper_6_1.yaml", "update: previous_measurement", "update: newest_measurement");
+  replace("observer/paper_6_1.yaml", "compensation_delay_cycles: 1",
+          "compensation_delay_cycles: 0");
+  e = load_experiment((dir_ / "experiments/sine.yaml").string());
+  EXPECT_EQ(e.observer.update, FesoUpdate::kNewestMeasurement);
+  EXPECT_EQ(e.observer.compensation_delay_cycles, 0);
+  replace("observer/paper_6_1.yaml", "compensation_delay_cycles: 0",
+          "compensation_delay_cycles: 2");
+  std::string why = refusal();
+  EXPECT_NE(why.find("paper_6_1.yaml"), std::string::npos) << why;
+  EXPECT_NE(why.find("'feso.compensation_delay_cycles'"), std::string::npos) << why;
+  replace("observer/paper_6_1.yaml", "compensation_delay_cycles: 2",
+          "compensation_delay_cycles: 1");
+  replace("observer/paper_6_1.yaml", "update: newest_measurement", "update: corrector");
+  why = refusal();
+  EXPECT_NE(why.find("'feso.update'"), std::string::npos) << why;
+}
+
 TEST_F(ConfigRefusal, UnknownControllerIsRefused) {
   replace("experiments/sine.yaml", "[dsc, dsftsc, dsftsc_feso, pid]", "[dsc, lqr]");
   const std::string why = refusal();

@@ -1,5 +1,7 @@
 #include "control/feso.h"
 
+#include "control/feso_compensation.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -99,6 +101,84 @@ TEST(Feso, CompensationIsMinusZ5OverB0) {
   feso.reset(0.0);
   for (int k = 0; k < 100; ++k) feso.step(1e-3 * k, 0.0, 1e-3);
   EXPECT_DOUBLE_EQ(feso.compensation_current(), -feso.disturbance() / 1.15e6);
+}
+
+FesoParameters newest(FesoParameters p) {
+  p.update = FesoUpdate::kNewestMeasurement;
+  return p;
+}
+
+TEST(Feso, NewestMeasurementUpdateTracksAKnownLumpedDisturbance) {
+  EXPECT_LT(tracking_error(newest(gains_4_3()), {0.5, 2.0, 3e5}), 0.02);
+  EXPECT_LT(tracking_error(newest(gains_6_1()), {0.5, 2.0, 1.15e6}), 0.05);
+}
+
+// Feeds the same 500 samples of the known chain to the compensation of
+// `p`, then sample 501 as it is or with y(501) alone moved by 1e-4 rad, and
+// returns the compensation current each hands the controller of cycle 501.
+std::pair<double, double> compensation_at_perturbed_sample(const FesoParameters& p) {
+  const KnownChain chain{0.5, 2.0, p.b0};
+  const double dt = 1e-3;
+  FesoCompensation plain(p), perturbed(p);
+  plain.reset(0.0);
+  perturbed.reset(0.0);
+  for (int k = 1; k <= 500; ++k) {
+    plain.on_sample(chain.x(0, k * dt), chain.input((k - 1) * dt), dt, true);
+    perturbed.on_sample(chain.x(0, k * dt), chain.input((k - 1) * dt), dt, true);
+  }
+  const double y = chain.x(0, 501 * dt), u = chain.input(500 * dt);
+  return {plain.on_sample(y, u, dt, true), perturbed.on_sample(y + 1e-4, u, dt, true)};
+}
+
+TEST(FesoCompensation, WithDelay0AndTheNewestUpdateTheCurrentDependsOnYk) {
+  for (FesoParameters p : {gains_4_3(), gains_6_1()}) {
+    p = newest(p);
+    p.compensation_delay_cycles = 0;
+    const auto [plain, perturbed] = compensation_at_perturbed_sample(p);
+    EXPECT_NE(plain, perturbed);
+    // A larger y means the observer lags: z5 (and so -z5/b0) must rise.
+    EXPECT_LT(perturbed, plain);
+  }
+}
+
+TEST(FesoCompensation, TheShippedTimingIgnoresYkAndYkMinus1) {
+  // update on y(k-1) and one cycle of delay: y(k) reaches the current of
+  // cycle k+2 at the earliest. Either one alone also misses y(k).
+  for (const auto& [update, delay] : {std::pair{FesoUpdate::kPreviousMeasurement, 1},
+                                      std::pair{FesoUpdate::kPreviousMeasurement, 0},
+                                      std::pair{FesoUpdate::kNewestMeasurement, 1}}) {
+    FesoParameters p = gains_6_1();
+    p.update = update;
+    p.compensation_delay_cycles = delay;
+    const auto [plain, perturbed] = compensation_at_perturbed_sample(p);
+    EXPECT_EQ(plain, perturbed);
+  }
+}
+
+TEST(FesoCompensation, HandsOutTheEstimateOfTheRightCycle) {
+  FesoParameters p = gains_6_1();
+  Feso reference(p);
+  FesoCompensation delayed(p);
+  reference.reset(0.0);
+  delayed.reset(0.0);
+  double before = reference.compensation_current();
+  for (int k = 1; k <= 50; ++k) {
+    const double got = delayed.on_sample(1e-3 * k, 0.01, 1e-3, true);
+    EXPECT_EQ(got, before);  // z(k-1)
+    reference.step(1e-3 * k, 0.01, 1e-3);
+    before = reference.compensation_current();
+  }
+  p.compensation_delay_cycles = 0;
+  FesoCompensation same(p);
+  same.reset(0.0);
+  EXPECT_EQ(same.on_sample(0.0, 0.0, 1e-3, false), 0.0);  // no update: the reset estimate
+  EXPECT_EQ(same.on_sample(1e-3, 0.01, 1e-3, true), same.observer().compensation_current());
+}
+
+TEST(Feso, RefusesACompensationDelayOtherThan0Or1) {
+  FesoParameters p = gains_6_1();
+  p.compensation_delay_cycles = 2;
+  EXPECT_NE(feso_parameter_violation(p).find("compensation_delay_cycles"), std::string::npos);
 }
 
 TEST(Feso, PaperGainsSatisfyEquation9) {
