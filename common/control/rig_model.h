@@ -55,7 +55,8 @@ class RigModel {
   double load_snap(const PlantState& s, const RigInputs& in) const;
   // The lumped disturbance of eq. (6) for a nominal b0: f = x4' - b0 u.
   double lumped_disturbance(const PlantState& s, const RigInputs& in, double b0) const;
-  // Kinetic energy plus the energy stored in the backlash spring.
+  // Kinetic energy of the two inertias only: the energy stored in the
+  // backlash spring is not included (the energy-balance test adds it).
   double kinetic_energy(const PlantState& s) const;
 
   const RigParameters& parameters() const { return p_; }

@@ -53,14 +53,17 @@ Score score_tracking(const ExperimentConfig& e, const std::string& id, const Tra
 
 Score score_modeling(const ExperimentConfig& e, const std::string& id, const Trace& trace) {
   const double to_deg = units::kDegPerRad / e.modeling.units.position_scale;
-  ErrorStatistics all;
-  double max_after = 0.0, sigma0_before = 0.0, sigma0_min_after = 0.0;
+  ErrorStatistics all, output_all;
+  double max_after = 0.0, sigma0_before = 0.0, sigma0_min_after = 0.0, output_max_after = 0.0;
   bool after_seen = false;
   for (const TraceRow& r : trace) {
     const double err = r.prediction_error * to_deg;
+    const double output_err = r.model_output_error * to_deg;
     all.add(err);
+    output_all.add(output_err);
     if (r.t >= e.modeling.error_after) {
       max_after = std::fmax(max_after, std::fabs(err));
+      output_max_after = std::fmax(output_max_after, std::fabs(output_err));
       sigma0_min_after = after_seen ? std::fmin(sigma0_min_after, r.sigma0) : r.sigma0;
       after_seen = true;
     } else {
@@ -73,6 +76,9 @@ Score score_modeling(const ExperimentConfig& e, const std::string& id, const Tra
   s.values = {{"cm_error_rms_deg", all.rmse()},
               {"cm_error_max_deg", all.max_abs()},
               {"cm_error_max_after_disturbance_deg", max_after},
+              {"cm_output_error_rms_deg", output_all.rmse()},
+              {"cm_output_error_max_deg", output_all.max_abs()},
+              {"cm_output_error_max_after_disturbance_deg", output_max_after},
               {"rho1", last.rho1},
               {"rho2", last.rho2},
               {"sigma0", last.sigma0},

@@ -17,7 +17,9 @@ struct Score {
 
 // rmse/mae in degrees and radians, and for steps settling time, SMAE, DMAE.
 Score score_tracking(const ExperimentConfig& e, const std::string& id, const Trace& trace);
-// Characteristic model prediction error and the final estimates.
+// The characteristic model's one-step prediction error (cm_error_*), the paper's
+// modeling error of the model run free on the same input (cm_output_error_*)
+// and the final estimates.
 Score score_modeling(const ExperimentConfig& e, const std::string& id, const Trace& trace);
 
 // {"experiment": NAME, "controllers": {ID: {...}}}

@@ -25,6 +25,9 @@ struct TraceRow {
   double epsilon = 0.0, varsigma = 0.0;
   double prediction_error = 0.0;  // characteristic model, model units
   int fault = 0;                  // 1 once the supervisor has tripped
+  // Plant output minus the characteristic model run free on the same input
+  // (section 4.3's modeling error), model units; modeling runs only.
+  double model_output_error = 0.0;
 };
 
 using Trace = std::vector<TraceRow>;
