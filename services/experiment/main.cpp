@@ -15,6 +15,7 @@
 #include "bridge/experiment_trace.h"
 #include "config/config_node.h"
 #include "experiment/closed_loop_run.h"
+#include "experiment/comparisons.h"
 #include "experiment/experiment_config.h"
 #include "experiment/open_loop_runs.h"
 #include "experiment/scores.h"
@@ -26,13 +27,15 @@ constexpr const char* kUsage =
     "usage: servo-experiment --config config/experiments/NAME.yaml --out DIR\n"
     "                        [--controllers id,id,...] [--position-period SECONDS]\n"
     "                        [--speed-ki A_PER_RAD] [--trace FILE.mcap [--plots DIR]]\n"
-    "                        [--quiet]\n"
+    "                        [--compare] [--quiet]\n"
     "Runs every controller listed in the experiment file in one process and writes\n"
     "DIR/metrics.json and DIR/<controller>.csv (SI units), then prints a table.\n"
     "--position-period and --speed-ki override every controller of the file.\n"
     "--trace FILE.mcap records every cycle of each closed-loop run (the servo topics, in\n"
     "simulated time from 0) to one MCAP file a controller: FILE_<controller>.mcap.\n"
-    "--plots DIR then writes servo-plot's PNGs of each trace to DIR.\n";
+    "--plots DIR then writes servo-plot's PNGs of each trace to DIR.\n"
+    "--compare also runs the clean comparisons (FESO timing, b0 paper/matched, P/PI speed\n"
+    "loop, position periods with their own box), prints them and writes DIR/comparisons.json.\n";
 
 struct Options {
   std::string config, out, trace, plots;
@@ -40,6 +43,7 @@ struct Options {
   double position_period = 0.0;
   double speed_ki = -1.0;
   bool quiet = false;
+  bool compare = false;
 };
 
 std::vector<std::string> split(const std::string& s) {
@@ -79,6 +83,8 @@ bool parse(int argc, char** argv, Options& o) {
       o.trace = value("--trace");
     } else if (a == "--plots") {
       o.plots = value("--plots");
+    } else if (a == "--compare") {
+      o.compare = true;
     } else if (a == "--quiet") {
       o.quiet = true;
     } else {
@@ -162,6 +168,11 @@ int main(int argc, char** argv) {
     }
     write_metrics_json(opt.out + "/metrics.json", e.name, scores);
     if (!opt.quiet) std::fputs(format_table(e.name, scores).c_str(), stdout);
+    if (opt.compare) {
+      const Comparisons comparisons = run_comparisons(e);
+      write_comparisons_json(opt.out + "/comparisons.json", comparisons);
+      if (!opt.quiet) std::fputs(format_comparisons(comparisons).c_str(), stdout);
+    }
     for (const std::string& path : traces) {
       spdlog::info("trace {}", path);
       if (opt.plots.empty()) continue;

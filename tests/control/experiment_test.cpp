@@ -6,6 +6,7 @@
 
 #include "control/units.h"
 #include "experiment/closed_loop_run.h"
+#include "experiment/comparisons.h"
 #include "experiment/experiment_config.h"
 #include "experiment/open_loop_runs.h"
 #include "experiment/scores.h"
@@ -69,6 +70,77 @@ TEST(Experiments, OpenLoopCurrentAcceleratesTheRig) {
   const TraceRow at_two = t[1999];
   EXPECT_GT(at_two.motor_speed, 100.0);
   EXPECT_NEAR(at_two.motor_position / e.truth.gear_ratio, at_two.load_position, 0.01);
+}
+
+// The bar, whichever FESO timing the defaults become: the paper's
+// Table 2 figures for DSFTSC+FESO.
+TEST(Experiments, DsftscFesoMeetsThePapersSineFiguresWithEveryFesoTiming) {
+  const ExperimentConfig shipped = load("sine");
+  for (const FesoUpdate update :
+       {FesoUpdate::kPreviousMeasurement, FesoUpdate::kNewestMeasurement}) {
+    for (const int delay : {0, 1}) {
+      ExperimentConfig e = shipped;
+      e.observer.update = update;
+      e.observer.compensation_delay_cycles = delay;
+      const Score s = run(e, "dsftsc_feso");
+      EXPECT_LE(s.get("rmse_deg"), 0.0336) << static_cast<int>(update) << " delay " << delay;
+      EXPECT_LE(s.get("mae_deg"), 0.189) << static_cast<int>(update) << " delay " << delay;
+    }
+  }
+}
+
+TEST(Experiments, TheNewestTimingChangesTheRunAndDelay0UsesIt) {
+  ExperimentConfig e = load("sine");
+  const Trace shipped = run_closed_loop(e, e.controllers[2]);
+  e.observer.update = FesoUpdate::kNewestMeasurement;
+  e.observer.compensation_delay_cycles = 0;
+  const Trace newest = run_closed_loop(e, e.controllers[2]);
+  ASSERT_EQ(shipped.size(), newest.size());
+  // Cycle 1: the shipped loop still compensates with the reset estimate
+  // (0); delay 0 already with the estimate updated on RigState(1).
+  EXPECT_EQ(shipped[1].compensation_current, 0.0);
+  EXPECT_NE(newest[1].compensation_current, 0.0);
+  EXPECT_NE(shipped.back().load_position, newest.back().load_position);
+}
+
+TEST(Experiments, APositionPeriodGetsItsOwnBoxAndInitialEstimate) {
+  const ExperimentConfig e = load("sine");
+  const CascadeParameters& c = e.controllers[2];
+  for (const double period : {0.005, 0.01, 0.02, 0.04}) {
+    for (const double varpi : {50.0, 100.0}) {
+      bool clipped = true;
+      const CascadeParameters at = at_position_period(c, period, e.base_period, varpi, &clipped);
+      EXPECT_EQ(at.position_period_cycles, static_cast<int>(std::lround(period / 1e-3)));
+      const ParameterBox box = ParameterBox::from_bandwidth(varpi, period, 0.0, 0.0, 0.0, 1e-6);
+      EXPECT_NEAR((at.model.box.lower - box.lower).norm(), 0.0, 1e-12) << period;
+      EXPECT_NEAR((at.model.box.upper - box.upper).norm(), 0.0, 1e-12) << period;
+      // varpi = 100 /s is above the speed loop's 1/T (~106 /s at 1 ms, less
+      // at these periods): the prior lies inside its box.
+      if (varpi == 100.0) {
+        EXPECT_FALSE(clipped) << period;
+      }
+    }
+  }
+  // At 20 ms the derived prior is close to the file's hand-derived one.
+  const CascadeParameters at20 = at_position_period(c, 0.02, e.base_period, 50.0, nullptr);
+  EXPECT_NEAR(at20.model.initial(0), c.model.initial(0), 0.05);
+  EXPECT_NEAR(at20.model.initial(2), c.model.initial(2), 0.1 * c.model.initial(2));
+}
+
+TEST(Experiments, MatchedB0IsTheNominalRigsB) {
+  const ExperimentConfig e = load("sine");
+  // c_t c_s n / (J_m J_d) for the test rig: 1.11 * 20 * 170 / (0.000464 * 10.7).
+  EXPECT_NEAR(matched_b0(e), 1.11 * 20 * 170 / (0.000464 * 10.7), 1e-6);
+  EXPECT_NEAR(e.observer.b0 / matched_b0(e), 1.51, 0.01);
+}
+
+TEST(Experiments, ModelingRunsReportThePapersModelingError) {
+  const ExperimentConfig e = load("modeling_step");
+  const Score s = score_modeling(e, "cm_feso", run_modeling(e, true));
+  // Wired and finite, and a different figure from the one-step error.
+  EXPECT_TRUE(std::isfinite(s.get("cm_output_error_rms_deg")));
+  EXPECT_GT(s.get("cm_output_error_rms_deg"), 0.0);
+  EXPECT_NE(s.get("cm_output_error_rms_deg"), s.get("cm_error_rms_deg"));
 }
 
 TEST(Experiments, AreDeterministic) {
