@@ -8,7 +8,7 @@ defaults:
   current_limit_a: 20
   # The speed loop inside the characteristic model's "plant". Proportional
   # only by default: with integral action the FESO's benefit disappears and
-  # DSFTSC limit-cycles after the step's slew (see README, "Ki on/off").
+  # DSFTSC limit-cycles after the step's slew (README, "Clean comparisons").
   # kp gives a ~100 rad/s crossover on the rigid inertia.
   speed_loop:
     kp_a_per_rad_s: 0.08
@@ -30,7 +30,7 @@ characteristic_model:
   gamma2: 0.05
   eta: 0.95
   dead_zone: 0.005               # iota of e_m (the "mu = 0.005" of 6.1), degrees
-  interval:                      # section 4.2, with w = 50 /s
+  interval:                      # section 4.2; the paper gives no varpi: 50 /s
     varpi: 50
     o1: 0.0
     o2: 0.0
@@ -38,7 +38,9 @@ characteristic_model:
     sigma0_min: 1.0e-6
   # A speed loop with time constant T and an integrator give, at period dt,
   # rho1 = 1 + a, rho2 = -a, sigma0 = (1 - a) dt * 0.0353 deg/(RPM s) with
-  # a = exp(-dt/T); T ~ 10 ms and dt = 20 ms give these.
+  # a = exp(-dt/T); T ~ 10 ms and dt = 20 ms give these (the exact prior,
+  # T = 9.4 ms: [1.119, -0.119, 6.2e-4]; control/characteristic_model_prior.h,
+  # which servo-experiment --compare uses for other periods).
   initial: [1.15, -0.15, 6.0e-4]
 dsc:
   k1: 60
