@@ -5,7 +5,8 @@
 namespace servo::components {
 
 NodeCycle::NodeCycle(Rig& rig, ObserverComponent observer,
-                     std::vector<ControllerComponent> controllers, SupervisorComponent supervisor)
+                     std::vector<ControllerComponent> controllers, SupervisorComponent supervisor,
+                     int compensation_delay_cycles)
     : rig_(rig),
       observer_(std::move(observer)),
       controllers_(std::move(controllers)),
@@ -14,6 +15,9 @@ NodeCycle::NodeCycle(Rig& rig, ObserverComponent observer,
       controllers_.size() > static_cast<std::size_t>(supervision::kMaxControllers))
     throw std::invalid_argument("servo-node hosts 1 to 8 controllers");
   record_.controller_count = static_cast<int>(controllers_.size());
+  if (compensation_delay_cycles != 0 && compensation_delay_cycles != 1)
+    throw std::invalid_argument("the compensation delay is 0 or 1 cycles");
+  estimate_first_ = compensation_delay_cycles == 0;
 }
 
 void NodeCycle::set_timing(std::uint32_t deadline_misses, double command_latency_us) {
@@ -39,8 +43,14 @@ const NodeCycleRecord& NodeCycle::step(const supervision::OperatorRequest& reque
   ControllerCycleInputs in;
   in.rig = r.rig;
   in.reference = &r.reference;
-  // The estimate and the status of the previous cycle, as the services use.
-  in.estimate = have_previous_ ? &previous_estimate_ : nullptr;
+  // The estimate of this cycle (delay 0) or of the previous one, and the
+  // status after the previous cycle, as the services use them.
+  if (estimate_first_) {
+    r.estimate = observer_.step(r.rig);
+    in.estimate = &r.estimate;
+  } else {
+    in.estimate = have_previous_ ? &previous_estimate_ : nullptr;
+  }
   in.status = have_previous_ ? &previous_status_ : nullptr;
   SupervisorCycleInputs s;
   s.cycle = k;
@@ -52,7 +62,7 @@ const NodeCycleRecord& NodeCycle::step(const supervision::OperatorRequest& reque
     r.output_present[i] = controllers_[i].step(in, r.outputs[i]);
     s.outputs[i] = r.output_present[i] ? &r.outputs[i] : nullptr;
   }
-  r.estimate = observer_.step(r.rig);
+  if (!estimate_first_) r.estimate = observer_.step(r.rig);
   s.request = request;
 
   SupervisorCycleOutputs out;

@@ -32,14 +32,19 @@ struct NodeCycleRecord {
 // The cycle of servo-node: the components of every service called in the
 // order the services run over DDS, with no DDS in between:
 //   rig sample k -> every controller (Reference(k), the estimate of k - 1,
-//   the status after k - 1) -> observer on sample k -> supervisor -> rig.
+//   the status after k - 1) -> observer on sample k -> supervisor -> rig
+// (with a compensation delay of 0 the observer runs before the controllers).
 // Every sample a controller gets is the one its service would wait for, so
 // a lockstep run over DDS and this cycle compute the same numbers. Pure:
 // no DDS, clocks or I/O, and step() allocates nothing.
 class NodeCycle {
  public:
+  // compensation_delay_cycles (the observer file's): 1, the controllers of
+  // cycle k use the estimate of k - 1, as over DDS; 0, the observer runs
+  // first and they use the estimate of k (in one process it costs the
+  // cycle only the observer's step).
   NodeCycle(Rig& rig, ObserverComponent observer, std::vector<ControllerComponent> controllers,
-            SupervisorComponent supervisor);
+            SupervisorComponent supervisor, int compensation_delay_cycles = 1);
 
   // One cycle; `request` is the operator's, applied at this cycle boundary.
   const NodeCycleRecord& step(const supervision::OperatorRequest& request);
@@ -63,6 +68,7 @@ class NodeCycle {
   bool have_next_reference_ = false;
   std::uint32_t deadline_misses_ = 0;
   double command_latency_us_ = 0.0;
+  bool estimate_first_ = false;
 };
 
 }  // namespace servo::components

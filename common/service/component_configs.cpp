@@ -74,6 +74,15 @@ supervision::SupervisorConfig supervisor_core_config(const SystemConfig& system,
   return c;
 }
 
+void check_per_process_compensation_delay(const experiment::ExperimentConfig& e) {
+  if (e.observer.compensation_delay_cycles != 1)
+    throw config::ConfigError(
+        e.observer_file, "feso.compensation_delay_cycles",
+        "the per-process services use the estimate of the previous cycle (delay 1); a delay of 0 "
+        "puts the observer on the critical path, which servo-node (composition: "
+        "single_process) does");
+}
+
 CascadeParameters controller_parameters(const experiment::ExperimentConfig& e,
                                         const std::string& id) {
   const experiment::ControllerSet set =

@@ -46,6 +46,11 @@ supervision::SupervisorConfig supervisor_core_config(const SystemConfig& system,
                                                      const SupervisorServiceConfig& own,
                                                      const std::string& initial_controller);
 
+// The per-process services compensate with the estimate of the previous
+// cycle (the observer runs beside the controllers): a compensation delay of
+// 0 is refused, naming the observer file, as only servo-node can honour it.
+void check_per_process_compensation_delay(const experiment::ExperimentConfig& e);
+
 // The controller `id` of the experiment's controller set.
 CascadeParameters controller_parameters(const experiment::ExperimentConfig& e,
                                         const std::string& id);

@@ -51,6 +51,7 @@ int run_controller(int argc, char** argv) {
         own = service::load_controller_service_config(
             args.config.empty() ? system.controller_config_for(args.id) : args.config);
         e = experiment::load_experiment(args.experiment);
+        service::check_per_process_compensation_delay(e);
         params = service::controller_parameters(e, args.id);
       }))
     return 2;

@@ -171,7 +171,8 @@ int run_node(int argc, char** argv) {
     components::NodeCycle cycle(
         rig, components::ObserverComponent(e.observer, e.base_period, c.observer.gap_reset_periods),
         std::move(controllers),
-        components::SupervisorComponent(c.supervisor_core, e.reference, e.base_period));
+        components::SupervisorComponent(c.supervisor_core, e.reference, e.base_period),
+        e.observer.compensation_delay_cycles);
 
     // A second of cycles: the publisher may stall that long before a cycle
     // is dropped from the topics (counted); the cycle itself never waits in

@@ -12,13 +12,13 @@
 namespace servo::components {
 namespace {
 
-TEST(NodeCycle, LockstepReproducesTheInProcessRunForEveryController) {
-  const experiment::ExperimentConfig e =
-      experiment::load_experiment(test::config_path("experiments/sine.yaml"));
+// Every controller of `e` as the active one: the node's load position and
+// drive current equal the in-process run's, and so does the RMSE.
+void expect_node_reproduces_in_process(const experiment::ExperimentConfig& e) {
   int compared = 0;
   for (const auto& params : e.controllers) {
     const experiment::Trace reference = experiment::run_closed_loop(e, params);
-    test::Node node("system/sim_node_lockstep.yaml", "experiments/sine.yaml", params.id);
+    test::Node node("system/sim_node_lockstep.yaml", e, params.id);
     ASSERT_EQ(static_cast<long>(reference.size()), node.e.cycles());
     experiment::Trace trace;
     double worst = 0.0, worst_current = 0.0;
@@ -40,6 +40,19 @@ TEST(NodeCycle, LockstepReproducesTheInProcessRunForEveryController) {
     ++compared;
   }
   EXPECT_EQ(compared, 4);
+}
+
+TEST(NodeCycle, LockstepReproducesTheInProcessRunForEveryController) {
+  expect_node_reproduces_in_process(
+      experiment::load_experiment(test::config_path("experiments/sine.yaml")));
+}
+
+TEST(NodeCycle, CompensatesOnTheNewestEstimateLikeTheInProcessRun) {
+  experiment::ExperimentConfig e =
+      experiment::load_experiment(test::config_path("experiments/step_disturbance.yaml"));
+  e.observer.update = FesoUpdate::kNewestMeasurement;
+  e.observer.compensation_delay_cycles = 0;
+  expect_node_reproduces_in_process(e);
 }
 
 TEST(NodeCycle, AWholeCycleAllocatesNothing) {

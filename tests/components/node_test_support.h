@@ -25,9 +25,13 @@ struct Node {
   std::unique_ptr<NodeCycle> cycle;
 
   Node(const std::string& system_file, const std::string& experiment_file,
+       const std::string& active)
+      : Node(system_file, experiment::load_experiment(config_path(experiment_file)), active) {}
+
+  Node(const std::string& system_file, const experiment::ExperimentConfig& experiment,
        const std::string& active) {
     system = service::load_system(config_path(system_file));
-    e = experiment::load_experiment(config_path(experiment_file));
+    e = experiment;
     rig = std::make_unique<SimulatedRig>(
         e.truth, e.disturbances, e.base_period, e.observer.b0, e.limits,
         service::load_drive_side_config(system.rig_config), experiment::initial_state(e));
@@ -42,7 +46,8 @@ struct Node {
             service::load_observer_service_config(system.observer_config).gap_reset_periods),
         std::move(controllers),
         SupervisorComponent(service::supervisor_core_config(system, e, own, active), e.reference,
-                            e.base_period));
+                            e.base_period),
+        e.observer.compensation_delay_cycles);
   }
 };
 
