@@ -25,6 +25,8 @@ void validate(const SupervisorConfig& c) {
   if (!positive(c.period)) refuse("period must be > 0");
   if (!std::isfinite(c.overspeed_trip_time) || c.overspeed_trip_time < 0.0)
     refuse("overspeed_trip_time must be >= 0");
+  if (!std::isfinite(c.hard_overspeed_fraction) || c.hard_overspeed_fraction < 1.0)
+    refuse("hard_overspeed_fraction must be >= 1 (a fraction of limits.speed_limit)");
   if (c.watchdog_periods < 1) refuse("watchdog_periods must be >= 1");
   if (c.controllers.empty()) refuse("controllers is empty");
   if (c.controllers.size() > static_cast<std::size_t>(kMaxControllers))
@@ -42,6 +44,15 @@ void validate(const SupervisorConfig& c) {
     refuse("initial_controller '" + c.initial_controller + "' is not a known controller");
   if (!c.fallback_controller.empty() && !known(c, c.fallback_controller))
     refuse("fallback_controller '" + c.fallback_controller + "' is not a known controller");
+  for (std::size_t i = 0; i < c.controllers_needing_observer.size(); ++i) {
+    const std::string& id = c.controllers_needing_observer[i];
+    if (!known(c, id))
+      refuse("controllers_needing_observer[" + std::to_string(i) + "]: '" + id +
+             "' is not a known controller");
+    if (std::count(c.controllers_needing_observer.begin(), c.controllers_needing_observer.end(),
+                   id) > 1)
+      refuse("controllers_needing_observer: '" + id + "' is listed twice");
+  }
   // A bound below the limit would reject commands that should be clamped.
   if (!std::isfinite(c.reject_current) || c.reject_current < c.limits.current_limit)
     refuse("reject_current must be >= limits.current_limit");

@@ -20,12 +20,19 @@ struct ScriptedSwitch {
 // supervisor copies what it needs into fixed storage.
 struct SupervisorConfig {
   DriveLimits limits;
-  double period = 0.001;                 // s, one step() per period
-  double overspeed_trip_time = 0.05;     // s over the speed limit before FAULT
+  double period = 0.001;              // s, one step() per period
+  double overspeed_trip_time = 0.05;  // s over the speed limit before FAULT
+  // One rig sample with |w_m| above this fraction of limits.speed_limit is a
+  // FAULT at once, beside the sustained trip above (>= 1).
+  double hard_overspeed_fraction = 1.10;
   int watchdog_periods = 5;              // N consecutive bad periods before acting
   std::vector<std::string> controllers;  // known ids, at most kMaxControllers, <= 31 chars
   std::string initial_controller;        // must be one of `controllers`
   std::string fallback_controller;       // empty: a watchdog event is a safe stop
+  // Controllers whose law uses the observer's estimate (the FESO
+  // compensation): when the observer is lost they hand over to the fallback,
+  // which then must not be one of them, or the supervisor stops.
+  std::vector<std::string> controllers_needing_observer;
   // Beyond these a command is garbage (like NaN), not merely too large.
   double reject_current = 1000.0;                 // A
   std::optional<double> reject_speed;             // rad/s; unset: 10 x limits.speed_limit

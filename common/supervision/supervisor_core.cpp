@@ -1,6 +1,7 @@
 #include "supervision/supervisor_core.h"
 
 #include <cmath>
+#include <cstdarg>
 #include <cstdio>
 #include <cstring>
 
@@ -19,12 +20,38 @@ const SupervisorConfig& validated(const SupervisorConfig& config) {
   return config;
 }
 
+const char* to_string(OperatorAction action) {
+  switch (action) {
+    case OperatorAction::kNone:
+      return "none";
+    case OperatorAction::kArm:
+      return "arm";
+    case OperatorAction::kStart:
+      return "start";
+    case OperatorAction::kDisarm:
+      return "disarm";
+    case OperatorAction::kResetFault:
+      return "reset_fault";
+    case OperatorAction::kSwitchController:
+      return "switch_controller";
+  }
+  return "?";
+}
+
+int length_of(std::string_view text) { return static_cast<int>(text.size()); }
+
+// The drive's reason, or a placeholder when it gave none.
+std::string_view drive_reason(const DriveStatusInput& drive) {
+  return drive.reason.empty() ? std::string_view("no reason given") : drive.reason;
+}
+
 }  // namespace
 
 SupervisorCore::SupervisorCore(const SupervisorConfig& config)
     : limits_(validated(config).limits),
       period_(config.period),
       overspeed_trip_time_(config.overspeed_trip_time),
+      hard_overspeed_speed_(config.hard_overspeed_fraction * config.limits.speed_limit),
       watchdog_periods_(config.watchdog_periods),
       reject_current_(config.reject_current),
       reject_speed_(config.effective_reject_speed()),
@@ -33,6 +60,8 @@ SupervisorCore::SupervisorCore(const SupervisorConfig& config)
   for (int i = 0; i < controller_count_; ++i)
     ids_[static_cast<std::size_t>(i)] =
         ControllerId(config.controllers[static_cast<std::size_t>(i)]);
+  for (const std::string& id : config.controllers_needing_observer)
+    needs_observer_[static_cast<std::size_t>(controller_index(id))] = true;
   active_ = controller_index(config.initial_controller);
   fallback_ =
       config.fallback_controller.empty() ? -1 : controller_index(config.fallback_controller);
@@ -44,6 +73,7 @@ SupervisorCore::SupervisorCore(const SupervisorConfig& config)
     }
     script_[static_cast<std::size_t>(script_count_++)] = ScriptEntry{s.cycle, controller};
   }
+  // Once, here: a faulted or reset core waits for arm and start.
   if (config.auto_run) enter_running();
   update_status(0);
 }
@@ -65,8 +95,27 @@ SupervisorCore::Verdict SupervisorCore::judge(const ControllerSampleInput& s,
   return Verdict::kUsable;
 }
 
+bool SupervisorCore::observer_fresh(const SupervisorInputs& in) const {
+  return in.observer.present && in.observer.cycle <= in.cycle && in.cycle - in.observer.cycle <= 1;
+}
+
+bool SupervisorCore::observer_available() const {
+  return observer_stale_periods_ < watchdog_periods_;
+}
+
+bool SupervisorCore::controller_available(int controller) const {
+  return unusable_periods_[static_cast<std::size_t>(controller)] < watchdog_periods_;
+}
+
+bool SupervisorCore::fallback_can_take_over() const {
+  return fallback_ >= 0 && controller_available(fallback_) &&
+         (!needs_observer(fallback_) || observer_available());
+}
+
 SupervisorDecision SupervisorCore::step(const SupervisorInputs& in) {
   SupervisorDecision d;
+  const unsigned long trips_before = trips_;
+  check_cycle_sequence(in.cycle);
   // What the previous step scheduled takes effect at this boundary.
   if (pending_controller_ >= 0) {
     active_ = pending_controller_;
@@ -78,55 +127,169 @@ SupervisorDecision SupervisorCore::step(const SupervisorInputs& in) {
     start_pending_ = false;
     if (state_ == SupervisorState::kArmed) enter_running();
   }
+  track_availability(in, d);
 
   Verdict rig = Verdict::kMissing;
   if (in.rig.present && in.rig.cycle == in.cycle)
     rig = std::isfinite(in.rig.motor_speed) ? Verdict::kUsable : Verdict::kRejected;
   if (rig == Verdict::kUsable) last_motor_speed_ = in.rig.motor_speed;
+  check_drive(in.drive);
 
   int requested_switch = -1;
   d.operator_outcome = apply_request(in, rig, requested_switch);
   const bool start_requested = start_pending_;
 
+  int observer_switch = -1;
+  if (state_ == SupervisorState::kArmed || state_ == SupervisorState::kRunning)
+    observer_switch = observer_event(in);
+
   d.active_controller = active_;
   int watchdog_switch = -1;
   double current = 0.0;
   if (state_ == SupervisorState::kRunning) {
-    const SupervisorState before = state_;
     current = run_cycle(in, rig, watchdog_switch);
-    d.fault_entered = before != state_;
     last_applied_current_ = current;
   }
+  d.fault_entered = trips_ != trips_before;
   d.current = current;
   d.last_applied_current = current;
   d.enable = state_ == SupervisorState::kArmed || state_ == SupervisorState::kRunning;
-  schedule_next(in.cycle, requested_switch, watchdog_switch, start_requested, d);
+  schedule_next(in.cycle, requested_switch, watchdog_switch, observer_switch, start_requested, d);
   update_status(in.cycle);
   d.status = status_;
   return d;
 }
 
+void SupervisorCore::check_cycle_sequence(unsigned long long cycle) {
+  const bool broken = have_cycle_ && cycle != previous_cycle_ + 1;
+  const unsigned long long previous = previous_cycle_;
+  have_cycle_ = true;
+  previous_cycle_ = cycle;
+  if (!broken) return;
+  if (state_ != SupervisorState::kArmed && state_ != SupervisorState::kRunning) return;
+  // Frozen, or cycles lost: whatever the samples say now, nobody was in
+  // charge in between.
+  if (cycle > previous)
+    trip(FaultCause::kCycleGap, "cycle gap: cycle %llu after %llu, %llu cycles not supervised",
+         cycle, previous, cycle - previous - 1);
+  else
+    trip(FaultCause::kCycleGap, "cycle sequence broken: cycle %llu after %llu", cycle, previous);
+}
+
+void SupervisorCore::track_availability(const SupervisorInputs& in, SupervisorDecision& d) {
+  for (int i = 0; i < controller_count_; ++i) {
+    const bool before = controller_available(i);
+    int& unusable = unusable_periods_[static_cast<std::size_t>(i)];
+    if (judge(in.controllers[static_cast<std::size_t>(i)], in.cycle) == Verdict::kUsable)
+      unusable = 0;
+    else if (unusable < watchdog_periods_)
+      ++unusable;
+    if (before != controller_available(i)) d.controller_availability_changed |= 1u << i;
+  }
+  const bool observer_before = observer_available();
+  if (observer_fresh(in))
+    observer_stale_periods_ = 0;
+  else if (observer_stale_periods_ < watchdog_periods_)
+    ++observer_stale_periods_;
+  d.observer_availability_changed = observer_before != observer_available();
+}
+
+void SupervisorCore::check_drive(const DriveStatusInput& drive) {
+  if (!drive.present) return;
+  const bool new_fault = drive.fault && !drive_fault_seen_;
+  const bool new_latch = drive.safe_stop_latched && !drive_latch_seen_;
+  drive_fault_seen_ = drive.fault;
+  drive_latch_seen_ = drive.safe_stop_latched;
+  const bool running = state_ == SupervisorState::kRunning;
+  if (!running && state_ != SupervisorState::kArmed) return;
+  // ARMED: the drive may still report the latch this arm's enable releases.
+  const std::string_view why = drive_reason(drive);
+  if (drive.fault && (running || new_fault)) {
+    trip(FaultCause::kDriveFault, "drive fault 0x%04X: %.*s", drive.error_code, length_of(why),
+         why.data());
+    return;
+  }
+  if (drive.safe_stop_latched && (running || new_latch))
+    trip(FaultCause::kDriveSafeStop, "drive safe stop: %.*s", length_of(why), why.data());
+}
+
+int SupervisorCore::observer_event(const SupervisorInputs& in) {
+  if (observer_available() || !needs_observer(active_)) return -1;
+  ++watchdog_events_;
+  const char* active = ids_[static_cast<std::size_t>(active_)].c_str();
+  if (fallback_ < 0) {
+    trip(FaultCause::kObserverLost,
+         "observer lost: no estimate for %d periods, controller %s needs it, no fallback",
+         observer_stale_periods_, active);
+    return -1;
+  }
+  const char* fallback = ids_[static_cast<std::size_t>(fallback_)].c_str();
+  if (needs_observer(fallback_)) {
+    trip(FaultCause::kObserverLost,
+         "observer lost: no estimate for %d periods, controller %s and fallback %s need it",
+         observer_stale_periods_, active, fallback);
+    return -1;
+  }
+  if (judge(in.controllers[static_cast<std::size_t>(fallback_)], in.cycle) != Verdict::kUsable) {
+    trip(FaultCause::kObserverLost,
+         "observer lost: no estimate for %d periods, controller %s needs it, fallback %s "
+         "unavailable",
+         observer_stale_periods_, active, fallback);
+    return -1;
+  }
+  return fallback_;
+}
+
 OperatorOutcome SupervisorCore::apply_request(const SupervisorInputs& in, Verdict rig,
                                               int& requested_switch) {
+  const OperatorAction action = in.request.action;
+  if (action == OperatorAction::kNone) return OperatorOutcome::kNone;
+  const char* why = nullptr;
+  const OperatorOutcome outcome = decide_request(in, rig, requested_switch, why);
+  last_operator_outcome_ = outcome;
+  // Only a switch names a controller.
+  const std::string_view id =
+      action == OperatorAction::kSwitchController ? in.request.controller_id : std::string_view();
+  std::snprintf(operator_result_, sizeof operator_result_, "%s%s%.*s: %s%s%s", to_string(action),
+                id.empty() ? "" : " ", length_of(id), id.empty() ? "" : id.data(),
+                to_string(outcome), why ? " - " : "", why ? why : "");
+  return outcome;
+}
+
+OperatorOutcome SupervisorCore::decide_request(const SupervisorInputs& in, Verdict rig,
+                                               int& requested_switch, const char*& why) {
   switch (in.request.action) {
     case OperatorAction::kNone:
       return OperatorOutcome::kNone;
     case OperatorAction::kArm:
-      if (state_ != SupervisorState::kIdle) return OperatorOutcome::kRefusedInThisState;
+      if (state_ != SupervisorState::kIdle) break;
       state_ = SupervisorState::kArmed;
       return OperatorOutcome::kAccepted;
     case OperatorAction::kStart:
-      if (state_ != SupervisorState::kArmed) return OperatorOutcome::kRefusedInThisState;
+      if (state_ != SupervisorState::kArmed) break;
+      // The arm's enable edge releases a drive's latch; one still reported
+      // here did not release.
+      if (in.drive.present && in.drive.fault) {
+        why = "the drive reports a fault";
+        return OperatorOutcome::kRefusedCauseActive;
+      }
+      if (in.drive.present && in.drive.safe_stop_latched) {
+        why = "the drive's safe stop is latched";
+        return OperatorOutcome::kRefusedCauseActive;
+      }
       start_pending_ = true;
       return OperatorOutcome::kAccepted;
     case OperatorAction::kDisarm:
-      if (state_ == SupervisorState::kFault) return OperatorOutcome::kRefusedInThisState;
+      if (state_ == SupervisorState::kFault) break;
       state_ = SupervisorState::kIdle;
       start_pending_ = false;
       return OperatorOutcome::kAccepted;
     case OperatorAction::kResetFault:
-      if (state_ != SupervisorState::kFault) return OperatorOutcome::kRefusedInThisState;
-      if (!fault_cause_cleared(in, rig)) return OperatorOutcome::kRefusedCauseActive;
+      if (state_ != SupervisorState::kFault) break;
+      if (!fault_cause_cleared(in, rig)) {
+        why = fault_reason_;
+        return OperatorOutcome::kRefusedCauseActive;
+      }
       state_ = SupervisorState::kIdle;
       fault_cause_ = FaultCause::kNone;
       fault_reason_[0] = '\0';
@@ -134,10 +297,15 @@ OperatorOutcome SupervisorCore::apply_request(const SupervisorInputs& in, Verdic
     case OperatorAction::kSwitchController: {
       const int index = controller_index(in.request.controller_id);
       if (index < 0) return OperatorOutcome::kUnknownController;
+      if (needs_observer(index) && !observer_available()) {
+        why = "needs the lost observer";
+        return OperatorOutcome::kRefusedCauseActive;
+      }
       requested_switch = index;
       return OperatorOutcome::kAccepted;
     }
   }
+  why = to_string(state_);
   return OperatorOutcome::kRefusedInThisState;
 }
 
@@ -149,6 +317,12 @@ bool SupervisorCore::fault_cause_cleared(const SupervisorInputs& in, Verdict rig
       return std::fabs(in.rig.motor_speed) <= limits_.speed_limit;
     case FaultCause::kControllerWatchdog:
       return judge(in.controllers[static_cast<std::size_t>(active_)], in.cycle) == Verdict::kUsable;
+    case FaultCause::kObserverLost:
+      return observer_fresh(in);
+    // Released by the drive on the next arm; start checks it again.
+    case FaultCause::kDriveFault:
+    case FaultCause::kDriveSafeStop:
+    case FaultCause::kCycleGap:
     case FaultCause::kRigWatchdog:
     case FaultCause::kNone:
       return true;
@@ -160,6 +334,13 @@ double SupervisorCore::run_cycle(const SupervisorInputs& in, Verdict rig, int& w
   if (rig == Verdict::kUsable) {
     rig_bad_periods_ = 0;
     rig_bad_rejected_ = false;
+    if (std::fabs(in.rig.motor_speed) > hard_overspeed_speed_) {
+      trip(FaultCause::kOverspeed,
+           "hard overspeed: |w_m| %.1f rad/s above %.1f rad/s (%.0f %% of the limit)",
+           std::fabs(in.rig.motor_speed), hard_overspeed_speed_,
+           100.0 * hard_overspeed_speed_ / limits_.speed_limit);
+      return 0.0;
+    }
   } else {
     ++rig_bad_periods_;
     if (rig == Verdict::kRejected) {
@@ -168,9 +349,8 @@ double SupervisorCore::run_cycle(const SupervisorInputs& in, Verdict rig, int& w
     }
     if (rig_bad_periods_ >= watchdog_periods_) {
       ++watchdog_events_;
-      std::snprintf(fault_reason_, sizeof fault_reason_, "rig sample %s for %d periods",
-                    rig_bad_rejected_ ? "missing or invalid" : "missing", rig_bad_periods_);
-      enter_fault(FaultCause::kRigWatchdog);
+      trip(FaultCause::kRigWatchdog, "rig sample %s for %d periods",
+           rig_bad_rejected_ ? "missing or invalid" : "missing", rig_bad_periods_);
       return 0.0;
     }
   }
@@ -204,10 +384,8 @@ double SupervisorCore::run_cycle(const SupervisorInputs& in, Verdict rig, int& w
   if (rig == Verdict::kRejected) return 0.0;
   const double current = limiter_.limit(command, last_motor_speed_, period_);
   if (limiter_.overspeed_time() > overspeed_trip_time_) {
-    std::snprintf(fault_reason_, sizeof fault_reason_,
-                  "overspeed: |w_m| %.1f rad/s above %.1f rad/s for %.2f s",
-                  std::fabs(last_motor_speed_), limits_.speed_limit, limiter_.overspeed_time());
-    enter_fault(FaultCause::kOverspeed);
+    trip(FaultCause::kOverspeed, "overspeed: |w_m| %.1f rad/s above %.1f rad/s for %.2f s",
+         std::fabs(last_motor_speed_), limits_.speed_limit, limiter_.overspeed_time());
     return 0.0;
   }
   return current;
@@ -217,23 +395,22 @@ double SupervisorCore::watchdog_event(const SupervisorInputs& in, int& watchdog_
   ++watchdog_events_;
   const bool fallback_usable =
       fallback_ >= 0 && fallback_ != active_ &&
-      judge(in.controllers[static_cast<std::size_t>(fallback_)], in.cycle) == Verdict::kUsable;
+      judge(in.controllers[static_cast<std::size_t>(fallback_)], in.cycle) == Verdict::kUsable &&
+      (!needs_observer(fallback_) || observer_available());
   if (fallback_usable) {
     watchdog_switch = fallback_;
     return 0.0;  // the fallback, seeded from zero, drives from the next cycle
   }
   const char* what = controller_bad_rejected_ ? "no valid sample" : "no sample";
-  if (fallback_ < 0) {
-    std::snprintf(fault_reason_, sizeof fault_reason_,
-                  "watchdog: %s from controller %s for %d periods, no fallback", what,
-                  ids_[static_cast<std::size_t>(active_)].c_str(), controller_bad_periods_);
-  } else {
-    std::snprintf(fault_reason_, sizeof fault_reason_,
-                  "watchdog: %s from controller %s for %d periods, fallback %s unavailable", what,
-                  ids_[static_cast<std::size_t>(active_)].c_str(), controller_bad_periods_,
-                  ids_[static_cast<std::size_t>(fallback_)].c_str());
-  }
-  enter_fault(FaultCause::kControllerWatchdog);
+  const char* active = ids_[static_cast<std::size_t>(active_)].c_str();
+  if (fallback_ < 0)
+    trip(FaultCause::kControllerWatchdog,
+         "watchdog: %s from controller %s for %d periods, no fallback", what, active,
+         controller_bad_periods_);
+  else
+    trip(FaultCause::kControllerWatchdog,
+         "watchdog: %s from controller %s for %d periods, fallback %s unavailable", what, active,
+         controller_bad_periods_, ids_[static_cast<std::size_t>(fallback_)].c_str());
   return 0.0;
 }
 
@@ -252,6 +429,14 @@ void SupervisorCore::enter_running() {
   rig_bad_rejected_ = false;
 }
 
+void SupervisorCore::trip(FaultCause cause, const char* format, ...) {
+  va_list args;
+  va_start(args, format);
+  std::vsnprintf(fault_reason_, sizeof fault_reason_, format, args);
+  va_end(args);
+  enter_fault(cause);
+}
+
 void SupervisorCore::enter_fault(FaultCause cause) {
   state_ = SupervisorState::kFault;
   fault_cause_ = cause;
@@ -261,7 +446,7 @@ void SupervisorCore::enter_fault(FaultCause cause) {
 }
 
 void SupervisorCore::schedule_next(unsigned long long cycle, int requested_switch,
-                                   int watchdog_switch, bool start_requested,
+                                   int watchdog_switch, int observer_switch, bool start_requested,
                                    SupervisorDecision& d) {
   const unsigned long long next_cycle = cycle + 1;
   int target = active_;
@@ -269,12 +454,18 @@ void SupervisorCore::schedule_next(unsigned long long cycle, int requested_switc
   // Every entry due by the next cycle; after a gap in cycles the last one wins.
   while (script_next_ < script_count_ &&
          script_[static_cast<std::size_t>(script_next_)].cycle <= next_cycle) {
-    target = script_[static_cast<std::size_t>(script_next_)].controller;
+    const int scripted = script_[static_cast<std::size_t>(script_next_)].controller;
+    // Never onto stale estimates: the entry is skipped.
+    if (!needs_observer(scripted) || observer_available()) target = scripted;
     ++script_next_;
   }
   if (requested_switch >= 0) {
     target = requested_switch;
     cause = SwitchCause::kOperator;
+  }
+  if (observer_switch >= 0) {
+    target = observer_switch;
+    cause = SwitchCause::kObserverLost;
   }
   if (watchdog_switch >= 0) {
     target = watchdog_switch;
@@ -308,6 +499,13 @@ void SupervisorCore::update_status(unsigned long long cycle) {
   s.switches = switch_log_.total();
   s.watchdog_events = watchdog_events_;
   std::memcpy(s.fault_reason, fault_reason_, sizeof fault_reason_);
+  for (int i = 0; i < kMaxControllers; ++i)
+    s.controller_available[static_cast<std::size_t>(i)] =
+        i < controller_count_ && controller_available(i);
+  s.fallback_available = fallback_can_take_over();
+  s.observer_available = observer_available();
+  s.last_operator_outcome = last_operator_outcome_;
+  std::memcpy(s.operator_result, operator_result_, sizeof operator_result_);
 }
 
 }  // namespace servo::supervision

@@ -18,15 +18,51 @@ namespace servo::supervision {
 // samples of cycle k and carries out the decision.
 //
 // State machine (operator requests are applied at the start of step()):
-//   IDLE --arm--> ARMED --start--> RUNNING (from the next cycle, so the
-//   active controller can be seeded from zero current; auto_run starts in
-//   RUNNING at cycle 0, the service seeding every controller at construction
-//   as the in-process run does);  disarm: any state but FAULT -> IDLE at
-//   once;  reset_fault: FAULT -> IDLE only if the fault's cause has cleared
-//   in this cycle's samples (rig sample present and, for an overspeed,
-//   |w_m| <= the limit; for a controller watchdog, the active controller's
-//   sample usable); any protection -> FAULT. Illegal requests are refused
-//   and reported in the decision, the state is unchanged.
+//
+//            arm            start (RUNNING from the next cycle)
+//   IDLE ---------> ARMED ---------> RUNNING
+//    ^  <-----------  |  <-------------  |
+//    |     disarm     |      disarm      |
+//    |                v                  v
+//    +--- reset --- FAULT <--- any protection (ARMED or RUNNING)
+//
+// - A fault is latched. FAULT leaves only by reset_fault, to IDLE; current
+//   flows again only after arm and start. reset_fault is refused while the
+//   fault's cause persists in this cycle's samples (the rig sample must be
+//   present; an overspeed needs |w_m| <= the limit, a controller watchdog the
+//   active controller's sample usable, an observer loss a fresh estimate). A
+//   drive fault or drive safe stop does not block the reset: the drive
+//   releases its own latch on the enable edge of the next arm, and start is
+//   refused while the drive still reports it.
+// - auto_run puts the core in RUNNING at construction, once: it never
+//   restarts a faulted or reset system, which waits for arm and start.
+// - disarm: any state but FAULT -> IDLE at once. Illegal requests are refused
+//   and reported (decision, status: last_operator_outcome, operator_result);
+//   the state is unchanged.
+//
+// Protections, each naming its cause in fault_reason (fixed storage):
+// - Cycle sequence (ARMED, RUNNING): a step() whose cycle is not the previous
+//   one + 1 (the supervisor was frozen, or lost cycles) is a FAULT: "cycle
+//   gap: ...". The first step() sets the sequence.
+// - Drive status (ARMED, RUNNING): a drive fault is a FAULT "drive fault
+//   0xCODE: reason", the drive's own latched safe stop a FAULT "drive safe
+//   stop: reason". In RUNNING any such report trips; in ARMED only a new one
+//   (the drive may still report the latch it releases on this arm).
+// - Overspeed (RUNNING): |w_m| above hard_overspeed_fraction x speed_limit
+//   in one sample trips at once ("hard overspeed"); above the limit for
+//   longer than overspeed_trip_time trips as before ("overspeed").
+// - Watchdogs (RUNNING): rig sample missing N periods -> FAULT; active
+//   controller's sample missing or rejected N periods -> fallback or FAULT.
+// - Observer (ARMED, RUNNING): no fresh estimate for N periods while the
+//   active controller needs it (controllers_needing_observer) -> a switch to
+//   the fallback (cause "observer lost"), if the fallback does not need the
+//   observer and its sample is usable this cycle; otherwise FAULT "observer
+//   lost: ...". While the observer is lost, operator switches to a controller
+//   that needs it are refused and such script entries are skipped.
+// - Availability, reported in every state, never waited for: a controller is
+//   unavailable after N missing/rejected periods in a row and available again
+//   with its next usable sample; the observer likewise with fresh estimates.
+//   N is watchdog_periods throughout.
 //
 // While RUNNING, with the rig sample and the active controller's sample
 // usable, the current is exactly the in-process experiment's:
@@ -47,20 +83,24 @@ namespace servo::supervision {
 //   jitter should not jerk the motor. The N-th consecutive missing or
 //   rejected period is a watchdog event: the current is 0 that cycle and the
 //   fallback controller (configured, not the failed one, its sample usable
-//   this cycle) drives from the next cycle, seeded; otherwise FAULT.
+//   this cycle, and the observer available if it needs it) drives from the
+//   next cycle, seeded; otherwise FAULT.
+// - The observer switch is bumpless like an operator's: the active
+//   controller's command still applies that cycle, the fallback is seeded
+//   with it.
 // - A missing rig sample holds like a missing controller sample (a fresh
 //   controller command is still applied), limited with the last known speed,
 //   and the overspeed time keeps accumulating on that speed: a dropout never
 //   resets the trip timer. N missing periods -> FAULT. A rig sample with a
 //   non-finite speed is rejected (counted, current 0) and counts as missing.
-// - Watchdogs and overspeed run only while RUNNING; no current flows
-//   otherwise. FAULT disables the drive.
-// - Switches (operator, scripted, watchdog) take effect at the next cycle:
-//   a request given with step(k), or a script entry for cycle k+1, is
+// - No current flows unless RUNNING. FAULT disables the drive.
+// - Switches (operator, scripted, watchdog, observer) take effect at the next
+//   cycle: a request given with step(k), or a script entry for cycle k+1, is
 //   announced in decision k with the seed request, and the incoming
 //   controller's sample drives from k+1. If several coincide the watchdog
-//   wins over the operator, the operator over the script. A script entry at
-//   cycle 0 names the starting controller (it overrides initial_controller).
+//   wins over the observer's, that over the operator, the operator over the
+//   script. A script entry at cycle 0 names the starting controller (it
+//   overrides initial_controller).
 class SupervisorCore {
  public:
   // Throws std::invalid_argument when the config is refused (see validate()).
@@ -79,33 +119,61 @@ class SupervisorCore {
 
  private:
   enum class Verdict { kMissing, kRejected, kUsable };
-  enum class FaultCause { kNone, kOverspeed, kControllerWatchdog, kRigWatchdog };
+  enum class FaultCause {
+    kNone,
+    kOverspeed,
+    kControllerWatchdog,
+    kRigWatchdog,
+    kCycleGap,
+    kObserverLost,
+    kDriveFault,
+    kDriveSafeStop
+  };
   struct ScriptEntry {
     unsigned long long cycle = 0;
     int controller = 0;
   };
 
   Verdict judge(const ControllerSampleInput& sample, unsigned long long cycle) const;
+  bool observer_fresh(const SupervisorInputs& in) const;
+  bool needs_observer(int controller) const {
+    return needs_observer_[static_cast<std::size_t>(controller)];
+  }
+  void track_availability(const SupervisorInputs& in, SupervisorDecision& d);
+  void check_cycle_sequence(unsigned long long cycle);
+  void check_drive(const DriveStatusInput& drive);
+  int observer_event(const SupervisorInputs& in);
+  bool observer_available() const;
+  bool controller_available(int controller) const;
+  bool fallback_can_take_over() const;
+  // Applies the request and writes operator_result.
   OperatorOutcome apply_request(const SupervisorInputs& in, Verdict rig, int& requested_switch);
+  // `why` is set to a refusal's reason where there is more to say.
+  OperatorOutcome decide_request(const SupervisorInputs& in, Verdict rig, int& requested_switch,
+                                 const char*& why);
   bool fault_cause_cleared(const SupervisorInputs& in, Verdict rig) const;
   double run_cycle(const SupervisorInputs& in, Verdict rig, int& watchdog_switch);
   double watchdog_event(const SupervisorInputs& in, int& watchdog_switch);
   void enter_running();
+  // Formats fault_reason (printf-style) and enters FAULT.
+  [[gnu::format(printf, 3, 4)]] void trip(FaultCause cause, const char* format, ...);
   void enter_fault(FaultCause cause);
   void schedule_next(unsigned long long cycle, int requested_switch, int watchdog_switch,
-                     bool start_requested, SupervisorDecision& d);
+                     int observer_switch, bool start_requested, SupervisorDecision& d);
   void update_status(unsigned long long cycle);
 
   // Configuration, in fixed storage.
   DriveLimits limits_;
   double period_;
   double overspeed_trip_time_;
+  double hard_overspeed_speed_;  // rad/s
   int watchdog_periods_;
   double reject_current_;
   double reject_speed_;
   std::array<ControllerId, kMaxControllers> ids_{};
   int controller_count_ = 0;
   int fallback_ = -1;
+  std::array<bool, kMaxControllers> needs_observer_{};
   std::array<ScriptEntry, kMaxScriptedSwitches> script_{};
   int script_count_ = 0;
   int script_next_ = 0;
@@ -125,11 +193,20 @@ class SupervisorCore {
   int rig_bad_periods_ = 0;
   bool rig_bad_rejected_ = false;
 
+  bool have_cycle_ = false;  // a step() has set the sequence
+  unsigned long long previous_cycle_ = 0;
+  std::array<int, kMaxControllers> unusable_periods_{};  // for availability
+  int observer_stale_periods_ = 0;
+  bool drive_fault_seen_ = false;  // in the last present drive status
+  bool drive_latch_seen_ = false;
+
   unsigned long rejected_samples_ = 0;
   unsigned long speed_command_hits_ = 0;
   unsigned long trips_ = 0;
   unsigned long watchdog_events_ = 0;
   char fault_reason_[kFaultReasonCapacity] = {};
+  OperatorOutcome last_operator_outcome_ = OperatorOutcome::kNone;
+  char operator_result_[kOperatorResultCapacity] = {};
   SwitchLog switch_log_;
   SupervisorStatusSnapshot status_;
 };

@@ -1,7 +1,10 @@
 #pragma once
+#include <array>
 #include <cstddef>
+#include <cstdint>
 
 #include "supervision/controller_id.h"
+#include "supervision/supervisor_config.h"
 #include "supervision/supervisor_state.h"
 
 namespace servo::supervision {
@@ -30,7 +33,8 @@ inline const char* to_string(OperatorOutcome outcome) {
   return "?";
 }
 
-inline constexpr std::size_t kFaultReasonCapacity = 128;  // the IDL's string<128>
+inline constexpr std::size_t kFaultReasonCapacity = 128;    // the IDL's string<128>
+inline constexpr std::size_t kOperatorResultCapacity = 96;  // the IDL's string<96>
 
 // The fields of the IDL SupervisorStatus the supervisor decides (loop timing
 // is the service's), plus the watchdog count.
@@ -46,6 +50,19 @@ struct SupervisorStatusSnapshot {
   unsigned long switches = 0;
   unsigned long watchdog_events = 0;
   char fault_reason[kFaultReasonCapacity] = {};  // empty unless FAULT
+  // A controller is available until its samples have been missing or
+  // rejected for watchdog_periods in a row, and again with its next usable
+  // sample. Indexed like SupervisorConfig::controllers.
+  std::array<bool, kMaxControllers> controller_available{};
+  // The fallback could take over now: configured, available, and, if it needs
+  // the observer, the observer available. False without a fallback.
+  bool fallback_available = false;
+  // A fresh estimate within the last watchdog_periods.
+  bool observer_available = false;
+  // The last operator request's outcome and what it was, e.g. "start refused:
+  // drive safe stop latched". Kept until the next request.
+  OperatorOutcome last_operator_outcome = OperatorOutcome::kNone;
+  char operator_result[kOperatorResultCapacity] = {};
 };
 
 // One cycle's outcome. A change of controller (switch, fallback) or a start
@@ -62,6 +79,10 @@ struct SupervisorDecision {
   double last_applied_current = 0.0;  // == current
   bool fault_entered = false;
   OperatorOutcome operator_outcome = OperatorOutcome::kNone;
+  // Changes of availability in this step, for the service to log: bit i for
+  // controller i; the observer's on its own.
+  std::uint32_t controller_availability_changed = 0;
+  bool observer_availability_changed = false;
   SupervisorStatusSnapshot status;
 };
 

@@ -4,7 +4,7 @@
 
 namespace servo::supervision {
 
-enum class SwitchCause { kOperator, kScript, kWatchdog };
+enum class SwitchCause { kOperator, kScript, kWatchdog, kObserverLost };
 
 inline const char* to_string(SwitchCause cause) {
   switch (cause) {
@@ -14,6 +14,8 @@ inline const char* to_string(SwitchCause cause) {
       return "script";
     case SwitchCause::kWatchdog:
       return "watchdog fallback";
+    case SwitchCause::kObserverLost:
+      return "observer lost";
   }
   return "?";
 }

@@ -1,6 +1,7 @@
 // A config the supervisor cannot honour is refused at construction.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <functional>
 #include <stdexcept>
 #include <string>
@@ -48,6 +49,18 @@ TEST(SupervisorConfigRefusal, EachBadFieldIsNamed) {
       {"period", [](SupervisorConfig& c) { c.period = 0.0; }},
       {"overspeed_trip_time", [](SupervisorConfig& c) { c.overspeed_trip_time = -1.0; }},
       {"limits.current_limit", [](SupervisorConfig& c) { c.limits.current_limit = 0.0; }},
+      {"hard_overspeed_fraction must be >= 1",
+       [](SupervisorConfig& c) { c.hard_overspeed_fraction = 0.9; }},
+      {"hard_overspeed_fraction must be >= 1",
+       [](SupervisorConfig& c) { c.hard_overspeed_fraction = std::nan(""); }},
+      {"controllers_needing_observer[1]: 'lqr' is not a known controller",
+       [](SupervisorConfig& c) {
+         c.controllers_needing_observer = {"dsc", "lqr"};
+       }},
+      {"controllers_needing_observer: 'dsc' is listed twice",
+       [](SupervisorConfig& c) {
+         c.controllers_needing_observer = {"dsc", "dsc"};
+       }},
       {"reject_current", [](SupervisorConfig& c) { c.reject_current = 10.0; }},
       {"reject_speed", [](SupervisorConfig& c) { c.reject_speed = 100.0; }},
       {"more than 16 scripted",

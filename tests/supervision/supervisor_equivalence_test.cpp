@@ -42,6 +42,9 @@ TEST_P(SupervisorEquivalence, MatchesTheInProcessLimiterAndTripBitForBit) {
   c.auto_run = true;
   c.overspeed_trip_time = p.trip_time;
   c.period = p.period;
+  // The in-process sequence has no hard trip; the noisy overspeed below
+  // reaches 115 % of the limit.
+  c.hard_overspeed_fraction = 2.0;
   SupervisorCore core(c);
   DriveLimiter limiter(c.limits);
   bool tripped = false;

@@ -123,23 +123,23 @@ TEST(SupervisorLimits, SustainedOverspeedTripsAfterTheConfiguredTimeWithAReason)
   const int n = cycles_to_trip(0.2, 0.001);
   ASSERT_GT(n, 150);
   for (int i = 1; i < n; ++i) {
-    const SupervisorDecision d = run.command(-2.0, 350.2);
+    const SupervisorDecision d = run.command(-2.0, 340.2);
     ASSERT_EQ(d.status.state, SupervisorState::kRunning) << "cycle " << i;
     EXPECT_EQ(d.current, -2.0);
   }
-  const SupervisorDecision d = run.command(-2.0, 350.2);
+  const SupervisorDecision d = run.command(-2.0, 340.2);
   EXPECT_EQ(d.status.state, SupervisorState::kFault);
   EXPECT_TRUE(d.fault_entered);
   EXPECT_EQ(d.current, 0.0);
   EXPECT_FALSE(d.enable);
   EXPECT_EQ(d.status.trips, 1u);
-  EXPECT_STREQ(d.status.fault_reason, "overspeed: |w_m| 350.2 rad/s above 314.2 rad/s for 0.20 s");
+  EXPECT_STREQ(d.status.fault_reason, "overspeed: |w_m| 340.2 rad/s above 314.2 rad/s for 0.20 s");
 }
 
 TEST(SupervisorLimits, ShortOverspeedsDoNotAddUp) {
   Running run;
   for (int burst = 0; burst < 5; ++burst) {
-    for (int i = 0; i < 150; ++i) run.command(1.0, -350.0);
+    for (int i = 0; i < 150; ++i) run.command(1.0, -340.0);
     run.command(1.0, 310.0);  // back under the limit resets the timer
   }
   EXPECT_EQ(run.core.state(), SupervisorState::kRunning);
@@ -151,13 +151,13 @@ TEST(SupervisorLimits, RejectedSamplesDoNotPauseTheOverspeedTimer) {
   const int n = cycles_to_trip(0.2, 0.001);
   for (int i = 1; i < n; ++i) {
     if (i % 3 == 0) {
-      run.sample(commanding(std::numeric_limits<double>::quiet_NaN()), 350.0);
+      run.sample(commanding(std::numeric_limits<double>::quiet_NaN()), 340.0);
     } else {
-      run.command(1.0, 350.0);
+      run.command(1.0, 340.0);
     }
   }
   EXPECT_EQ(run.core.state(), SupervisorState::kRunning);
-  EXPECT_EQ(run.command(1.0, 350.0).status.state, SupervisorState::kFault);
+  EXPECT_EQ(run.command(1.0, 340.0).status.state, SupervisorState::kFault);
 }
 
 }  // namespace

@@ -1,10 +1,15 @@
 // step() allocates no memory: count every operator new around 10000 steps
-// that go through clamping, rejection, dropouts, switches and a fault
+// that go through clamping, rejection, dropouts, switches, faults of every
+// kind (overspeed, hard overspeed, cycle gap, observer loss, drive fault and
+// safe stop, watchdog) and operator results with their texts
 // (drake's LimitMalloc pattern; the counting operator new is in
 // allocation_counter.cpp).
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cstring>
 #include <limits>
+#include <string_view>
 
 #include "allocation_counter.h"
 #include "supervisor_test_support.h"
@@ -22,20 +27,33 @@ TEST(SupervisorNoAllocation, TenThousandStepsAllocateNothing) {
   SupervisorConfig c = test::test_config();
   c.fallback_controller = "pid";
   c.scripted_switches = {{2000, "dsftsc"}, {4000, "dsc"}};
+  c.controllers_needing_observer = {"dsftsc"};
   SupervisorCore core(c);
   unsigned long long k = 0;
   core.step(healthy(k++));  // warm up
 
+  const std::string_view drive_reason = "commands lost for 3 periods";
+  // Every kind of fault, by the start of its reason.
+  const std::array<const char*, 6> kCauses = {"overspeed",   "hard overspeed",  "cycle gap",
+                                              "drive fault", "drive safe stop", "watchdog"};
+  std::array<bool, 6> seen{};
+  unsigned long observer_switches = 0;
   const AllocationCount counter;
   unsigned long long faults = 0;
   for (int i = 0; i < 10000; ++i, ++k) {
+    if (i == 7000) k += 100;  // a frozen supervisor
     SupervisorInputs in = healthy(k, (i % 500) < 100 ? 330.0 : 100.0, (i % 7) * 5.0 - 15.0);
+    in.observer = ObserverSampleInput{(i % 1000) < 900, k - 1};
+    in.drive =
+        DriveStatusInput{true, i >= 7500 && i < 7510, 0x2310, i >= 8500 && i < 8520, drive_reason};
+    if (i >= 9000 && i < 9010) in.rig.motor_speed = 1000.0;  // hard overspeed
     if (i % 11 == 0)
       test::sample(in, kDsc).current_command = std::numeric_limits<double>::quiet_NaN();
     if (i % 13 == 0) test::sample(in, kDsc).present = false;
     if (i % 17 == 0) in.rig.present = false;
-    if (i >= 6000 && i < 6010) test::sample(in, kDsc).present = false;  // watchdog fallback
-    if (i >= 8000 && i < 8300) in.rig.motor_speed = 400.0;              // overspeed trip
+    // The watchdog: pid drives then (the observer's loss at 5900), no fallback.
+    if (i >= 6000 && i < 6010) test::sample(in, core.active_controller()).present = false;
+    if (i >= 8000 && i < 8300) in.rig.motor_speed = 340.0;  // sustained overspeed trip
     switch (core.state()) {
       case SupervisorState::kIdle:
         in = with_request(in, OperatorAction::kArm);
@@ -45,17 +63,28 @@ TEST(SupervisorNoAllocation, TenThousandStepsAllocateNothing) {
         break;
       case SupervisorState::kRunning:
         if (i % 1000 == 500) in = with_request(in, OperatorAction::kSwitchController, "dsc");
+        // dsftsc needs the observer, lost from 900 on: a switch to pid, then a refusal.
+        if (i % 1000 == 850 || i % 1000 == 950)
+          in = with_request(in, OperatorAction::kSwitchController, "dsftsc");
         break;
       case SupervisorState::kFault:
         ++faults;
+        for (std::size_t j = 0; j < kCauses.size(); ++j)
+          if (std::strncmp(core.status().fault_reason, kCauses[j], std::strlen(kCauses[j])) == 0)
+            seen[j] = true;
         in = with_request(in, OperatorAction::kResetFault);
         break;
     }
-    core.step(in);
+    const SupervisorDecision d = core.step(in);
+    const SwitchLog& log = core.switch_log();
+    if (d.switch_scheduled && log[log.size() - 1].cause == SwitchCause::kObserverLost)
+      ++observer_switches;
   }
   EXPECT_EQ(counter.count(), 0);
   EXPECT_GT(faults, 0u);
-  EXPECT_GT(core.status().switches, 2u);
+  for (std::size_t j = 0; j < kCauses.size(); ++j) EXPECT_TRUE(seen[j]) << kCauses[j];
+  EXPECT_GT(observer_switches, 3u);
+  EXPECT_GT(core.status().switches, 10u);
   EXPECT_GT(core.status().rejected_samples, 100u);
 }
 
