@@ -1,0 +1,137 @@
+#include "control/quick_stop.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+#include "control/signal_math.h"
+
+namespace servo {
+namespace {
+
+void refuse(const std::string& what) { throw std::invalid_argument("quick stop: " + what); }
+
+bool positive(double x) { return std::isfinite(x) && x > 0.0; }
+
+const QuickStopConfig& validated(const QuickStopConfig& c) {
+  validate(c);
+  return c;
+}
+
+}  // namespace
+
+void validate(const QuickStopConfig& c) {
+  if (!positive(c.period)) refuse("period must be > 0");
+  if (!positive(c.current_limit)) refuse("current_limit must be > 0");
+  if (c.command_timeout_periods < 1) refuse("command_timeout_periods must be >= 1");
+  if (!positive(c.deceleration)) refuse("quick_stop_deceleration_rad_per_s2 must be > 0");
+  if (!positive(c.speed_gain)) refuse("quick_stop_speed_gain_a_per_rad_per_s must be > 0");
+  if (!positive(c.standstill_speed)) refuse("quick_stop_standstill_rad_per_s must be > 0");
+  if (!std::isfinite(c.max_time) || c.max_time < c.period)
+    refuse("quick_stop_max_time_s must be at least one period");
+}
+
+const char* to_string(QuickStopPhase phase) {
+  switch (phase) {
+    case QuickStopPhase::kInactive:
+      return "inactive";
+    case QuickStopPhase::kRamping:
+      return "ramping";
+    case QuickStopPhase::kDisabled:
+      return "disabled";
+  }
+  return "?";
+}
+
+QuickStop::QuickStop(const QuickStopConfig& config) : config_(validated(config)) {}
+
+void QuickStop::trigger(std::string_view reason) {
+  if (latched() || trigger_requested_) return;
+  trigger_requested_ = true;
+  const std::size_t n = reason.size() < kReasonCapacity - 1 ? reason.size() : kReasonCapacity - 1;
+  std::memcpy(requested_reason_, reason.data(), n);
+  requested_reason_[n] = '\0';
+}
+
+void QuickStop::set_reason(std::string_view reason) {
+  const std::size_t n = reason.size() < kReasonCapacity - 1 ? reason.size() : kReasonCapacity - 1;
+  std::memmove(reason_, reason.data(), n);
+  reason_[n] = '\0';
+}
+
+void QuickStop::latch(double motor_speed, bool was_enabled) {
+  ++stops_;
+  stop_periods_ = 0;
+  periods_to_disabled_ = 0;
+  disable_seen_ = false;
+  missing_periods_ = 0;
+  held_current_ = 0.0;
+  held_enable_ = false;
+  ramp_speed_ = 0.0;
+  // A disabled drive has nothing to decelerate; without a speed there is
+  // nothing to track.
+  if (!was_enabled || !std::isfinite(motor_speed)) {
+    phase_ = QuickStopPhase::kDisabled;
+    return;
+  }
+  ramp_speed_ = motor_speed;
+  phase_ = QuickStopPhase::kRamping;
+}
+
+double QuickStop::ramp_current(double motor_speed) {
+  const double step = config_.deceleration * config_.period;
+  ramp_speed_ =
+      ramp_speed_ > 0.0 ? std::fmax(0.0, ramp_speed_ - step) : std::fmin(0.0, ramp_speed_ + step);
+  if (!std::isfinite(motor_speed)) return 0.0;
+  return clamp(config_.speed_gain * (ramp_speed_ - motor_speed), -config_.current_limit,
+               config_.current_limit);
+}
+
+double QuickStop::step(const DriveCommandSample& command, double motor_speed) {
+  if (phase_ == QuickStopPhase::kInactive) {
+    if (trigger_requested_) {
+      trigger_requested_ = false;
+      set_reason(requested_reason_);
+      latch(motor_speed, held_enable_);
+    } else if (command.present) {
+      missing_periods_ = 0;
+      held_enable_ = command.enable;
+      held_current_ = command.enable ? command.current : 0.0;
+      return held_current_;
+    } else if (++missing_periods_ < config_.command_timeout_periods) {
+      return held_current_;  // jitter: hold
+    } else {
+      const int lost = missing_periods_;
+      std::snprintf(reason_, sizeof reason_, "commands lost for %d periods", lost);
+      latch(motor_speed, held_enable_);
+    }
+  }
+
+  if (command.present && !command.enable) disable_seen_ = true;
+  if (phase_ == QuickStopPhase::kRamping) {
+    ++stop_periods_;
+    const double current = ramp_current(motor_speed);
+    const bool stopped = ramp_speed_ == 0.0 && std::fabs(motor_speed) <= config_.standstill_speed;
+    const bool out_of_time =
+        static_cast<double>(stop_periods_) * config_.period >= config_.max_time - 1e-12;
+    if (!stopped && !out_of_time) return current;
+    phase_ = QuickStopPhase::kDisabled;
+    periods_to_disabled_ = stop_periods_;
+    ramp_speed_ = 0.0;
+    return 0.0;
+  }
+
+  // Disabled: only enable=false, then enable=true, releases.
+  if (disable_seen_ && command.present && command.enable) {
+    phase_ = QuickStopPhase::kInactive;
+    reason_[0] = '\0';
+    held_enable_ = true;
+    held_current_ = command.current;
+    return held_current_;
+  }
+  return 0.0;
+}
+
+}  // namespace servo
