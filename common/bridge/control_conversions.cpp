@@ -15,6 +15,7 @@ servo::RigState to_idl(const RigSample& sample, std::uint32_t rejected_commands)
   message.true_disturbance_torque(sample.disturbance_torque);
   message.true_lumped_disturbance(sample.lumped_disturbance);
   message.rejected_commands(rejected_commands);
+  message.safe_stop_latched(false);
   return message;
 }
 
@@ -91,6 +92,9 @@ servo::SupervisorStatus to_idl(std::uint64_t cycle, double time_s, servo::Superv
   message.latency_median_us(0.0);
   message.latency_p99_us(0.0);
   message.latency_max_us(0.0);
+  // An in-process run has no watchdog: nothing judged, nothing reported.
+  message.fallback_available(false);
+  message.observer_available(false);
   return message;
 }
 

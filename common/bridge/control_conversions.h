@@ -25,7 +25,8 @@ namespace servo::bridge {
 
 // ---- to IDL ----
 // A simulated sample: the simulator knows the truth, so truth_valid is true and the true
-// disturbances are the sample's disturbance_torque and lumped_disturbance.
+// disturbances are the sample's disturbance_torque and lumped_disturbance. safe_stop_latched is
+// false and drive_fault_reason empty: the rig service sets them from its QuickStop.
 servo::RigState to_idl(const RigSample& sample, std::uint32_t rejected_commands = 0);
 // z = z1..z5 of the FESO, compensation = -z5/b0.
 servo::DisturbanceEstimate to_idl(std::uint64_t cycle, double time_s,
@@ -37,7 +38,8 @@ servo::ControllerOutput to_idl(std::uint64_t cycle, double time_s, std::string_v
 // mode DRIVE_CURRENT when enabled, DRIVE_DISABLED otherwise.
 servo::DriveCommand to_idl(std::uint64_t cycle, double time_s, double current_command, bool enable);
 // The protection counters of a DriveLimiter; latencies, switches and deadline misses are 0 (an
-// in-process run has none), trips is 1 in SUPERVISOR_FAULT.
+// in-process run has none), trips is 1 in SUPERVISOR_FAULT; fallback_available and
+// observer_available are false and operator_result empty (nothing judges them in process).
 servo::SupervisorStatus to_idl(std::uint64_t cycle, double time_s, servo::SupervisorState state,
                                std::string_view active_controller, const LimitCounters& counters,
                                std::string_view fault_reason = {});

@@ -51,7 +51,7 @@ void QuickStop::trigger(std::string_view reason) {
   if (latched() || trigger_requested_) return;
   trigger_requested_ = true;
   const std::size_t n = reason.size() < kReasonCapacity - 1 ? reason.size() : kReasonCapacity - 1;
-  std::memcpy(requested_reason_, reason.data(), n);
+  if (n > 0) std::memcpy(requested_reason_, reason.data(), n);
   requested_reason_[n] = '\0';
 }
 

@@ -42,8 +42,11 @@ namespace servo::supervision {
 //
 // Protections, each naming its cause in fault_reason (fixed storage):
 // - Cycle sequence (ARMED, RUNNING): a step() whose cycle is not the previous
-//   one + 1 (the supervisor was frozen, or lost cycles) is a FAULT: "cycle
-//   gap: ...". The first step() sets the sequence.
+//   one + 1 is a FAULT: "cycle gap: ..." when it jumps ahead (the supervisor
+//   was frozen, or skipped cycles), "cycle sequence broken: ..." when it
+//   repeats or goes back (a restarted rig). The first step() sets the
+//   sequence. So the service steps every cycle once, a missing sample marked
+//   missing, and drops a late sample of a cycle it has already stepped.
 // - Drive status (ARMED, RUNNING): a drive fault is a FAULT "drive fault
 //   0xCODE: reason", the drive's own latched safe stop a FAULT "drive safe
 //   stop: reason". In RUNNING any such report trips; in ARMED only a new one

@@ -183,6 +183,30 @@ TEST(Conversions, SupervisorStatusCarriesStateControllerAndCounters) {
   through_cdr(fault);
 }
 
+TEST(Conversions, FailSafeFieldsDefaultToNothingReportedAndTravel) {
+  servo::RigState rig = to_idl(sample_rig());
+  EXPECT_FALSE(rig.safe_stop_latched());
+  EXPECT_EQ(rig.drive_fault_reason().size(), 0u);
+  rig.safe_stop_latched(true);
+  rig.drive_fault_reason("commands lost for 3 periods");
+  const servo::RigState rig_back = through_cdr(rig);
+  EXPECT_TRUE(rig_back.safe_stop_latched());
+  EXPECT_EQ(std::string(rig_back.drive_fault_reason().c_str()), "commands lost for 3 periods");
+
+  servo::SupervisorStatus status = to_idl(1, 0.001, servo::SUPERVISOR_IDLE, "pid", LimitCounters{});
+  EXPECT_FALSE(status.fallback_available());
+  EXPECT_FALSE(status.observer_available());
+  EXPECT_EQ(status.operator_result().size(), 0u);
+  status.fallback_available(true);
+  status.observer_available(true);
+  status.operator_result("start: refused: fault cause still present");
+  const servo::SupervisorStatus status_back = through_cdr(status);
+  EXPECT_TRUE(status_back.fallback_available());
+  EXPECT_TRUE(status_back.observer_available());
+  EXPECT_EQ(std::string(status_back.operator_result().c_str()),
+            "start: refused: fault cause still present");
+}
+
 TEST(CdrCodec, RefusesShortBuffersAndBytes) {
   const servo::RigState message = to_idl(sample_rig());
   const std::vector<std::uint8_t> bytes = CdrCodec<servo::RigState>::to_bytes(message);

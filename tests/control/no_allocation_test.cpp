@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <new>
 
+#include "control/quick_stop.h"
 #include "experiment/closed_loop_run.h"
 #include "experiment/experiment_config.h"
 
@@ -44,6 +45,22 @@ TEST(NoAllocation, EveryStepOfEveryControllerAllocatesNothing) {
     for (int k = 0; k < 4000 && !run.done(); ++k) run.step();  // slew, settle, disturbance
     EXPECT_EQ(counter.count(), 0) << c.id;
   }
+}
+
+// The drive's quick stop: triggers, ramps, disables, releases, asked stops.
+TEST(NoAllocation, QuickStopStepsAllocateNothing) {
+  QuickStop stop{QuickStopConfig{}};
+  const AllocationCount counter;
+  double speed = 300.0;
+  for (int k = 0; k < 10000; ++k) {
+    const int phase = k % 1000;
+    DriveCommandSample command{phase < 100 || phase > 800, phase != 850, 2.0};
+    if (phase == 50) stop.trigger("asked by the test");
+    speed = stop.latched() ? speed * 0.99 : 300.0;
+    stop.step(command, speed);
+  }
+  EXPECT_EQ(counter.count(), 0);
+  EXPECT_EQ(stop.stops(), 10u);  // one a block: asked at 50, released at 851
 }
 
 TEST(NoAllocation, TheCounterSeesAllocations) {
