@@ -39,6 +39,10 @@ struct SupervisorConfig {
   std::vector<ScriptedSwitch> scripted_switches;  // non-decreasing cycles, at most 16
   // Lockstep experiments: RUNNING from cycle 0 without operator commands.
   bool auto_run = false;
+  // A step() out of sequence while ARMED or RUNNING is a FAULT. Off until
+  // the service steps every cycle exactly once (today's real-time service
+  // guesses cycles while the rig is silent and then jumps to the rig's).
+  bool cycle_gap_is_fault = false;
 
   double effective_reject_speed() const {
     return reject_speed ? *reject_speed : 10.0 * limits.speed_limit;

@@ -52,6 +52,7 @@ SupervisorCore::SupervisorCore(const SupervisorConfig& config)
       period_(config.period),
       overspeed_trip_time_(config.overspeed_trip_time),
       hard_overspeed_speed_(config.hard_overspeed_fraction * config.limits.speed_limit),
+      cycle_gap_is_fault_(config.cycle_gap_is_fault),
       watchdog_periods_(config.watchdog_periods),
       reject_current_(config.reject_current),
       reject_speed_(config.effective_reject_speed()),
@@ -165,7 +166,7 @@ void SupervisorCore::check_cycle_sequence(unsigned long long cycle) {
   const unsigned long long previous = previous_cycle_;
   have_cycle_ = true;
   previous_cycle_ = cycle;
-  if (!broken) return;
+  if (!broken || !cycle_gap_is_fault_) return;
   if (state_ != SupervisorState::kArmed && state_ != SupervisorState::kRunning) return;
   // Frozen, or cycles lost: whatever the samples say now, nobody was in
   // charge in between.

@@ -41,7 +41,8 @@ namespace servo::supervision {
 //   the state is unchanged.
 //
 // Protections, each naming its cause in fault_reason (fixed storage):
-// - Cycle sequence (ARMED, RUNNING): a step() whose cycle is not the previous
+// - Cycle sequence (ARMED, RUNNING; with cycle_gap_is_fault, which the
+//   service must set once it steps every cycle once): a step() whose cycle is not the previous
 //   one + 1 is a FAULT: "cycle gap: ..." when it jumps ahead (the supervisor
 //   was frozen, or skipped cycles), "cycle sequence broken: ..." when it
 //   repeats or goes back (a restarted rig). The first step() sets the
@@ -170,6 +171,7 @@ class SupervisorCore {
   double period_;
   double overspeed_trip_time_;
   double hard_overspeed_speed_;  // rad/s
+  bool cycle_gap_is_fault_;
   int watchdog_periods_;
   double reject_current_;
   double reject_speed_;

@@ -48,8 +48,22 @@ TEST(SupervisorLatchedFault, AutoRunNeverRestartsAFaultedOrResetSystem) {
 
 // ---- the supervisor's own cycle sequence ----
 
-TEST(SupervisorCycleSequence, AGapWhileRunningIsAFaultNamingIt) {
+SupervisorConfig gap_config() {
+  SupervisorConfig c = test_config();
+  c.cycle_gap_is_fault = true;
+  return c;
+}
+
+TEST(SupervisorCycleSequence, OffByDefaultAGapIsNoFault) {
   SupervisorCore core(test_config());
+  unsigned long long k = arm_and_start(core);
+  core.step(healthy(k));
+  EXPECT_EQ(core.step(healthy(k + 100)).status.state, SupervisorState::kRunning);
+  EXPECT_EQ(core.step(healthy(k + 50)).status.state, SupervisorState::kRunning);
+}
+
+TEST(SupervisorCycleSequence, AGapWhileRunningIsAFaultNamingIt) {
+  SupervisorCore core(gap_config());
   unsigned long long k = arm_and_start(core);
   ASSERT_EQ(core.step(healthy(k, 0.0, 2.0)).current, 2.0);
   // Frozen for 2 s: the next step comes 2000 cycles on, samples all fresh.
@@ -70,7 +84,7 @@ TEST(SupervisorCycleSequence, AGapWhileRunningIsAFaultNamingIt) {
 }
 
 TEST(SupervisorCycleSequence, AGapWhileArmedIsAFault) {
-  SupervisorCore core(test_config());
+  SupervisorCore core(gap_config());
   core.step(with_request(healthy(0), OperatorAction::kArm));
   const SupervisorDecision d = core.step(healthy(3));
   EXPECT_EQ(d.status.state, SupervisorState::kFault);
@@ -78,7 +92,7 @@ TEST(SupervisorCycleSequence, AGapWhileArmedIsAFault) {
 }
 
 TEST(SupervisorCycleSequence, ARepeatedOrEarlierCycleIsAFault) {
-  SupervisorCore core(test_config());
+  SupervisorCore core(gap_config());
   unsigned long long k = arm_and_start(core);
   core.step(healthy(k));
   const SupervisorDecision d = core.step(healthy(k));
@@ -88,7 +102,7 @@ TEST(SupervisorCycleSequence, ARepeatedOrEarlierCycleIsAFault) {
 }
 
 TEST(SupervisorCycleSequence, IdleIgnoresGapsAndTheFirstStepSetsTheSequence) {
-  SupervisorConfig c = test_config();
+  SupervisorConfig c = gap_config();
   SupervisorCore idle(c);
   idle.step(healthy(0));
   EXPECT_EQ(idle.step(healthy(50)).status.state, SupervisorState::kIdle);

@@ -28,6 +28,7 @@ TEST(SupervisorNoAllocation, TenThousandStepsAllocateNothing) {
   c.fallback_controller = "pid";
   c.scripted_switches = {{2000, "dsftsc"}, {4000, "dsc"}};
   c.controllers_needing_observer = {"dsftsc"};
+  c.cycle_gap_is_fault = true;
   SupervisorCore core(c);
   unsigned long long k = 0;
   core.step(healthy(k++));  // warm up
