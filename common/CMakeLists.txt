@@ -1,5 +1,5 @@
 # Each area of common/ is one library with its own CMakeLists.txt.
-foreach(area config control experiment trace dds runtime service supervision bridge)
+foreach(area config control experiment trace dds runtime service supervision bridge can canopen)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

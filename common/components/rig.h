@@ -1,6 +1,7 @@
 #pragma once
 #include <cstdint>
 
+#include "components/drive_status.h"
 #include "control/rig_simulator.h"
 
 namespace servo::components {
@@ -42,6 +43,12 @@ class Rig {
   virtual DriveSideStatus drive_status() const = 0;
   // The cycle the next begin_cycle() returns.
   virtual std::uint64_t next_cycle() const = 0;
+  // A rig with a real drive behind it (the CAN bridge) reports the drive's
+  // state of the last begin_cycle(); false: this rig has none.
+  virtual bool drive_state(DriveStatusSample& out) const {
+    (void)out;
+    return false;
+  }
 };
 
 }  // namespace servo::components

@@ -1,0 +1,42 @@
+#pragma once
+#include <cstdint>
+
+namespace servo::canopen::od {
+
+// CiA 301 communication objects.
+constexpr std::uint16_t kDeviceType = 0x1000;
+constexpr std::uint16_t kErrorRegister = 0x1001;
+constexpr std::uint16_t kCobIdSync = 0x1005;
+constexpr std::uint16_t kDeviceName = 0x1008;
+constexpr std::uint16_t kConsumerHeartbeatTime = 0x1016;
+constexpr std::uint16_t kProducerHeartbeatTime = 0x1017;
+constexpr std::uint16_t kIdentity = 0x1018;
+constexpr std::uint16_t kRpdoCommunication = 0x1400;  // + PDO number - 1
+constexpr std::uint16_t kRpdoMapping = 0x1600;
+constexpr std::uint16_t kTpdoCommunication = 0x1800;
+constexpr std::uint16_t kTpdoMapping = 0x1A00;
+
+// CiA 402 drive objects.
+constexpr std::uint16_t kErrorCode = 0x603F;
+constexpr std::uint16_t kControlword = 0x6040;
+constexpr std::uint16_t kStatusword = 0x6041;
+constexpr std::uint16_t kModesOfOperation = 0x6060;
+constexpr std::uint16_t kModesOfOperationDisplay = 0x6061;
+constexpr std::uint16_t kPositionActualValue = 0x6064;
+constexpr std::uint16_t kVelocityActualValue = 0x606C;
+constexpr std::uint16_t kTargetTorque = 0x6071;                   // per mille of rated torque
+constexpr std::uint16_t kMaxTorque = 0x6072;                      // per mille of rated torque
+constexpr std::uint16_t kMaxCurrent = 0x6073;                     // per mille of rated current
+constexpr std::uint16_t kMotorRatedCurrent = 0x6075;              // mA
+constexpr std::uint16_t kMotorRatedTorque = 0x6076;               // mN·m
+constexpr std::uint16_t kTorqueActualValue = 0x6077;              // per mille of rated torque
+constexpr std::uint16_t kCurrentActualValue = 0x6078;             // per mille of rated current
+constexpr std::uint16_t kAdditionalPositionActualValue = 0x60E4;  // sub 1: the load encoder
+constexpr std::uint16_t kAdditionalVelocityActualValue = 0x60E5;
+constexpr std::uint16_t kTargetVelocity = 0x60FF;
+constexpr std::uint16_t kSupportedDriveModes = 0x6502;
+
+// Device type of a CiA 402 servo drive: profile 402 (0x0192), servo (0x02).
+constexpr std::uint32_t kCia402ServoDeviceType = 0x00020192;
+
+}  // namespace servo::canopen::od

@@ -1,0 +1,355 @@
+#include "canopen/simulated_drive.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "canopen/cob_id.h"
+#include "canopen/drive_objects.h"
+#include "canopen/emcy.h"
+#include "canopen/sdo_abort.h"
+
+namespace servo::canopen {
+namespace {
+
+constexpr double kTwoPi = 6.283185307179586;
+
+std::uint32_t counts(double radians, double counts_per_rev) {
+  // int32 two's complement, wrapping as a real multi-turn encoder does.
+  const long long c = std::llround(radians / kTwoPi * counts_per_rev);
+  return static_cast<std::uint32_t>(static_cast<unsigned long long>(c));
+}
+
+std::uint32_t per_mille(double value, double rated) {
+  const long v = std::lround(1000.0 * value / rated);
+  const long clamped = std::clamp(v, -32768L, 32767L);
+  return static_cast<std::uint32_t>(static_cast<std::uint16_t>(static_cast<std::int16_t>(clamped)));
+}
+
+bool is_mappable(std::uint32_t word, bool transmit) {
+  const PdoEntry e = from_mapping_word(word);
+  for (const auto& o : mappable_objects()) {
+    if (o.entry.index != e.index || o.entry.subindex != e.subindex || o.entry.bits != e.bits)
+      continue;
+    // The master writes controlword and targets; the drive sends the rest.
+    const bool written = e.index == od::kControlword || e.index == od::kTargetTorque ||
+                         e.index == od::kTargetVelocity;
+    return written != transmit;
+  }
+  return false;
+}
+
+}  // namespace
+
+SimulatedDrive::SimulatedDrive(const Setup& setup)
+    : s_(setup),
+      sdo_(setup.drive.node_id, od_),
+      plant_(setup.truth, setup.disturbances, setup.period, setup.truth_b0) {
+  plant_.reset(setup.initial);
+  build_dictionary();
+}
+
+void SimulatedDrive::build_dictionary() {
+  od_ = ObjectDictionary();
+  const DriveFile& d = s_.drive;
+  const std::uint32_t node = static_cast<std::uint32_t>(d.node_id);
+  od_.add(od::kDeviceType, 0, 4, od::kCia402ServoDeviceType, false);
+  od_.add(od::kErrorRegister, 0, 1, 0, false);
+  od_.add(od::kCobIdSync, 0, 4, cob::kSync, true);
+  od_.add_string(od::kDeviceName, 0, "servo-can-drive-sim", false);
+  od_.add_string(0x2002, 0, "", true);  // user label: any length, segmented writes
+  od_.add(od::kProducerHeartbeatTime, 0, 2, 0, true);
+  od_.add(od::kIdentity, 0, 1, 4, false);
+  od_.add(od::kIdentity, 1, 4, 0x00000000, false);  // vendor: none
+  od_.add(od::kIdentity, 2, 4, 0x00000402, false);
+  od_.add(od::kIdentity, 3, 4, 1, false);
+  od_.add(od::kIdentity, 4, 4, 1, false);
+  for (int i = 0; i < 4; ++i) {
+    const auto k = static_cast<std::uint16_t>(i);
+    od_.add(od::kRpdoCommunication + k, 0, 1, 2, false);
+    od_.add(od::kRpdoCommunication + k, 1, 4, cob::kRpdo[i] + node, true);
+    od_.add(od::kRpdoCommunication + k, 2, 1, 0xFF, true);
+    od_.add(od::kTpdoCommunication + k, 0, 1, 2, false);
+    od_.add(od::kTpdoCommunication + k, 1, 4, cob::kTpdo[i] + node, true);
+    od_.add(od::kTpdoCommunication + k, 2, 1, 0xFF, true);
+    for (std::uint16_t base : {od::kRpdoMapping, od::kTpdoMapping}) {
+      const auto index = static_cast<std::uint16_t>(base + k);
+      od_.add(index, 0, 1, 0, true);
+      for (std::uint8_t sub = 1; sub <= 8; ++sub) {
+        od_.add(index, sub, 4, 0, true);
+        const bool transmit = base == od::kTpdoMapping;
+        od_.set_check(index, sub, [transmit](const std::vector<std::uint8_t>& v) {
+          const std::uint32_t w = from_le(v);
+          return w == 0 || is_mappable(w, transmit) ? 0u : sdo_abort::kNotMappable;
+        });
+      }
+      od_.set_check(index, 0, [this, index](const std::vector<std::uint8_t>& v) {
+        return check_mapping(index, v);
+      });
+    }
+  }
+  od_.add(od::kErrorCode, 0, 2, 0, false);
+  od_.add(od::kControlword, 0, 2, 0, true);
+  od_.add(od::kStatusword, 0, 2, cia402::statusword_bits(machine_.state()), false);
+  od_.add(od::kModesOfOperation, 0, 1, 0, true);
+  od_.set_check(od::kModesOfOperation, 0, [](const std::vector<std::uint8_t>& v) {
+    const auto m = static_cast<std::int8_t>(v.empty() ? 0 : v[0]);
+    return m == cia402::mode::kCyclicSynchronousTorque ||
+                   m == cia402::mode::kCyclicSynchronousVelocity || m == 0
+               ? 0u
+               : sdo_abort::kInvalidValue;
+  });
+  od_.add(od::kModesOfOperationDisplay, 0, 1, 0, false);
+  od_.add(od::kPositionActualValue, 0, 4, 0, false);
+  od_.add(od::kVelocityActualValue, 0, 4, 0, false);
+  od_.add(od::kTargetTorque, 0, 2, 0, true);
+  od_.add(od::kMaxTorque, 0, 2, static_cast<std::uint32_t>(d.max_torque_per_mille), true);
+  od_.add(od::kMaxCurrent, 0, 2, static_cast<std::uint32_t>(d.max_torque_per_mille), true);
+  od_.add(od::kMotorRatedCurrent, 0, 4,
+          static_cast<std::uint32_t>(std::lround(d.rated_current * 1000)), true);
+  od_.add(od::kMotorRatedTorque, 0, 4,
+          static_cast<std::uint32_t>(std::lround(d.rated_torque * 1000)), true);
+  od_.add(od::kTorqueActualValue, 0, 2, 0, false);
+  od_.add(od::kCurrentActualValue, 0, 2, 0, false);
+  od_.add(od::kAdditionalPositionActualValue, 0, 1, 1, false);
+  od_.add(od::kAdditionalPositionActualValue, 1, 4, 0, false);
+  od_.add(od::kAdditionalVelocityActualValue, 0, 1, 1, false);
+  od_.add(od::kAdditionalVelocityActualValue, 1, 4, 0, false);
+  od_.add(od::kTargetVelocity, 0, 4, 0, true);
+  od_.add(od::kSupportedDriveModes, 0, 4, (1u << 8) | (1u << 9), false);  // CSV, CST
+  od_.add(kLimitedTargetsObject, 0, 4, static_cast<std::uint32_t>(limited_), false);
+  if (s_.faults.sdo_abort_index)
+    od_.inject_abort(*s_.faults.sdo_abort_index, s_.faults.sdo_abort_code);
+  sample_into_dictionary(0.0);
+}
+
+std::uint32_t SimulatedDrive::check_mapping(std::uint16_t mapping_index,
+                                            const std::vector<std::uint8_t>& count) {
+  const unsigned n = count.empty() ? 0 : count[0];
+  if (n > 8) return sdo_abort::kValueTooHigh;
+  const bool transmit = mapping_index >= od::kTpdoMapping;
+  int bits = 0;
+  for (unsigned i = 1; i <= n; ++i) {
+    const std::uint32_t w = od_.get(mapping_index, static_cast<std::uint8_t>(i));
+    if (!is_mappable(w, transmit)) return sdo_abort::kNotMappable;
+    bits += static_cast<int>(w & 0xFF);
+  }
+  return bits > 64 ? sdo_abort::kPdoLengthExceeded : 0u;
+}
+
+Pdo SimulatedDrive::pdo_from_dictionary(bool transmit, int number) const {
+  Pdo p;
+  p.transmit = transmit;
+  p.number = number;
+  const auto k = static_cast<std::uint16_t>(number - 1);
+  const std::uint16_t comm = (transmit ? od::kTpdoCommunication : od::kRpdoCommunication) + k;
+  const std::uint16_t map = (transmit ? od::kTpdoMapping : od::kRpdoMapping) + k;
+  p.transmission_type = static_cast<std::uint8_t>(od_.get(comm, 2));
+  const std::uint32_t n = od_.get(map, 0);
+  for (std::uint32_t i = 1; i <= n; ++i)
+    p.entries.push_back(from_mapping_word(od_.get(map, static_cast<std::uint8_t>(i))));
+  return p;
+}
+
+void SimulatedDrive::emit(const can::Frame& f, std::vector<can::Frame>& out) {
+  if (!silent_) out.push_back(f);
+}
+
+void SimulatedDrive::power_on(std::vector<can::Frame>& out) {
+  powered_ = true;
+  machine_.reset();
+  nmt_ = NmtState::kPreOperational;
+  emit(make_heartbeat(s_.drive.node_id, NmtState::kBootUp), out);
+}
+
+void SimulatedDrive::reset_communication() {
+  build_dictionary();
+  rpdos_.clear();
+  tpdos_.clear();
+  pending_rpdo_.clear();
+  last_heartbeat_ = -1e9;
+}
+
+void SimulatedDrive::on_frame(const can::Frame& f, double now, std::vector<can::Frame>& out) {
+  if (!powered_ || f.extended || f.remote) return;
+  if (auto nmt = parse_nmt(f)) {
+    if (nmt->second != 0 && nmt->second != s_.drive.node_id) return;
+    switch (nmt->first) {
+      case NmtCommand::kStart: {
+        nmt_ = NmtState::kOperational;
+        rpdos_.clear();
+        tpdos_.clear();
+        for (int i = 1; i <= 4; ++i) {
+          const auto k = static_cast<std::uint16_t>(i - 1);
+          if (!(od_.get(od::kRpdoCommunication + k, 1) & 0x80000000u) &&
+              od_.get(od::kRpdoMapping + k, 0) > 0)
+            rpdos_.push_back(pdo_from_dictionary(false, i));
+          if (!(od_.get(od::kTpdoCommunication + k, 1) & 0x80000000u) &&
+              od_.get(od::kTpdoMapping + k, 0) > 0)
+            tpdos_.push_back(pdo_from_dictionary(true, i));
+        }
+        pending_rpdo_.assign(rpdos_.size(), std::nullopt);
+        first_sync_ = true;
+        break;
+      }
+      case NmtCommand::kStop:
+        nmt_ = NmtState::kStopped;
+        break;
+      case NmtCommand::kEnterPreOperational:
+        nmt_ = NmtState::kPreOperational;
+        break;
+      case NmtCommand::kResetNode:
+        reset_communication();
+        power_on(out);
+        break;
+      case NmtCommand::kResetCommunication:
+        reset_communication();
+        nmt_ = NmtState::kPreOperational;
+        emit(make_heartbeat(s_.drive.node_id, NmtState::kBootUp), out);
+        break;
+    }
+    last_heartbeat_ = now;  // the boot-up or the state change restarts the producer
+    return;
+  }
+  if (nmt_ == NmtState::kStopped) return;
+  if (sdo_.is_request(f)) {
+    if (auto answer = sdo_.on_request(f)) emit(*answer, out);
+    return;
+  }
+  if (nmt_ != NmtState::kOperational) return;
+  if (f.id == od_.get(od::kCobIdSync, 0)) {
+    on_sync(out);
+    return;
+  }
+  for (std::size_t i = 0; i < rpdos_.size(); ++i) {
+    if (f.id != rpdos_[i].cob_id(s_.drive.node_id)) continue;
+    if (f.length != rpdos_[i].data_bytes()) {
+      Emergency e;
+      e.node = s_.drive.node_id;
+      e.error_code = static_cast<std::uint16_t>(0x8210 + rpdos_[i].number);
+      e.error_register = error_register::kCommunication;
+      emit(make_emcy(e), out);
+      return;
+    }
+    if (rpdos_[i].transmission_type <= 240)
+      pending_rpdo_[i] = f;  // synchronous: actuated at the next SYNC
+    else
+      apply_rpdo(static_cast<int>(i), f);
+  }
+}
+
+void SimulatedDrive::apply_rpdo(int i, const can::Frame& f) {
+  const Pdo& p = rpdos_[static_cast<std::size_t>(i)];
+  const auto values = unpack_pdo(p, f);
+  if (!values) return;
+  for (std::size_t k = 0; k < p.entries.size(); ++k)
+    od_.set(p.entries[k].index, p.entries[k].subindex, (*values)[k]);
+}
+
+void SimulatedDrive::fault(std::uint16_t code, std::uint8_t reg, std::vector<can::Frame>& out) {
+  machine_.fault();
+  od_.set(od::kErrorCode, 0, code);
+  od_.set(od::kErrorRegister, 0, reg);
+  Emergency e;
+  e.node = s_.drive.node_id;
+  e.error_code = code;
+  e.error_register = reg;
+  emit(make_emcy(e), out);
+}
+
+void SimulatedDrive::on_sync(std::vector<can::Frame>& out) {
+  ++syncs_;
+  const long k = static_cast<long>(syncs_);
+  if (k == s_.faults.silence_at_sync) silent_ = true;
+  if (k == s_.faults.heartbeat_stop_at_sync) heartbeat_stopped_ = true;
+  if (k == s_.faults.overcurrent_at_sync)
+    fault(0x2310, error_register::kGeneric | error_register::kCurrent, out);
+
+  for (std::size_t i = 0; i < pending_rpdo_.size(); ++i)
+    if (pending_rpdo_[i]) {
+      apply_rpdo(static_cast<int>(i), *pending_rpdo_[i]);
+      pending_rpdo_[i].reset();
+    }
+  const cia402::State before = machine_.state();
+  machine_.on_controlword(static_cast<std::uint16_t>(od_.get(od::kControlword, 0)));
+  if (before == cia402::State::kFault && machine_.state() != cia402::State::kFault) {
+    od_.set(od::kErrorCode, 0, 0);
+    od_.set(od::kErrorRegister, 0, 0);
+    Emergency cleared;
+    cleared.node = s_.drive.node_id;
+    emit(make_emcy(cleared), out);  // error reset
+  }
+
+  const DriveFile& d = s_.drive;
+  const auto mode = static_cast<std::int8_t>(od_.get(od::kModesOfOperation, 0));
+  od_.set(od::kModesOfOperationDisplay, 0,
+          static_cast<std::uint32_t>(static_cast<std::uint8_t>(mode)));
+  const double max_current = od_.get(od::kMaxTorque, 0) / 1000.0 * d.rated_current;
+  bool limited = false;
+  double current = 0.0;
+  if (mode == cia402::mode::kCyclicSynchronousTorque) {
+    const std::int32_t target = as_signed(od_.get(od::kTargetTorque, 0), 16);
+    const std::int32_t max = static_cast<std::int32_t>(od_.get(od::kMaxTorque, 0));
+    const std::int32_t applied = std::clamp(target, -max, max);
+    limited = applied != target;
+    current = applied / 1000.0 * d.rated_current;
+  } else if (mode == cia402::mode::kCyclicSynchronousVelocity) {
+    const double target =
+        as_signed(od_.get(od::kTargetVelocity, 0), 32) * kTwoPi / d.motor_counts_per_rev;
+    const double wanted = s_.velocity_gain * (target - plant_.state().motor_speed);
+    current = std::clamp(wanted, -max_current, max_current);
+    limited = current != wanted;
+  }
+  if (limited && machine_.torque_enabled()) {
+    ++limited_;
+    od_.set(kLimitedTargetsObject, 0, static_cast<std::uint32_t>(limited_));
+  }
+  if (!machine_.torque_enabled()) current = 0.0;
+  if (!first_sync_) plant_.apply(current);
+  first_sync_ = false;
+  sample_into_dictionary(current);
+  std::uint16_t sw = cia402::statusword_bits(machine_.state()) | cia402::status::kRemote;
+  if (limited && machine_.torque_enabled()) sw |= cia402::status::kInternalLimitActive;
+  od_.set(od::kStatusword, 0, sw);
+  send_tpdos(out);
+}
+
+void SimulatedDrive::sample_into_dictionary(double) {
+  const RigSample s = plant_.sample();
+  const DriveFile& d = s_.drive;
+  od_.set(od::kPositionActualValue, 0, counts(s.measured.motor_position, d.motor_counts_per_rev));
+  od_.set(od::kVelocityActualValue, 0, counts(s.measured.motor_speed, d.motor_counts_per_rev));
+  od_.set(od::kAdditionalPositionActualValue, 1,
+          counts(s.measured.load_position, d.load_counts_per_rev));
+  od_.set(od::kAdditionalVelocityActualValue, 1,
+          counts(s.measured.load_speed, d.load_counts_per_rev));
+  od_.set(od::kCurrentActualValue, 0, per_mille(s.measured_current, d.rated_current));
+  od_.set(od::kTorqueActualValue, 0,
+          per_mille(s.measured_current * s_.truth.torque_constant, d.rated_torque));
+}
+
+void SimulatedDrive::send_tpdos(std::vector<can::Frame>& out) {
+  for (const auto& p : tpdos_) {
+    if (p.transmission_type == 0 || p.transmission_type > 240) continue;
+    if (syncs_ % p.transmission_type != 0) continue;
+    std::vector<std::uint32_t> values;
+    for (const auto& e : p.entries) values.push_back(od_.get(e.index, e.subindex));
+    emit(pack_pdo(p, s_.drive.node_id, values), out);
+  }
+}
+
+void SimulatedDrive::tick(double now, std::vector<can::Frame>& out) {
+  if (!powered_ || heartbeat_stopped_) return;
+  const double period = od_.get(od::kProducerHeartbeatTime, 0) / 1000.0;
+  if (period <= 0.0 || now - last_heartbeat_ < period) return;
+  // Keep the producer's rhythm; after a long gap start again from now.
+  last_heartbeat_ = now - last_heartbeat_ < 2 * period ? last_heartbeat_ + period : now;
+  emit(make_heartbeat(s_.drive.node_id, nmt_), out);
+}
+
+double SimulatedDrive::next_tick(double now) const {
+  const double period = od_.get(od::kProducerHeartbeatTime, 0) / 1000.0;
+  if (!powered_ || heartbeat_stopped_ || period <= 0.0) return 0.1;
+  return std::max(0.0, last_heartbeat_ + period - now);
+}
+
+}  // namespace servo::canopen
