@@ -1,0 +1,302 @@
+// CanDriveRig and the simulated drive over a bit-timed virtual bus, in one
+// process: the drive's loop runs in a thread on its own bus endpoint.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cmath>
+#include <fstream>
+#include <thread>
+
+#include "../support/temp_dir.h"
+#include "can/candump_log.h"
+#include "can/virtual_bus.h"
+#include "canopen/drive_objects.h"
+#include "canopen/sdo_abort.h"
+#include "canopen/simulated_drive.h"
+#include "components/can_drive_rig.h"
+#include "config/config_node.h"
+#include "drive_sim_loop.h"
+#include "experiment/closed_loop_run.h"
+#include "experiment/experiment_config.h"
+
+namespace servo::components {
+namespace {
+
+using namespace std::chrono;
+
+struct Bench {
+  explicit Bench(const char* what, canopen::DriveFaults faults = {},
+                 std::uint32_t bitrate = 1000000)
+      : name(std::string("rigtest-") + what + "-" + std::to_string(::getpid())) {
+    can::VirtualBus::remove(name);
+    experiment =
+        experiment::load_experiment(std::string(SERVO_CONFIG_DIR) + "/experiments/sine.yaml");
+    drive_file = canopen::load_drive_file(std::string(SERVO_CONFIG_DIR) + "/drives/sim_drive.yaml");
+    canopen::SimulatedDrive::Setup s;
+    s.drive = drive_file;
+    s.truth = experiment.truth;
+    s.disturbances = experiment.disturbances;
+    s.period = experiment.base_period;
+    s.truth_b0 = experiment.observer.b0;
+    s.initial = experiment::initial_state(experiment);
+    s.faults = faults;
+    drive = std::make_unique<canopen::SimulatedDrive>(s);
+    drive_bus = std::make_unique<can::VirtualBus>(can::VirtualBusOptions{name, bitrate});
+    thread = std::thread([this] { can_drive_sim::run_simulated_drive(*drive_bus, *drive, stop); });
+  }
+  ~Bench() {
+    stop = true;
+    thread.join();
+    can::VirtualBus::remove(name);
+  }
+  std::unique_ptr<CanDriveRig> make_rig(const std::string& log = "",
+                                        std::uint32_t bitrate = 1000000,
+                                        double bridge_current_limit = 0.0) {
+    std::unique_ptr<can::Bus> bus =
+        std::make_unique<can::VirtualBus>(can::VirtualBusOptions{name, bitrate});
+    if (!log.empty())
+      bus =
+          std::make_unique<can::LoggingBus>(std::move(bus), std::make_shared<can::CandumpLog>(log));
+    CanDriveRigOptions o;
+    o.drive = drive_file;
+    o.drive.bitrate = bitrate;
+    o.period = experiment.base_period;
+    o.limits = experiment.limits;
+    if (bridge_current_limit > 0) o.limits.current_limit = bridge_current_limit;
+    o.tpdo_timeout = milliseconds(200);
+    return std::make_unique<CanDriveRig>(std::move(bus), o);
+  }
+
+  std::string name;
+  experiment::ExperimentConfig experiment;
+  canopen::DriveFile drive_file;
+  std::unique_ptr<canopen::SimulatedDrive> drive;
+  std::unique_ptr<can::VirtualBus> drive_bus;
+  std::atomic<bool> stop{false};
+  std::thread thread;
+};
+
+DriveCommandSample command(std::uint64_t k, double current, bool enable = true) {
+  DriveCommandSample c;
+  c.cycle = k;
+  c.current_command = current;
+  c.enable = enable;
+  c.current_mode = enable;
+  return c;
+}
+
+TEST(CanDriveRig, PlantTracksACurrentCommandThroughTheBus) {
+  test_support::TempDir dir("can-rig");
+  const std::string log = dir.file("bridge.log");
+  Bench bench("track");
+  auto rig = bench.make_rig(log);
+  EXPECT_EQ(rig->drive_name(), "servo-can-drive-sim");
+
+  // The same plant, driven directly with what the drive should apply.
+  RigSimulator reference(bench.experiment.truth, bench.experiment.disturbances,
+                         bench.experiment.base_period, bench.experiment.observer.b0);
+  reference.reset(experiment::initial_state(bench.experiment));
+  const double amps = 0.2;  // below the speed limit in 300 cycles
+  int enabled_at = -1;
+  double worst_load_error = 0.0, worst_motor_speed_error = 0.0;
+  for (int k = 0; k < 300; ++k) {
+    const RigSample s = rig->begin_cycle();
+    ASSERT_EQ(s.cycle, static_cast<std::uint64_t>(k));
+    const RigSample truth = reference.sample();
+    worst_load_error = std::max(worst_load_error,
+                                std::fabs(s.measured.load_position - truth.measured.load_position));
+    worst_motor_speed_error = std::max(
+        worst_motor_speed_error, std::fabs(s.measured.motor_speed - truth.measured.motor_speed));
+    if (enabled_at < 0 && rig->cia402_state() == canopen::cia402::State::kOperationEnabled)
+      enabled_at = k;
+    const DriveCommandSample c = command(static_cast<std::uint64_t>(k), amps);
+    rig->end_cycle(&c);
+    // The drive applies torque from the cycle after it reported operation enabled.
+    const long per_mille = std::lround(amps * bench.drive_file.per_mille_per_ampere());
+    reference.apply(enabled_at >= 0 ? per_mille / 1000.0 * bench.drive_file.rated_current : 0.0);
+  }
+  // 0x06, 0x07, 0x0F take effect on three SYNCs: enabled in the fourth sample.
+  EXPECT_EQ(enabled_at, 3);
+  const RigSample last = reference.sample();
+  EXPECT_GT(std::fabs(last.measured.motor_speed), 1.0);  // it moved
+  // Quantization only: one count of the 23-bit load encoder, a count/s of speed.
+  EXPECT_LT(worst_load_error, 2 * 6.283185307179586 / 8388608);
+  EXPECT_LT(worst_motor_speed_error, 2 * 6.283185307179586 / 131072);
+  DriveStatusSample st;
+  ASSERT_TRUE(rig->drive_state(st));
+  EXPECT_FALSE(st.fault) << st.reason;
+  EXPECT_TRUE(st.heartbeat_ok);
+  EXPECT_EQ(st.missing_tpdos, 0u);
+  EXPECT_NEAR(st.bus_load, 0.5415, 1e-3);
+  rig.reset();
+
+  // The log: NMT reset, boot-up, SDO writes, NMT start, 06/07/0F before torque.
+  std::ifstream in(log);
+  std::string line;
+  std::vector<can::Frame> frames;
+  while (std::getline(in, line)) {
+    const auto e = can::parse_candump_line(line);
+    ASSERT_TRUE(e) << line;
+    frames.push_back(e->frame);
+  }
+  ASSERT_GT(frames.size(), 300u * 5);
+  EXPECT_EQ(can::to_text(frames[0]), "000#8101");
+  std::size_t start = 0, first_torque = 0, sdo_writes = 0;
+  std::vector<std::uint16_t> controlwords;
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const auto& f = frames[i];
+    if (f.id == 0x601 && (f.data[0] & 0xE0) == 0x20) ++sdo_writes;
+    if (can::to_text(f) == "000#0101") start = i;
+    if (f.id == 0x201) {
+      const auto cw = static_cast<std::uint16_t>(can::get_le(f, 0, 2));
+      if (controlwords.empty() || controlwords.back() != cw) controlwords.push_back(cw);
+      if (can::get_le(f, 2, 2) != 0 && first_torque == 0) first_torque = i;
+    }
+  }
+  EXPECT_GT(start, 0u);
+  EXPECT_GE(sdo_writes, 3u + 4u * 5u);  // mode, max torque, heartbeat; each PDO's records
+  ASSERT_GE(controlwords.size(), 3u);
+  EXPECT_EQ(controlwords[0], 0x06);
+  EXPECT_EQ(controlwords[1], 0x07);
+  EXPECT_EQ(controlwords[2], 0x0F);
+  EXPECT_GT(first_torque, start);
+}
+
+TEST(CanDriveRig, TargetAboveTheDrivesMaximumIsLimitedAndCounted) {
+  Bench bench("limit");
+  auto rig = bench.make_rig("", 1000000, 30.0);
+  // 25 A is 3750 per mille, above 0x6072 = 3000; the bridge's own limit is
+  // raised so that the drive is the one limiting.
+  for (int k = 0; k < 20; ++k) {
+    rig->begin_cycle();
+    DriveCommandSample c = command(static_cast<std::uint64_t>(k), 25.0);
+    rig->end_cycle(&c);
+  }
+  const RigSample s = rig->begin_cycle();
+  EXPECT_NEAR(s.measured_current, 20.0, 0.01);
+  rig.reset();
+  EXPECT_GT(bench.drive->limited_targets(), 0u);
+}
+
+TEST(CanDriveRig, EmcyOvercurrentFaultsNamingTheCodeAndResetsOnlyOnEnable) {
+  canopen::DriveFaults faults;
+  faults.overcurrent_at_sync = 30;
+  Bench bench("emcy", faults);
+  auto rig = bench.make_rig();
+  DriveStatusSample st;
+  int k = 0;
+  for (; k < 40; ++k) {
+    rig->begin_cycle();
+    DriveCommandSample c = command(static_cast<std::uint64_t>(k), 1.0);
+    rig->end_cycle(&c);
+  }
+  ASSERT_TRUE(rig->drive_state(st));
+  EXPECT_TRUE(st.fault);
+  EXPECT_EQ(st.error_code, 0x2310);
+  EXPECT_NE(st.reason.find("0x2310"), std::string::npos) << st.reason;
+  EXPECT_EQ(rig->cia402_state(), canopen::cia402::State::kFault);
+  // Still enabled by the supervisor: no reset by itself.
+  for (; k < 50; ++k) {
+    rig->begin_cycle();
+    DriveCommandSample c = command(static_cast<std::uint64_t>(k), 1.0);
+    rig->end_cycle(&c);
+    EXPECT_NE(rig->last_controlword(), 0x80);
+  }
+  // Supervisor stops (enable false), then starts again: fault reset, re-enable.
+  for (; k < 55; ++k) {
+    rig->begin_cycle();
+    DriveCommandSample c = command(static_cast<std::uint64_t>(k), 0.0, false);
+    rig->end_cycle(&c);
+  }
+  bool reset_sent = false;
+  for (; k < 70; ++k) {
+    rig->begin_cycle();
+    DriveCommandSample c = command(static_cast<std::uint64_t>(k), 1.0);
+    rig->end_cycle(&c);
+    reset_sent |= rig->last_controlword() == 0x80;
+  }
+  EXPECT_TRUE(reset_sent);
+  EXPECT_EQ(rig->cia402_state(), canopen::cia402::State::kOperationEnabled);
+  ASSERT_TRUE(rig->drive_state(st));
+  EXPECT_FALSE(st.fault) << st.reason;
+}
+
+TEST(CanDriveRig, LostHeartbeatTripsWithinConsumerTimePlusACycle) {
+  canopen::DriveFaults faults;
+  faults.heartbeat_stop_at_sync = 20;
+  Bench bench("heartbeat", faults);
+  auto rig = bench.make_rig();
+  DriveStatusSample st;
+  auto release = steady_clock::now();
+  steady_clock::time_point stopped{}, detected{};
+  for (int k = 0; k < 200; ++k) {
+    release += milliseconds(1);
+    std::this_thread::sleep_until(release);
+    rig->begin_cycle();
+    if (k == 19) stopped = steady_clock::now();  // SYNC 20 went out in this cycle
+    rig->drive_state(st);
+    if (!st.heartbeat_ok) {
+      detected = steady_clock::now();
+      break;
+    }
+    DriveCommandSample c = command(static_cast<std::uint64_t>(k), 0.5);
+    rig->end_cycle(&c);
+  }
+  ASSERT_FALSE(st.heartbeat_ok);
+  EXPECT_TRUE(st.fault);
+  EXPECT_NE(st.reason.find("heartbeat lost"), std::string::npos) << st.reason;
+  // The last heartbeat came at most one producer period before the stop.
+  const double ms = duration<double, std::milli>(detected - stopped).count();
+  EXPECT_LE(ms, 50.0 + 1.0 + 5.0) << "consumer time 50 ms + one cycle, 5 ms of scheduling slack";
+  EXPECT_GE(ms, 50.0 - 10.0);
+}
+
+TEST(CanDriveRig, SdoAbortDuringConfigurationStopsStartUpNamingObjectAndCode) {
+  canopen::DriveFaults faults;
+  faults.sdo_abort_index = 0x6060;
+  faults.sdo_abort_code = canopen::sdo_abort::kCannotStoreState;
+  Bench bench("sdoabort", faults);
+  try {
+    bench.make_rig();
+    FAIL() << "the rig started";
+  } catch (const canopen::SdoError& e) {
+    EXPECT_EQ(e.index(), 0x6060);
+    EXPECT_EQ(e.code(), canopen::sdo_abort::kCannotStoreState);
+    const std::string m = e.what();
+    EXPECT_NE(m.find("0x6060:00"), std::string::npos) << m;
+    EXPECT_NE(m.find("0x08000022"), std::string::npos) << m;
+    EXPECT_NE(m.find("present device state"), std::string::npos) << m;
+  }
+}
+
+TEST(CanDriveRig, SilentDriveIsNoBootUp) {
+  Bench bench("noboot");
+  bench.stop = true;  // no drive loop: nothing answers
+  bench.thread.join();
+  bench.thread = std::thread([] {});
+  bench.drive_file.boot_timeout_ms = 100;
+  try {
+    bench.make_rig();
+    FAIL() << "the rig started without a drive";
+  } catch (const canopen::SdoError& e) {
+    FAIL() << e.what();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("no boot-up"), std::string::npos) << e.what();
+  }
+}
+
+TEST(CanDriveRig, BusLoadAboveBudgetIsRefusedBeforeTheBusIsUsed) {
+  Bench bench("busload", {}, 500000);
+  try {
+    bench.make_rig("", 500000);
+    FAIL() << "a 108 % bus load was accepted";
+  } catch (const config::ConfigError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("sim_drive.yaml"), std::string::npos) << m;
+    EXPECT_NE(m.find("80 %"), std::string::npos) << m;
+  }
+}
+
+}  // namespace
+}  // namespace servo::components
