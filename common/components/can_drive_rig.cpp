@@ -240,7 +240,9 @@ RigSample CanDriveRig::begin_cycle() {
          (error_code_
               ? ", last EMCY " + hex(error_code_, 4) + " (" + emcy_code_name(error_code_) + ")"
               : std::string()));
-  heartbeat_lost_ = heartbeat_.lost(now());
+  const double t = now();
+  heartbeat_silence_ = t - heartbeat_.last_heartbeat();
+  heartbeat_lost_ = heartbeat_.lost(t);
   if (heartbeat_lost_)
     trip("drive node " + std::to_string(o_.drive.node_id) + " heartbeat lost: none for " +
          std::to_string(o_.drive.heartbeat_consumer_ms) + " ms (producer time " +

@@ -56,6 +56,8 @@ class CanDriveRig : public Rig {
   canopen::cia402::State cia402_state() const { return state_; }
   const std::string& drive_name() const { return drive_name_; }
   can::Bus& bus() { return *bus_; }
+  // Seconds since the drive's last heartbeat, as of the last begin_cycle().
+  double heartbeat_silence() const { return heartbeat_silence_; }
 
  private:
   void start_drive();
@@ -101,6 +103,7 @@ class CanDriveRig : public Rig {
   std::uint8_t error_register_ = 0;
   bool faulted_ = false;
   bool heartbeat_lost_ = false;
+  double heartbeat_silence_ = 0.0;
   std::string reason_;
 };
 

@@ -229,27 +229,34 @@ TEST(CanDriveRig, LostHeartbeatTripsWithinConsumerTimePlusACycle) {
   auto rig = bench.make_rig();
   DriveStatusSample st;
   auto release = steady_clock::now();
-  steady_clock::time_point stopped{}, detected{};
+  int stop_cycle = -1, detect_cycle = -1;
+  double silence_before = 0.0;
   for (int k = 0; k < 200; ++k) {
     release += milliseconds(1);
     std::this_thread::sleep_until(release);
     rig->begin_cycle();
-    if (k == 19) stopped = steady_clock::now();  // SYNC 20 went out in this cycle
+    if (k == 19) stop_cycle = k;  // SYNC 20 went out in this cycle
     rig->drive_state(st);
     if (!st.heartbeat_ok) {
-      detected = steady_clock::now();
+      detect_cycle = k;
       break;
     }
+    silence_before = rig->heartbeat_silence();
     DriveCommandSample c = command(static_cast<std::uint64_t>(k), 0.5);
     rig->end_cycle(&c);
   }
   ASSERT_FALSE(st.heartbeat_ok);
   EXPECT_TRUE(st.fault);
   EXPECT_NE(st.reason.find("heartbeat lost"), std::string::npos) << st.reason;
-  // The last heartbeat came at most one producer period before the stop.
-  const double ms = duration<double, std::milli>(detected - stopped).count();
-  EXPECT_LE(ms, 50.0 + 1.0 + 5.0) << "consumer time 50 ms + one cycle, 5 ms of scheduling slack";
-  EXPECT_GE(ms, 50.0 - 10.0);
+  EXPECT_GT(detect_cycle, stop_cycle);
+  // Tripped at the first cycle after the consumer time ran out, not later:
+  // the cycle before still saw a silence within it. Wall-clock delays of a
+  // loaded machine move both, never this order.
+  EXPECT_LE(silence_before, 0.050);
+  EXPECT_GT(rig->heartbeat_silence(), 0.050);
+  // In cycles at 1 ms: at most a producer period (10 ms) before the stop,
+  // the consumer time (50 ms), and one cycle.
+  EXPECT_LE(detect_cycle - stop_cycle, 10 + 50 + 1);
 }
 
 TEST(CanDriveRig, SdoAbortDuringConfigurationStopsStartUpNamingObjectAndCode) {
