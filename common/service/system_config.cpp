@@ -23,7 +23,7 @@ SystemConfig load_system(const std::string& path) {
                ? SystemConfig::Mode::kLockstep
                : SystemConfig::Mode::kRealtime;
   s.period = root.number_in("period_s", 1e-5, 1.0);
-  s.rig_program = root.choice("rig_program", {"servo-rig-sim"}, s.rig_program);
+  s.rig_program = root.choice("rig_program", {"servo-rig-sim", "servo-can-bridge"}, s.rig_program);
   s.controllers = root.texts("controllers");
   if (s.controllers.empty() || s.controllers.size() > 8)
     root.fail("controllers", "must list 1 to 8 controller ids");

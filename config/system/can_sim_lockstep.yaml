@@ -1,0 +1,16 @@
+# The simulated CiA 402 drive behind servo-can-bridge (CANopen over a
+# bit-timed virtual bus) with every service, stepped cycle by cycle: cycle k+1
+# starts only when every service has published for cycle k. As fast as the
+# machine allows, and reproduces servo-experiment exactly.
+mode: lockstep
+period_s: 0.001
+rig_program: servo-can-bridge
+controllers: [dsftsc_feso, dsftsc, dsc, pid]
+services:
+  rig: ../drives/can_sim_bridge.yaml
+  observer: ../services/observer.yaml
+  controller: ../services/controller.yaml
+  supervisor: ../services/supervisor.yaml
+dds_profile: ../dds/loopback_profile.xml
+startup_timeout_s: 20
+lockstep_timeout_s: 5

@@ -1,0 +1,27 @@
+# The simulated CiA 402 drive behind servo-can-bridge (CANopen over a
+# bit-timed virtual bus, 1 Mbit/s) with every service in real time: the rig releases every
+# 1 ms on absolute-time periodic waits; a DriveCommand that misses its
+# release is counted. Control threads go SCHED_FIFO where permitted.
+mode: realtime
+period_s: 0.001
+rig_program: servo-can-bridge
+controllers: [dsftsc_feso, pid]
+services:
+  rig: ../drives/can_sim_bridge.yaml
+  observer: ../services/observer.yaml
+  controller: ../services/controller.yaml
+  supervisor: ../services/supervisor_realtime.yaml
+dds_profile: ../dds/loopback_profile.xml
+startup_timeout_s: 20
+lockstep_timeout_s: 5
+realtime:
+  fifo_priority: 80
+  lock_memory: true
+  minimal_timer_slack: true
+  dds_thread_priority: 70
+  # The observer works beside the critical path (its estimate is used a
+  # cycle later): below every thread on it.
+  observer_priority: 60
+  # servo-launch's collector and servo-recorder only listen: below every
+  # control thread, above the machine's normal load.
+  watcher_priority: 10

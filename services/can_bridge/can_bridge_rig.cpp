@@ -1,0 +1,178 @@
+#include "can_bridge_rig.h"
+
+#include <signal.h>
+#include <spawn.h>
+#include <spdlog/spdlog.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <stdexcept>
+#include <thread>
+
+#include "can/candump_log.h"
+#include "can/open_bus.h"
+#include "can/virtual_bus.h"
+#include "config/config_node.h"
+
+extern char** environ;
+
+namespace servo::can_bridge {
+namespace {
+
+// The simulated drive as a child process, ended by its PID with the rig.
+class ChildProcess {
+ public:
+  ChildProcess(const std::string& program, const std::vector<std::string>& args) {
+    std::vector<char*> argv;
+    argv.push_back(const_cast<char*>(program.c_str()));
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    const int r = ::posix_spawn(&pid_, program.c_str(), nullptr, nullptr, argv.data(), environ);
+    if (r != 0) throw std::runtime_error("cannot start " + program + ": " + std::strerror(r));
+  }
+  ~ChildProcess() {
+    if (pid_ <= 0) return;
+    ::kill(pid_, SIGTERM);
+    for (int i = 0; i < 200; ++i) {
+      if (::waitpid(pid_, nullptr, WNOHANG) == pid_) return;
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    ::kill(pid_, SIGKILL);
+    ::waitpid(pid_, nullptr, 0);
+  }
+  ChildProcess(const ChildProcess&) = delete;
+  ChildProcess& operator=(const ChildProcess&) = delete;
+  pid_t pid() const { return pid_; }
+
+ private:
+  pid_t pid_ = -1;
+};
+
+// The CAN drive rig with what it needs around it: the simulated drive's
+// process and the private bus, both gone with the rig.
+class BridgeRig : public components::Rig {
+ public:
+  BridgeRig(std::unique_ptr<ChildProcess> child, std::string private_bus)
+      : child_(std::move(child)), private_bus_(std::move(private_bus)) {}
+  ~BridgeRig() override {
+    rig_.reset();
+    child_.reset();
+    if (!private_bus_.empty()) can::VirtualBus::remove(private_bus_);
+  }
+  void set(std::unique_ptr<components::CanDriveRig> rig) { rig_ = std::move(rig); }
+
+  RigSample begin_cycle() override { return rig_->begin_cycle(); }
+  void end_cycle(const components::DriveCommandSample* c) override { rig_->end_cycle(c); }
+  components::DriveSideStatus drive_status() const override { return rig_->drive_status(); }
+  std::uint64_t next_cycle() const override { return rig_->next_cycle(); }
+  bool drive_state(components::DriveStatusSample& out) const override {
+    return rig_->drive_state(out);
+  }
+
+ private:
+  std::unique_ptr<ChildProcess> child_;
+  std::string private_bus_;
+  std::unique_ptr<components::CanDriveRig> rig_;
+};
+
+std::string sibling_program(const std::string& name) {
+  std::error_code ec;
+  const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) return name;
+  return (self.parent_path() / name).string();
+}
+
+}  // namespace
+
+BridgeConfig load_bridge_config(const std::string& path) {
+  BridgeConfig c;
+  c.file = path;
+  {
+    const config::ConfigNode probe = config::ConfigNode::load(path);
+    if (!probe.has("drive")) {
+      c.drive = canopen::load_drive_file(path);  // a drive file itself
+      return c;
+    }
+  }
+  const config::ConfigNode root = config::ConfigNode::load(path);
+  c.drive = canopen::load_drive_file(root.path("drive"));
+  c.bus = root.text("bus", "");
+  if (root.has("candump_log")) {
+    const std::string log = root.text("candump_log");
+    c.candump_log = log.empty() ? "" : root.path("candump_log");
+  }
+  if (root.has("simulated_drive")) {
+    const config::ConfigNode sim = root.child("simulated_drive");
+    c.simulate_drive = true;
+    if (sim.has("inject")) c.inject = sim.texts("inject");
+  }
+  c.command_timeout_periods =
+      static_cast<int>(root.integer_in("command_timeout_periods", 1, 1000, 3));
+  c.reject_current_above = root.positive("reject_current_above_a", 1000.0);
+  c.lockstep_tpdo_timeout_ms =
+      static_cast<int>(root.integer_in("lockstep_tpdo_timeout_ms", 1, 60000, 1000));
+  root.finish();
+  if (c.simulate_drive && c.bus.rfind("vbus:", 0) != 0)
+    root.fail("simulated_drive", "the simulated drive needs a virtual bus (bus: vbus:...)");
+  return c;
+}
+
+std::unique_ptr<components::Rig> make_can_bridge_rig(const service::RigServiceContext& context) {
+  const BridgeConfig c = load_bridge_config(context.config_file);
+  std::string bus_text = !context.args.bus.empty() ? context.args.bus : c.bus;
+  if (bus_text.empty())
+    throw config::ConfigError(c.file, "bus", "no bus: give --bus socketcan:IF or vbus:NAME");
+  can::BusSpec spec;
+  try {
+    spec = can::parse_bus_spec(
+        bus_text == "vbus:auto" ? "vbus:servo-can-" + std::to_string(::getpid()) : bus_text);
+  } catch (const std::invalid_argument& e) {
+    throw config::ConfigError(context.args.bus.empty() ? c.file : "--bus", "bus", e.what());
+  }
+  const bool private_bus = bus_text == "vbus:auto";
+  if (spec.kind == can::BusSpec::Kind::kVirtual && !spec.bitrate_given) {
+    spec.bitrate = c.drive.bitrate;
+    spec.bitrate_given = true;
+  }
+  if (private_bus) can::VirtualBus::remove(spec.name);
+  // The bus first: the drive's boot-up must find an endpoint listening.
+  std::unique_ptr<can::Bus> bus = can::open_bus(spec, c.drive.bitrate);
+  if (!c.candump_log.empty())
+    bus = std::make_unique<can::LoggingBus>(std::move(bus),
+                                            std::make_shared<can::CandumpLog>(c.candump_log));
+  std::unique_ptr<ChildProcess> child;
+  if (c.simulate_drive && spec.kind == can::BusSpec::Kind::kVirtual) {
+    std::vector<std::string> args = {
+        "--bus",         "vbus:" + spec.name + "@" + std::to_string(spec.bitrate),
+        "--drive",       c.drive.file,
+        "--experiment",  context.args.experiment,
+        "--idle-exit-s", "5"};
+    for (const auto& i : c.inject) {
+      args.push_back("--inject");
+      args.push_back(i);
+    }
+    child = std::make_unique<ChildProcess>(sibling_program("servo-can-drive-sim"), args);
+    spdlog::info("servo-can-bridge: simulated drive pid {} on vbus:{}", child->pid(), spec.name);
+  }
+  auto holder = std::make_unique<BridgeRig>(std::move(child), private_bus ? spec.name : "");
+
+  components::CanDriveRigOptions o;
+  o.drive = c.drive;
+  o.period = context.system.period;
+  o.limits = context.experiment.limits;
+  o.reject_current_above = c.reject_current_above;
+  o.command_timeout_periods = c.command_timeout_periods;
+  o.tpdo_timeout =
+      context.system.mode == service::SystemConfig::Mode::kLockstep
+          ? std::chrono::nanoseconds(std::chrono::milliseconds(c.lockstep_tpdo_timeout_ms))
+          : std::chrono::nanoseconds(std::chrono::microseconds(c.drive.tpdo_timeout_us));
+  auto rig = std::make_unique<components::CanDriveRig>(std::move(bus), o);
+  spdlog::info("servo-can-bridge: drive '{}' node {} configured and started; bus load {:.1f} %",
+               rig->drive_name(), c.drive.node_id, 100.0 * rig->bus_load().load);
+  holder->set(std::move(rig));
+  return holder;
+}
+
+}  // namespace servo::can_bridge
