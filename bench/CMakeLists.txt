@@ -1,5 +1,5 @@
 find_package(benchmark REQUIRED)
-foreach(area control trace runtime)
+foreach(area control trace runtime can)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -3,5 +3,22 @@ file(GLOB can_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(can_tests ${can_tests})
 target_link_libraries(can_tests PRIVATE servo_can_drive_rig servo_can_drive_sim_loop servo_experiment
                       GTest::gtest_main servo_warnings)
-target_compile_definitions(can_tests PRIVATE SERVO_CONFIG_DIR="${SERVO_CONFIG_DIR}")
+target_compile_definitions(can_tests PRIVATE SERVO_CONFIG_DIR="${SERVO_CONFIG_DIR}"
+                           SERVO_CAN_DRIVE_SIM="$<TARGET_FILE:servo-can-drive-sim>")
+add_dependencies(can_tests servo-can-drive-sim)
 gtest_discover_tests(can_tests DISCOVERY_TIMEOUT 30 PROPERTIES LABELS can)
+
+# Multi-process: servo-can-bridge, servo-can-drive-sim and the services over
+# DDS on loopback and a virtual bus in /dev/shm; bounded in time.
+set(can_test_env "SERVO_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}" "SERVO_SOURCE=${SERVO_SOURCE_DIR}")
+function(add_can_process_test name script domain timeout)
+  add_test(NAME can.${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script} ${ARGN}
+           WORKING_DIRECTORY ${SERVO_SOURCE_DIR})
+  set_tests_properties(can.${name} PROPERTIES
+    ENVIRONMENT "${can_test_env};SERVO_DDS_DOMAIN=${domain}" TIMEOUT ${timeout} LABELS "can;services")
+endfunction()
+if(TARGET servo-can-bridge)
+  add_can_process_test(socketcan_unavailable_says_so socketcan_unavailable.sh 170 120)
+  add_can_process_test(sdo_abort_stops_startup sdo_abort_at_startup.sh 171 120)
+  add_can_process_test(lockstep_sine_matches_sim_and_log_reads_back lockstep_sine.sh 172 1500)
+endif()
