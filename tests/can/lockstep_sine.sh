@@ -5,6 +5,7 @@
 # python3-can (check_candump.py): NMT start, the SDO writes of the PDO map,
 # the CiA 402 enable sequence before torque, one SYNC a cycle and the TPDOs
 # after each.
+# Debian's python3-can is for /usr/bin/python3 (not a pyenv python3 on PATH).
 # Usage: lockstep_sine.sh EXPERIMENT CONTROLLERS (comma-separated)
 source "$(dirname "$0")/common.sh"
 experiment=${1:-$configs/sine_short.yaml}
@@ -27,8 +28,8 @@ for id in "${ids[@]}"; do
     fail "$id: CAN RMSE $can deg is not within 10 % of $sim deg"
 done
 # The log is the last run's (each run starts its own bridge).
-cycles=$(python3 -c "
+cycles=$(/usr/bin/python3 -c "
 import yaml; e = yaml.safe_load(open('$experiment'))
 print(round(e['duration_s'] / e['base_period_s']))")
-python3 "$SERVO_SOURCE/tests/can/check_candump.py" "$log" --node 1 --cycles "$cycles"
+/usr/bin/python3 "$SERVO_SOURCE/tests/can/check_candump.py" "$log" --node 1 --cycles "$cycles"
 echo "PASS"
