@@ -9,6 +9,7 @@ packages=(
   googletest libgtest-dev libbenchmark-dev
   libzstd-dev liblz4-dev libsystemd-dev
   gnuplot-nox nodejs npm clang-format
+  can-utils python3-can python3-yaml
 )
 missing=()
 for p in "${packages[@]}"; do
