@@ -149,6 +149,11 @@ std::unique_ptr<components::Rig> make_can_bridge_rig(const service::RigServiceCo
         "--drive",       c.drive.file,
         "--experiment",  context.args.experiment,
         "--idle-exit-s", "5"};
+    if (context.system.mode == service::SystemConfig::Mode::kRealtime &&
+        context.system.realtime.fifo_priority > 0) {
+      args.push_back("--fifo-priority");
+      args.push_back(std::to_string(context.system.realtime.fifo_priority));
+    }
     for (const auto& i : c.inject) {
       args.push_back("--inject");
       args.push_back(i);

@@ -14,6 +14,7 @@
 #include "drive_sim_loop.h"
 #include "experiment/closed_loop_run.h"
 #include "experiment/experiment_config.h"
+#include "runtime/realtime.h"
 #include "runtime/stop_signals.h"
 
 namespace {
@@ -22,11 +23,14 @@ constexpr const char* kUsage =
     "usage: servo-can-drive-sim --bus vbus:NAME[@BITRATE] --drive DRIVE.yaml --experiment "
     "EXP.yaml\n"
     "                           [--inject FAULT]... [--candump-log FILE] [--idle-exit-s S]\n"
+    "                           [--fifo-priority P]\n"
     "A simulated CiA 402 drive (NMT, SDO, PDO, SYNC, heartbeat, EMCY) around the plant of\n"
     "the experiment's rig file. On each SYNC it applies the last RPDO, advances one period,\n"
     "samples (encoders quantized to the drive file's counts, current and torque to per mille)\n"
     "and sends its TPDOs. FAULT: overcurrent@N (EMCY 0x2310 at SYNC N), heartbeat-stop@N,\n"
-    "silence@N, sdo-abort@0xINDEX[:0xCODE] (every SDO access to INDEX aborts).\n";
+    "silence@N, sdo-abort@0xINDEX[:0xCODE] (every SDO access to INDEX aborts).\n"
+    "--fifo-priority P: serve the bus on SCHED_FIFO P (a drive is hardware: in real time it\n"
+    "must not wait behind the machine's other load).\n";
 
 }  // namespace
 
@@ -35,6 +39,7 @@ int main(int argc, char** argv) {
   std::string bus_text, drive_path, experiment_path, log_path;
   canopen::DriveFaults faults;
   can_drive_sim::DriveSimLoopOptions loop;
+  int fifo_priority = 0;
   try {
     for (int i = 1; i < argc; ++i) {
       const std::string a = argv[i];
@@ -55,6 +60,10 @@ int main(int argc, char** argv) {
         can_drive_sim::parse_injection(value(), faults);
       } else if (a == "--candump-log") {
         log_path = value();
+      } else if (a == "--fifo-priority") {
+        fifo_priority = std::stoi(value());
+        if (fifo_priority < 0 || fifo_priority > 99)
+          throw std::invalid_argument("--fifo-priority is 0..99");
       } else if (a == "--idle-exit-s") {
         loop.idle_exit_s = std::stod(value());
       } else {
@@ -91,6 +100,11 @@ int main(int argc, char** argv) {
       bus = std::make_unique<can::LoggingBus>(std::move(bus),
                                               std::make_shared<can::CandumpLog>(log_path));
     canopen::SimulatedDrive drive(setup);
+    if (fifo_priority > 0) {
+      runtime::RealtimeOptions rt;
+      rt.fifo_priority = fifo_priority;
+      spdlog::info("servo-can-drive-sim: {}", runtime::make_current_thread_realtime(rt).describe());
+    }
     spdlog::info("servo-can-drive-sim: node {} on {} ({} counts/rev motor, {} load)",
                  setup.drive.node_id, bus->interface_name(), setup.drive.motor_counts_per_rev,
                  setup.drive.load_counts_per_rev);
