@@ -32,7 +32,9 @@ CanDriveRig::CanDriveRig(std::unique_ptr<can::Bus> bus, const CanDriveRigOptions
     : bus_(std::move(bus)),
       o_(options),
       load_(canopen::bus_load(options.drive, options.period)),
-      heartbeat_(options.drive.node_id, options.drive.heartbeat_consumer_ms * 1e-3),
+      heartbeat_(options.drive.node_id, options.heartbeat_consumer_s > 0
+                                            ? options.heartbeat_consumer_s
+                                            : options.drive.heartbeat_consumer_ms * 1e-3),
       limiter_(options.limits),
       epoch_(Clock::now()) {
   if (load_.load > o_.drive.max_bus_load) {
@@ -245,8 +247,8 @@ RigSample CanDriveRig::begin_cycle() {
   heartbeat_lost_ = heartbeat_.lost(t);
   if (heartbeat_lost_)
     trip("drive node " + std::to_string(o_.drive.node_id) + " heartbeat lost: none for " +
-         std::to_string(o_.drive.heartbeat_consumer_ms) + " ms (producer time " +
-         std::to_string(o_.drive.heartbeat_producer_ms) + " ms)");
+         std::to_string(static_cast<int>(std::lround(heartbeat_.consumer_time() * 1e3))) +
+         " ms (producer time " + std::to_string(o_.drive.heartbeat_producer_ms) + " ms)");
   ++cycle_;
   return sample_;
 }

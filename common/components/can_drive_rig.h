@@ -24,6 +24,8 @@ struct CanDriveRigOptions {
   // waits long (the drive is a process that may be descheduled), real time
   // the drive file's tpdo_timeout_us.
   std::chrono::nanoseconds tpdo_timeout{std::chrono::microseconds(800)};
+  // The heartbeat consumer time; 0 takes the drive file's heartbeat_consumer_ms.
+  double heartbeat_consumer_s = 0.0;
 };
 
 // The rig as a CiA 402 drive on a CAN bus (servo-can-bridge's rig).

@@ -15,3 +15,7 @@ reject_current_above_a: 1000
 # Lockstep: how long the bridge waits for the TPDOs after SYNC (the drive is
 # another process; real time uses the drive file's tpdo_timeout_us).
 lockstep_tpdo_timeout_ms: 1000
+# Lockstep: the drive's heartbeat runs on the wall clock while lockstep pauses
+# whenever a service is slow; a longer consumer time there (real time uses the
+# drive file's heartbeat_consumer_ms).
+lockstep_heartbeat_consumer_ms: 2000

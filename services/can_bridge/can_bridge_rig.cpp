@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <stdexcept>
@@ -63,7 +64,15 @@ class BridgeRig : public components::Rig {
   }
   void set(std::unique_ptr<components::CanDriveRig> rig) { rig_ = std::move(rig); }
 
-  RigSample begin_cycle() override { return rig_->begin_cycle(); }
+  RigSample begin_cycle() override {
+    const RigSample s = rig_->begin_cycle();
+    // The drive's faults in the log as they happen (the supervisor gets them
+    // through drive_state()).
+    if (rig_->drive_state(status_) && status_.fault && !logged_fault_)
+      spdlog::warn("servo-can-bridge: cycle {}: drive fault: {}", s.cycle, status_.reason);
+    logged_fault_ = status_.fault;
+    return s;
+  }
   void end_cycle(const components::DriveCommandSample* c) override { rig_->end_cycle(c); }
   components::DriveSideStatus drive_status() const override { return rig_->drive_status(); }
   std::uint64_t next_cycle() const override { return rig_->next_cycle(); }
@@ -75,6 +84,8 @@ class BridgeRig : public components::Rig {
   std::unique_ptr<ChildProcess> child_;
   std::string private_bus_;
   std::unique_ptr<components::CanDriveRig> rig_;
+  components::DriveStatusSample status_;
+  bool logged_fault_ = false;
 };
 
 std::string sibling_program(const std::string& name) {
@@ -113,6 +124,8 @@ BridgeConfig load_bridge_config(const std::string& path) {
   c.reject_current_above = root.positive("reject_current_above_a", 1000.0);
   c.lockstep_tpdo_timeout_ms =
       static_cast<int>(root.integer_in("lockstep_tpdo_timeout_ms", 1, 60000, 1000));
+  c.lockstep_heartbeat_consumer_ms =
+      static_cast<int>(root.integer_in("lockstep_heartbeat_consumer_ms", 1, 600000, 2000));
   root.finish();
   if (c.simulate_drive && c.bus.rfind("vbus:", 0) != 0)
     root.fail("simulated_drive", "the simulated drive needs a virtual bus (bus: vbus:...)");
@@ -173,6 +186,11 @@ std::unique_ptr<components::Rig> make_can_bridge_rig(const service::RigServiceCo
       context.system.mode == service::SystemConfig::Mode::kLockstep
           ? std::chrono::nanoseconds(std::chrono::milliseconds(c.lockstep_tpdo_timeout_ms))
           : std::chrono::nanoseconds(std::chrono::microseconds(c.drive.tpdo_timeout_us));
+  // Lockstep pauses whenever a service is slow; the drive's heartbeat runs on
+  // the wall clock, so a loaded machine would read a pause as a lost drive.
+  if (context.system.mode == service::SystemConfig::Mode::kLockstep)
+    o.heartbeat_consumer_s =
+        std::max(c.drive.heartbeat_consumer_ms, c.lockstep_heartbeat_consumer_ms) * 1e-3;
   auto rig = std::make_unique<components::CanDriveRig>(std::move(bus), o);
   spdlog::info("servo-can-bridge: drive '{}' node {} configured and started; bus load {:.1f} %",
                rig->drive_name(), c.drive.node_id, 100.0 * rig->bus_load().load);

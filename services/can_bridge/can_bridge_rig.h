@@ -19,6 +19,7 @@ namespace servo::can_bridge {
 //   command_timeout_periods: 3
 //   reject_current_above_a: 1000
 //   lockstep_tpdo_timeout_ms: 1000
+//   lockstep_heartbeat_consumer_ms: 2000
 struct BridgeConfig {
   std::string file;
   canopen::DriveFile drive;
@@ -29,6 +30,7 @@ struct BridgeConfig {
   int command_timeout_periods = 3;
   double reject_current_above = 1000.0;
   int lockstep_tpdo_timeout_ms = 1000;
+  int lockstep_heartbeat_consumer_ms = 2000;
 };
 BridgeConfig load_bridge_config(const std::string& path);
 
