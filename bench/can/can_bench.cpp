@@ -65,6 +65,9 @@ void BM_BridgeCycle(benchmark::State& state) {
   canopen::SimulatedDrive::Setup s;
   s.drive = canopen::load_drive_file(std::string(SERVO_CONFIG_DIR) + "/drives/sim_drive.yaml");
   s.drive.bitrate = bitrate ? bitrate : 1000000;
+  // Start-up is not what is measured: generous on a loaded machine.
+  s.drive.sdo_timeout_ms = 5000;
+  s.drive.boot_timeout_ms = 10000;
   s.truth = e.truth;
   s.disturbances = e.disturbances;
   s.period = e.base_period;
