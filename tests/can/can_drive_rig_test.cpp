@@ -52,7 +52,8 @@ struct Bench {
   }
   std::unique_ptr<CanDriveRig> make_rig(const std::string& log = "",
                                         std::uint32_t bitrate = 1000000,
-                                        double bridge_current_limit = 0.0) {
+                                        double bridge_current_limit = 0.0,
+                                        double heartbeat_consumer_s = 2.0) {
     std::unique_ptr<can::Bus> bus =
         std::make_unique<can::VirtualBus>(can::VirtualBusOptions{name, bitrate});
     if (!log.empty())
@@ -64,7 +65,11 @@ struct Bench {
     o.period = experiment.base_period;
     o.limits = experiment.limits;
     if (bridge_current_limit > 0) o.limits.current_limit = bridge_current_limit;
-    o.tpdo_timeout = milliseconds(200);
+    // Tests not about timing give a loaded machine's scheduling room: a
+    // drive thread delayed past 50 ms would read as a lost heartbeat.
+    o.tpdo_timeout = milliseconds(1000);
+    o.heartbeat_consumer_s = heartbeat_consumer_s;
+    o.drive.sdo_timeout_ms = 2000;
     return std::make_unique<CanDriveRig>(std::move(bus), o);
   }
 
@@ -226,7 +231,7 @@ TEST(CanDriveRig, LostHeartbeatTripsWithinConsumerTimePlusACycle) {
   canopen::DriveFaults faults;
   faults.heartbeat_stop_at_sync = 20;
   Bench bench("heartbeat", faults);
-  auto rig = bench.make_rig();
+  auto rig = bench.make_rig("", 1000000, 0.0, 0.050);
   DriveStatusSample st;
   auto release = steady_clock::now();
   int stop_cycle = -1, detect_cycle = -1;

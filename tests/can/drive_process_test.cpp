@@ -65,7 +65,9 @@ struct ProcessBench {
     drive.reset();
     can::VirtualBus::remove(name);
   }
-  void start() {
+  // A generous consumer time unless the test is about the heartbeat: a
+  // loaded machine may delay the drive process past 50 ms.
+  void start(double heartbeat_consumer_s = 2.0) {
     const auto e =
         experiment::load_experiment(std::string(SERVO_CONFIG_DIR) + "/experiments/sine.yaml");
     CanDriveRigOptions o;
@@ -73,6 +75,9 @@ struct ProcessBench {
     o.period = e.base_period;
     o.limits = e.limits;
     o.tpdo_timeout = milliseconds(100);
+    o.heartbeat_consumer_s = heartbeat_consumer_s;
+    o.drive.sdo_timeout_ms = 2000;  // start-up is not what is tested here
+    o.drive.boot_timeout_ms = 10000;
     rig = std::make_unique<CanDriveRig>(std::move(bus), o);
   }
   // Runs paced cycles until `done` or `max` cycles; returns the cycles run.
@@ -125,7 +130,7 @@ TEST(DriveProcess, EmcyOvercurrentFromTheDriveProcessFaultsNamingTheCode) {
 TEST(DriveProcess, SilentDriveProcessLosesItsHeartbeat) {
   ProcessBench b("silence", {"--inject", "silence@50"});
   ASSERT_GT(b.drive->pid(), 0);
-  b.start();
+  b.start(0.050);
   double silence_before = 0.0;
   const int cycles = b.run(1000, true, [&] {
     if (b.status.heartbeat_ok) silence_before = b.rig->heartbeat_silence();
