@@ -14,9 +14,9 @@ namespace {
 using eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
 
 template <class Locators>
-std::string describe_nonlocal(const Locators& locators, const char* what) {
+std::string describe_nonlocal(const Locators& locators, const char* what, Network network) {
   for (const auto& locator : locators) {
-    if (!is_local_unicast(locator)) {
+    if (!is_allowed_locator(locator, network)) {
       std::ostringstream out;
       out << what << " " << locator;
       return out.str();
@@ -25,18 +25,20 @@ std::string describe_nonlocal(const Locators& locators, const char* what) {
   return {};
 }
 
-std::string find_nonlocal_announcement(const eprosima::fastrtps::rtps::ParticipantProxyData& data) {
+std::string find_nonlocal_announcement(const eprosima::fastrtps::rtps::ParticipantProxyData& data,
+                                       Network network) {
   if (!data.metatraffic_locators.multicast.empty()) {
-    return describe_nonlocal(data.metatraffic_locators.multicast, "metatraffic multicast");
+    return describe_nonlocal(data.metatraffic_locators.multicast, "metatraffic multicast", network);
   }
   if (!data.default_locators.multicast.empty()) {
-    return describe_nonlocal(data.default_locators.multicast, "default multicast");
+    return describe_nonlocal(data.default_locators.multicast, "default multicast", network);
   }
-  if (auto found = describe_nonlocal(data.metatraffic_locators.unicast, "metatraffic unicast");
+  if (auto found =
+          describe_nonlocal(data.metatraffic_locators.unicast, "metatraffic unicast", network);
       !found.empty()) {
     return found;
   }
-  return describe_nonlocal(data.default_locators.unicast, "default unicast");
+  return describe_nonlocal(data.default_locators.unicast, "default unicast", network);
 }
 
 std::string guid_text(const eprosima::fastrtps::rtps::GUID_t& guid) {
@@ -110,7 +112,7 @@ void DiscoveryTracker::on_participant_discovery(
       const bool is_new = names_by_guid_.count(guid) == 0;
       names_by_guid_[guid] = name;
       if (is_new) {
-        if (auto offending = find_nonlocal_announcement(info.info); !offending.empty()) {
+        if (auto offending = find_nonlocal_announcement(info.info, network_); !offending.empty()) {
           ++nonlocal_announcements_;
           spdlog::error("DDS participant '{}' ({}) announces a non-local locator: {}", name, guid,
                         offending);

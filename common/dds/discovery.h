@@ -10,6 +10,8 @@
 
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 
+#include "dds/locality.h"
+
 namespace servo::dds {
 
 // Tracks the remote participants a participant has discovered, by name, so a
@@ -34,6 +36,9 @@ class DiscoveryTracker : public eprosima::fastdds::dds::DomainParticipantListene
   // Remote participants that announced a multicast or non-local locator.
   std::size_t nonlocal_announcements() const;
 
+  // What counts as non-local (set before the participant exists).
+  void set_network(Network network) { network_ = network; }
+
   void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
                                 eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;
 
@@ -44,6 +49,7 @@ class DiscoveryTracker : public eprosima::fastdds::dds::DomainParticipantListene
   mutable std::condition_variable changed_;
   std::map<std::string, std::string> names_by_guid_;
   std::size_t nonlocal_announcements_ = 0;
+  Network network_ = Network::kLoopback;
 };
 
 }  // namespace servo::dds

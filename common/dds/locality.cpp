@@ -1,6 +1,7 @@
 #include "dds/locality.h"
 
 #include <sstream>
+#include <vector>
 
 #include <cstdlib>
 
@@ -26,12 +27,19 @@ bool is_local_unicast(const Locator_t& locator) {
   }
 }
 
+bool is_allowed_locator(const Locator_t& locator, Network network) {
+  if (is_local_unicast(locator)) return true;
+  return network == Network::kLan && locator.kind == LOCATOR_KIND_UDPv4 &&
+         !IPLocator::isMulticast(locator);
+}
+
 std::string find_nonlocal_locator(const eprosima::fastdds::rtps::LocatorList& locators,
-                                  const std::string& what) {
+                                  const std::string& what, Network network) {
   for (const auto& locator : locators) {
-    if (!is_local_unicast(locator)) {
+    if (!is_allowed_locator(locator, network)) {
       std::ostringstream out;
-      out << what << " holds " << locator << ", which is not local unicast";
+      out << what << " holds " << locator << ", which is not "
+          << (network == Network::kLan ? "unicast" : "local unicast");
       return out.str();
     }
   }
@@ -105,6 +113,104 @@ std::string find_locality_violation(const eprosima::fastdds::dds::DomainParticip
     }
   }
   return {};
+}
+
+namespace {
+
+bool is_unicast_udp(const Locator_t& locator) {
+  return locator.kind == LOCATOR_KIND_UDPv4 && !IPLocator::isMulticast(locator) &&
+         IPLocator::hasIPv4(locator);
+}
+
+}  // namespace
+
+std::string find_lan_violation(const eprosima::fastdds::dds::DomainParticipantQos& qos) {
+  using eprosima::fastdds::rtps::SharedMemTransportDescriptor;
+  using eprosima::fastdds::rtps::UDPv4TransportDescriptor;
+  using eprosima::fastrtps::rtps::DiscoveryProtocol_t;
+  if (qos.transport().use_builtin_transports) {
+    return "useBuiltinTransports is true (the built-in UDP transport listens on every interface)";
+  }
+  std::vector<std::string> interfaces;
+  for (const auto& transport : qos.transport().user_transports) {
+    if (dynamic_cast<const SharedMemTransportDescriptor*>(transport.get()) != nullptr) continue;
+    const auto* udp = dynamic_cast<const UDPv4TransportDescriptor*>(transport.get());
+    if (udp == nullptr) return "a transport other than SHM or UDPv4 is declared";
+    if (udp->interfaceWhiteList.empty()) {
+      return "the UDPv4 transport has no interfaceWhiteList (it would use every interface)";
+    }
+    for (const auto& address : udp->interfaceWhiteList) {
+      Locator_t probe(LOCATOR_KIND_UDPv4, 0);
+      if (!IPLocator::setIPv4(probe, address) || !is_unicast_udp(probe) || address == "0.0.0.0") {
+        return "the UDPv4 interfaceWhiteList holds '" + address +
+               "', which is not one unicast IPv4 address";
+      }
+      interfaces.push_back(address);
+    }
+  }
+  if (interfaces.empty()) return "no UDPv4 transport with a whitelisted interface";
+  const auto& wire = qos.wire_protocol();
+  const auto& builtin = wire.builtin;
+  const auto protocol = builtin.discovery_config.discoveryProtocol;
+  const bool client =
+      protocol == DiscoveryProtocol_t::CLIENT || protocol == DiscoveryProtocol_t::SUPER_CLIENT;
+  if (protocol != DiscoveryProtocol_t::SIMPLE && !client) {
+    return "discovery protocol is neither SIMPLE nor a discovery-server client";
+  }
+  if (!builtin.metatrafficMulticastLocatorList.empty()) {
+    return "metatrafficMulticastLocatorList is not empty";
+  }
+  if (!wire.default_multicast_locator_list.empty()) {
+    return "defaultMulticastLocatorList is not empty";
+  }
+  if (builtin.metatrafficUnicastLocatorList.empty()) {
+    return "metatrafficUnicastLocatorList is empty (Fast DDS would add multicast defaults)";
+  }
+  if (client ? builtin.discovery_config.m_DiscoveryServers.empty()
+             : builtin.initialPeersList.empty()) {
+    return client ? "no discovery server is named"
+                  : "initialPeersList is empty (Fast DDS would "
+                    "announce to multicast)";
+  }
+  const auto on_interface = [&](const Locator_t& locator) {
+    for (const auto& address : interfaces)
+      if (IPLocator::toIPv4string(locator) == address) return true;
+    return false;
+  };
+  for (const auto& [list, what] :
+       {std::pair{&builtin.metatrafficUnicastLocatorList, "metatrafficUnicastLocatorList"},
+        std::pair{&wire.default_unicast_locator_list, "defaultUnicastLocatorList"}}) {
+    for (const auto& locator : *list) {
+      if (locator.kind == LOCATOR_KIND_SHM && is_local_unicast(locator)) continue;
+      if (!is_unicast_udp(locator) || !on_interface(locator)) {
+        std::ostringstream out;
+        out << what << " holds " << locator << ", which is not unicast on a whitelisted interface";
+        return out.str();
+      }
+    }
+  }
+  for (const auto& locator : builtin.initialPeersList) {
+    if (!is_unicast_udp(locator)) {
+      std::ostringstream out;
+      out << "initialPeersList holds " << locator << ", which is not UDPv4 unicast";
+      return out.str();
+    }
+  }
+  for (const auto& server : builtin.discovery_config.m_DiscoveryServers) {
+    for (const auto& locator : server.metatrafficUnicastLocatorList) {
+      if (!is_unicast_udp(locator)) {
+        std::ostringstream out;
+        out << "a discovery server's locator " << locator << " is not UDPv4 unicast";
+        return out.str();
+      }
+    }
+  }
+  return {};
+}
+
+std::string find_network_violation(const eprosima::fastdds::dds::DomainParticipantQos& qos,
+                                   Network network) {
+  return network == Network::kLan ? find_lan_violation(qos) : find_locality_violation(qos);
 }
 
 std::string find_environment_violation() {

@@ -56,14 +56,23 @@ void release_participant_id(int32_t id) {
 
 Participant::Participant(const ParticipantOptions& options)
     : name_(options.name),
-      profile_file_(options.profile_file.empty() ? default_profile_path() : options.profile_file) {
+      profile_file_(options.profile_file.empty() ? default_profile_path() : options.profile_file),
+      network_(options.network) {
+  discovery_.set_network(network_);
   // Everything that can refuse does so before a participant exists.
-  ParticipantProfile profile = load_participant_profile(profile_file_, options.profile_name);
+  if (options.security) {
+    verify_security_files(*options.security);
+  }
+  ParticipantProfile profile =
+      load_participant_profile(profile_file_, options.profile_name, options.network);
   domain_id_ = resolve_domain_id(options.domain_id, profile.domain_id);
   if (auto violation = find_environment_violation(); !violation.empty()) {
     throw DdsError("DDS participant '" + name_ + "' refused: " + violation);
   }
   profile.qos.name(name_);
+  if (options.security) {
+    apply_security(*options.security, profile.qos);
+  }
 
   const int32_t probed = probed_participant_ids(profile.qos);
   participant_id_ = reserve_participant_id(probed);
@@ -83,7 +92,8 @@ Participant::Participant(const ParticipantOptions& options)
                    profile_file_);
   }
   // Defensive: what the participant holds must still be local-only.
-  if (auto violation = find_locality_violation(participant_->get_qos()); !violation.empty()) {
+  if (auto violation = find_network_violation(participant_->get_qos(), options.network);
+      !violation.empty()) {
     destroy();
     throw DdsError("DDS participant '" + name_ + "' refused after creation: " + violation);
   }
@@ -93,8 +103,9 @@ Participant::Participant(const ParticipantOptions& options)
     destroy();
     throw DdsError("DDS participant '" + name_ + "': publisher or subscriber creation failed");
   }
-  spdlog::info("DDS participant '{}' on domain {} from profile '{}' ({})", name_, domain_id_,
-               profile.name, profile_file_);
+  spdlog::info("DDS participant '{}' on domain {} from profile '{}' ({}){}", name_, domain_id_,
+               profile.name, profile_file_,
+               options.security ? ", DDS Security with " + options.security->governance : "");
 }
 
 Participant::~Participant() {

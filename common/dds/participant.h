@@ -14,6 +14,7 @@
 
 #include "dds/discovery.h"
 #include "dds/profile.h"
+#include "dds/security.h"
 #include "idl/pubsub_traits.h"
 
 namespace servo::dds {
@@ -26,6 +27,11 @@ struct ParticipantOptions {
   // Empty: default_profile_path().
   std::string profile_file;
   std::string profile_name = kDefaultProfileName;
+  // kLan accepts a profile reaching other hosts by unicast on its whitelisted
+  // interfaces (see find_lan_violation).
+  Network network = Network::kLoopback;
+  // DDS Security on when set: verified before anything is created.
+  std::optional<SecurityFiles> security;
 };
 
 // A DomainParticipant created only from a verified local-only profile, with
@@ -42,6 +48,7 @@ class Participant {
   const std::string& name() const { return name_; }
   uint32_t domain_id() const { return domain_id_; }
   const std::string& profile_file() const { return profile_file_; }
+  Network network() const { return network_; }
 
   DiscoveryTracker& discovery() { return discovery_; }
   eprosima::fastdds::dds::DomainParticipant& native() { return *participant_; }
@@ -68,6 +75,7 @@ class Participant {
   std::string name_;
   std::string profile_file_;
   uint32_t domain_id_ = 0;
+  Network network_ = Network::kLoopback;
   int32_t participant_id_ = -1;
   // Declared before participant_: it must outlive the participant it listens to.
   DiscoveryTracker discovery_;

@@ -96,7 +96,7 @@ std::string default_profile_path() {
 }
 
 ParticipantProfile load_participant_profile(const std::string& file,
-                                            const std::string& profile_name) {
+                                            const std::string& profile_name, Network network) {
   check_readable(file);
   auto* factory = DomainParticipantFactory::get_instance();
   ParticipantProfile profile;
@@ -148,9 +148,11 @@ ParticipantProfile load_participant_profile(const std::string& file,
           profile_name, attributes, false) == eprosima::fastrtps::xmlparser::XMLP_ret::XML_OK) {
     profile.domain_id = attributes.domainId;
   }
-  if (auto violation = find_locality_violation(profile.qos); !violation.empty()) {
-    throw ProfileError(
-        file, "profile '" + profile_name + "' could send traffic off this machine: " + violation);
+  if (auto violation = find_network_violation(profile.qos, network); !violation.empty()) {
+    throw ProfileError(file, "profile '" + profile_name + "' could send traffic " +
+                                 (network == Network::kLan ? "beyond its LAN interfaces: "
+                                                           : "off this machine: ") +
+                                 violation);
   }
   return profile;
 }

@@ -5,6 +5,8 @@
 
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 
+#include "dds/locality.h"
+
 namespace servo::dds {
 
 // The project's default participant profile, in config/dds/loopback_profile.xml.
@@ -25,9 +27,10 @@ struct ParticipantProfile {
 
 // Loads file into Fast DDS and returns the named participant profile. Throws
 // ProfileError naming the file and the reason when the file is missing or
-// malformed, the profile is absent, or its QoS could let traffic leave the
-// machine (Fast DDS itself would only log and fall back to multicast).
+// malformed, the profile is absent, or its QoS could let traffic go beyond
+// what network allows (Fast DDS itself would only log and fall back to multicast).
 ParticipantProfile load_participant_profile(const std::string& file,
-                                            const std::string& profile_name = kDefaultProfileName);
+                                            const std::string& profile_name = kDefaultProfileName,
+                                            Network network = Network::kLoopback);
 
 }  // namespace servo::dds

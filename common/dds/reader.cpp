@@ -25,7 +25,8 @@ ReaderEndpoint::ReaderEndpoint(Participant& participant, fdds::Topic& topic, con
   // The profile may leave the default unicast list to Fast DDS: check what it made.
   eprosima::fastdds::rtps::LocatorList locators;
   reader_->get_listening_locators(locators);
-  if (auto offending = find_nonlocal_locator(locators, "listening locators"); !offending.empty()) {
+  if (auto offending = find_nonlocal_locator(locators, "listening locators", participant.network());
+      !offending.empty()) {
     participant.subscriber().delete_datareader(reader_);
     throw DdsError("DDS reader on '" + topic.get_name() + "' refused: " + offending);
   }

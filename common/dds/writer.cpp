@@ -18,7 +18,8 @@ WriterEndpoint::WriterEndpoint(Participant& participant, fdds::Topic& topic, con
   }
   eprosima::fastdds::rtps::LocatorList locators;
   writer_->get_sending_locators(locators);
-  if (auto offending = find_nonlocal_locator(locators, "sending locators"); !offending.empty()) {
+  if (auto offending = find_nonlocal_locator(locators, "sending locators", participant.network());
+      !offending.empty()) {
     participant.publisher().delete_datawriter(writer_);
     throw DdsError("DDS writer on '" + topic.get_name() + "' refused: " + offending);
   }
