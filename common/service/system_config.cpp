@@ -38,6 +38,13 @@ SystemConfig load_system(const std::string& path) {
       if (overrides.has(id)) s.controller_configs[id] = overrides.path(id);
   }
   s.dds_profile = root.path("dds_profile");
+  s.dds_profile_name = root.text("dds_profile_name", s.dds_profile_name);
+  s.network = root.choice("network", {"loopback", "lan"}, "loopback") == "lan"
+                  ? dds::Network::kLan
+                  : dds::Network::kLoopback;
+  s.security = load_security(root);
+  if (s.network == dds::Network::kLan && !s.security)
+    root.fail("network", "lan needs a security block: no unauthenticated traffic between hosts");
   s.startup_timeout = root.number_in("startup_timeout_s", 0.1, 600.0, s.startup_timeout);
   s.lockstep_timeout = root.number_in("lockstep_timeout_s", 0.01, 600.0, s.lockstep_timeout);
   if (root.has("realtime")) {

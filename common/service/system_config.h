@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "runtime/realtime.h"
+#include "service/security_config.h"
 
 namespace servo::service {
 
@@ -21,8 +22,12 @@ struct SystemConfig {
   // it to make one instance misbehave).
   std::map<std::string, std::string> controller_configs;
   std::string controller_config_for(const std::string& id) const;
-  std::string dds_profile;        // resolved path
-  double startup_timeout = 15.0;  // s, until every service is ready
+  std::string dds_profile;  // resolved path
+  std::string dds_profile_name = dds::kDefaultProfileName;
+  // kLan (`network: lan`) lets the profile reach other hosts; only with security.
+  dds::Network network = dds::Network::kLoopback;
+  std::optional<SecurityConfig> security;  // the `security:` block, DDS Security on
+  double startup_timeout = 15.0;           // s, until every service is ready
   // s: how long one lockstep stage waits for its inputs; the rig, waiting for
   // the whole chain, waits four times as long before it gives up.
   double lockstep_timeout = 2.0;

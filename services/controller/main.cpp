@@ -115,9 +115,7 @@ int run_controller(int argc, char** argv) {
   const std::string name = service::controller_service_name(args.id);
   try {
     service::prepare_dds_threads(system);
-    dds::ParticipantOptions po;
-    po.name = name;
-    po.profile_file = system.dds_profile;
+    dds::ParticipantOptions po = service::participant_options(system, "controller", name);
     dds::Participant participant(po);
     dds::Reader<RigState> state_reader(participant, dds::topics::kRigState,
                                        service::bus_qos(system.mode));

@@ -205,9 +205,7 @@ RunResult run_once(const service::SystemConfig& system, const experiment::Experi
   // control thread (watcher_priority), and this thread goes back to the
   // normal scheduler before it starts the services.
   service::prepare_dds_threads(system, service::CyclePath::kWatching);
-  dds::ParticipantOptions po;
-  po.name = "launch";
-  po.profile_file = system.dds_profile;
+  dds::ParticipantOptions po = service::participant_options(system, "launch", "launch");
   dds::Participant participant(po);
   RunCollector collector(participant, system.controllers, e.cycles(), system.mode);
   runtime::make_current_thread_normal();

@@ -55,9 +55,7 @@ int run_observer(int argc, char** argv) {
   runtime::install_stop_signal_handlers();
   try {
     service::prepare_dds_threads(system, service::CyclePath::kBeside);
-    dds::ParticipantOptions po;
-    po.name = "observer";
-    po.profile_file = system.dds_profile;
+    dds::ParticipantOptions po = service::participant_options(system, "observer", "observer");
     dds::Participant participant(po);
     dds::Reader<RigState> state_reader(participant, dds::topics::kRigState,
                                        service::bus_qos(system.mode));

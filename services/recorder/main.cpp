@@ -279,9 +279,7 @@ int run(int argc, char** argv) {
       return 1;
     }
 
-    dds::ParticipantOptions po;
-    po.name = "recorder";
-    po.profile_file = system.dds_profile;
+    dds::ParticipantOptions po = service::participant_options(system, "recorder", "recorder");
     service::prepare_dds_threads(system, service::CyclePath::kWatching);
     dds::Participant participant(po);
     BusRecorder bus(participant, system.mode, controllers, session);

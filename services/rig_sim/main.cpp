@@ -112,9 +112,7 @@ int run_rig_sim(int argc, char** argv) {
   runtime::install_stop_signal_handlers();
   try {
     service::prepare_dds_threads(system);
-    dds::ParticipantOptions po;
-    po.name = "rig";
-    po.profile_file = system.dds_profile;
+    dds::ParticipantOptions po = service::participant_options(system, "rig", "rig");
     dds::Participant participant(po);
     dds::Writer<RigState> state_writer(participant, dds::topics::kRigState,
                                        service::bus_qos(system.mode));

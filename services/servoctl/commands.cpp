@@ -463,9 +463,7 @@ int run_command(const Invocation& inv) {
     return 2;
   }
   try {
-    dds::ParticipantOptions po;
-    po.name = "servoctl";
-    po.profile_file = s.system.dds_profile;
+    dds::ParticipantOptions po = service::participant_options(s.system, "operator", "servoctl");
     s.participant = std::make_unique<dds::Participant>(po);
     switch (inv.command) {
       case Command::kStatus:

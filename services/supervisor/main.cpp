@@ -132,9 +132,7 @@ int run_supervisor(int argc, char** argv) {
   runtime::install_stop_signal_handlers();
   try {
     service::prepare_dds_threads(system);
-    dds::ParticipantOptions po;
-    po.name = "supervisor";
-    po.profile_file = system.dds_profile;
+    dds::ParticipantOptions po = service::participant_options(system, "supervisor", "supervisor");
     dds::Participant participant(po);
     dds::Reader<RigState> state_reader(participant, dds::topics::kRigState,
                                        service::bus_qos(system.mode));
