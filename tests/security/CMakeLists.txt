@@ -1,0 +1,56 @@
+# DDS Security and two hosts: credentials, intruders, monitor, tampering,
+# lockstep with security, and the system across two network namespaces.
+# Each test has its own DDS domain (170-179), bounds every wait and ends only
+# the processes it started.
+add_executable(security_probe security_probe.cpp)
+target_link_libraries(security_probe PRIVATE servo_service servo_warnings)
+
+# The Cyclone DDS intruder: from the project's IDL alone (idlc -t, no type
+# information), no identity. Debian's cyclonedds-dev.
+find_package(CycloneDDS QUIET)
+find_program(CYCLONE_IDLC idlc)
+set(cyclone_intruder "")
+if(CycloneDDS_FOUND AND CYCLONE_IDLC)
+  set(cyclone_generated ${CMAKE_CURRENT_BINARY_DIR}/cyclone_types)
+  set(cyclone_sources "")
+  foreach(type OperatorCommand DriveCommand RigState)
+    add_custom_command(
+      OUTPUT ${cyclone_generated}/${type}.c ${cyclone_generated}/${type}.h
+      COMMAND ${CMAKE_COMMAND} -E make_directory ${cyclone_generated}
+      COMMAND ${CYCLONE_IDLC} -t -l c -o ${cyclone_generated} ${SERVO_SOURCE_DIR}/idl/${type}.idl
+      DEPENDS ${SERVO_SOURCE_DIR}/idl/${type}.idl
+      COMMENT "idlc ${type}.idl (Cyclone DDS, no type information)")
+    list(APPEND cyclone_sources ${cyclone_generated}/${type}.c)
+  endforeach()
+  add_executable(cyclone_intruder cyclone_intruder.c ${cyclone_sources})
+  target_include_directories(cyclone_intruder PRIVATE ${cyclone_generated})
+  target_link_libraries(cyclone_intruder PRIVATE CycloneDDS::ddsc)
+  set(cyclone_intruder $<TARGET_FILE:cyclone_intruder>)
+else()
+  message(WARNING "cyclonedds-dev not found: security.intruder_is_not_matched will fail "
+                  "(deploy/install-deps.sh installs it)")
+endif()
+
+set(security_test_env
+  "SERVO_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  "SERVO_SOURCE=${SERVO_SOURCE_DIR}"
+  "SECURITY_PROBE=$<TARGET_FILE:security_probe>"
+  "CYCLONE_INTRUDER=${cyclone_intruder}")
+
+function(add_security_test name script domain timeout)
+  add_test(NAME security.${name}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}
+           WORKING_DIRECTORY ${SERVO_SOURCE_DIR})
+  set_tests_properties(security.${name} PROPERTIES
+    ENVIRONMENT "${security_test_env};SERVO_DDS_DOMAIN=${domain}"
+    TIMEOUT ${timeout} LABELS security)
+endfunction()
+
+add_security_test(credentials_are_signed_and_exact credentials.sh 170 120)
+add_security_test(bad_files_stop_services_at_start bad_files.sh 171 180)
+add_security_test(intruder_is_not_matched intruder.sh 172 300)
+add_security_test(lockstep_reproduces_with_encrypt lockstep.sh 173 900)
+add_security_test(two_hosts_over_veth two_hosts.sh 174 900)
+# Creates network namespaces and a veth pair: alone, so no other test's
+# timing suffers from the capture.
+set_tests_properties(security.two_hosts_over_veth PROPERTIES RUN_SERIAL TRUE)
