@@ -54,7 +54,9 @@ secure_system() {
   local source=$1 out=$2 dir=$3 protection=$4 extra=${5:-}
   local base
   base=$(cd "$(dirname "$source")" && pwd)
-  sed -E "s#: (\.\./[^ ]*)#: $base/\1#" "$source" > "$out"
+  # Startup: every pair of participants authenticates (DH and signatures);
+  # on a loaded 2-core machine that takes tens of seconds.
+  sed -E -e "s#: (\.\./[^ ]*)#: $base/\1#" -e "s#^startup_timeout_s: .*#startup_timeout_s: 120#" "$source" > "$out"
   printf 'security:\n  directory: %s\n  protection: %s\n%s' "$dir" "$protection" "$extra" >> "$out"
 }
 
