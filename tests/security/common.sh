@@ -56,7 +56,9 @@ secure_system() {
   base=$(cd "$(dirname "$source")" && pwd)
   # Startup: every pair of participants authenticates (DH and signatures);
   # on a loaded 2-core machine that takes tens of seconds.
-  sed -E -e "s#: (\.\./[^ ]*)#: $base/\1#" -e "s#^startup_timeout_s: .*#startup_timeout_s: 120#" "$source" > "$out"
+  sed -E -e "s#^( *[a-z_]+: )([^/ ][^ ]*\.(yaml|xml))\$#\1$base/\2#" \
+    -e "s#^startup_timeout_s: .*#startup_timeout_s: 120#" -e "s#^lockstep_timeout_s: .*#lockstep_timeout_s: 60#" \
+    "$source" > "$out"
   printf 'security:\n  directory: %s\n  protection: %s\n%s' "$dir" "$protection" "$extra" >> "$out"
 }
 

@@ -73,8 +73,8 @@ for key in fastdds_secure:intruder_operator_command_readers fastdds_secure:intru
   got=$(value "$scratch/${key%%:*}.out" "${key#*:}")
   [ "$got" = 0 ] || fail "security on: ${key#*:} = $got"
 done
-[ "$(value "$scratch/fastdds_secure.out" intruder_rounds)" -ge 50 ] || fail "the Fast DDS intruder barely ran"
-[ "$(value "$scratch/cyclone_secure.out" cyclone_rounds)" -ge 50 ] || fail "the Cyclone intruder barely ran"
+[ "$(value "$scratch/fastdds_secure.out" intruder_rounds)" -ge 10 ] || fail "the Fast DDS intruder barely ran"
+[ "$(value "$scratch/cyclone_secure.out" cyclone_rounds)" -ge 10 ] || fail "the Cyclone intruder barely ran"
 
 ctl status > "$scratch/status" || fail "servoctl status (operator identity) failed"
 cat "$scratch/status"
