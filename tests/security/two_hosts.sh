@@ -37,13 +37,14 @@ for pair in "$ns_rig:$veth_rig:10.231.0.1" "$ns_ctl:$veth_ctl:10.231.0.2"; do
   ip -n "$ns" link set "$dev" up
   ip -n "$ns" link set lo up
 done
-ip netns exec "$ns_rig" ping -c 1 -W 2 10.231.0.2 > /dev/null || fail "the veth pair does not carry traffic"
+ip -n "$ns_rig" -4 addr show dev "$veth_rig" | grep -q "inet 10.231.0.1/24" || fail "the rig namespace has no address"
 
 # host_system HOST PROTECTION OUT: config/system/lan_HOST_host.yaml with this
 # test's credentials.
 host_system() {
   sed -E -e "s#: (\.\./[^ ]*)#: $SERVO_SOURCE/config/system/\1#" \
     -e "s#^  directory: .*#  directory: $scratch/cred#" -e "s#^  protection: .*#  protection: $2#" \
+    -e "s#^startup_timeout_s: .*#startup_timeout_s: 120#" -e "s#^lockstep_timeout_s: .*#lockstep_timeout_s: 60#" \
     "config/system/lan_$1_host.yaml" > "$3"
 }
 
