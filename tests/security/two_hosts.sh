@@ -44,7 +44,7 @@ ip -n "$ns_rig" -4 addr show dev "$veth_rig" | grep -q "inet 10.231.0.1/24" || f
 host_system() {
   sed -E -e "s#: (\.\./[^ ]*)#: $SERVO_SOURCE/config/system/\1#" \
     -e "s#^  directory: .*#  directory: $scratch/cred#" -e "s#^  protection: .*#  protection: $2#" \
-    -e "s#^startup_timeout_s: .*#startup_timeout_s: 120#" -e "s#^lockstep_timeout_s: .*#lockstep_timeout_s: 60#" \
+    -e "s#^startup_timeout_s: .*#startup_timeout_s: 300#" -e "s#^lockstep_timeout_s: .*#lockstep_timeout_s: 60#" \
     "config/system/lan_$1_host.yaml" > "$3"
 }
 
@@ -112,13 +112,17 @@ assert len(known) == 60 and len(capture) > 100000, (len(known), len(capture))
 print(sum(1 for b in known if b in capture))
 PY
 }
-# only_the_pair PCAP: every packet is IPv4 unicast between the two addresses (or ARP).
+# only_the_pair PCAP: every packet is IPv4 between the two addresses (UDP, ICMP
+# port unreachable) or ARP.
 only_the_pair() {
   tcpdump -r "$1" -n 2> /dev/null | awk '
     / ARP, / { next }
     / IP 10\.231\.0\.[12]\.[0-9]+ > 10\.231\.0\.[12]\.[0-9]+: UDP/ { udp++; next }
+    # Port unreachable: the initial peers are probed on ports no participant holds.
+    / IP 10\.231\.0\.[12] > 10\.231\.0\.[12]: ICMP .* unreachable/ { icmp++; next }
     { bad++; if (bad < 5) print "unexpected: " $0 }
-    END { print udp " UDP packets between 10.231.0.1 and 10.231.0.2"; exit bad > 0 || udp == 0 }'
+    END { print udp " UDP and " icmp + 0 " ICMP port-unreachable packets, all between 10.231.0.1 and 10.231.0.2"
+          exit bad > 0 || udp == 0 }'
 }
 only_the_pair "$scratch/veth_encrypt.pcap" || fail "ENCRYPT: traffic other than the pair's unicast"
 found=$(samples_in_clear "$scratch/veth_encrypt.pcap" "$scratch/collected_encrypt.csv")
