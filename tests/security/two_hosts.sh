@@ -118,10 +118,12 @@ only_the_pair() {
   tcpdump -r "$1" -n 2> /dev/null | awk '
     / ARP, / { next }
     / IP 10\.231\.0\.[12]\.[0-9]+ > 10\.231\.0\.[12]\.[0-9]+: UDP/ { udp++; next }
+    # Later fragments of a large datagram (tcpdump shows no ports for them).
+    / IP 10\.231\.0\.[12] > 10\.231\.0\.[12]: ip-proto-17/ { fragments++; next }
     # Port unreachable: the initial peers are probed on ports no participant holds.
     / IP 10\.231\.0\.[12] > 10\.231\.0\.[12]: ICMP .* unreachable/ { icmp++; next }
     { bad++; if (bad < 5) print "unexpected: " $0 }
-    END { print udp " UDP and " icmp + 0 " ICMP port-unreachable packets, all between 10.231.0.1 and 10.231.0.2"
+    END { print udp " UDP, " fragments + 0 " fragments and " icmp + 0 " ICMP port-unreachable packets, all between 10.231.0.1 and 10.231.0.2"
           exit bad > 0 || udp == 0 }'
 }
 only_the_pair "$scratch/veth_encrypt.pcap" || fail "ENCRYPT: traffic other than the pair's unicast"
