@@ -107,7 +107,7 @@ samples_in_clear() {
 import csv, struct, sys
 capture = open(sys.argv[1], "rb").read()
 rows = list(csv.DictReader(open(sys.argv[2])))
-known = [struct.pack("<d", float(rows[k]["load_position"])) for k in range(100, len(rows), 100)][:60]
+known = [struct.pack("<d", float(rows[k]["load_position"])) for k in range(50, len(rows), 100)][:60]
 assert len(known) == 60 and len(capture) > 100000, (len(known), len(capture))
 print(sum(1 for b in known if b in capture))
 PY
