@@ -49,9 +49,11 @@ endfunction()
 add_security_test(credentials_are_signed_and_exact credentials.sh 170 120)
 add_security_test(bad_files_stop_services_at_start bad_files.sh 171 300)
 add_security_test(intruder_is_not_matched intruder.sh 172 900)
-# Not registered yet, because they do not pass (see the README):
-# lockstep.sh (domain 173): under ENCRYPT, one run differed from
-#   servo-experiment from cycle 512 on (4e-7 rad) and another lost the last
-#   13 cycles at servo-launch's collector.
-# two_hosts.sh (domain 174, RUN_SERIAL: network namespaces, tcpdump):
-#   written, not yet run to the end.
+# Two network namespaces, a veth pair and tcpdump: alone, so no other test's
+# load slows the handshakes it waits for.
+add_security_test(two_hosts_over_veth two_hosts.sh 174 1500)
+set_tests_properties(security.two_hosts_over_veth PROPERTIES RUN_SERIAL TRUE)
+# Not registered yet, because it does not pass reliably (see the README):
+# lockstep.sh (domain 173): on loopback (shared memory and UDP) under
+#   ENCRYPT, one run differed from servo-experiment from cycle 512 on
+#   (4e-7 rad) and another lost the last 13 cycles at servo-launch's collector.
