@@ -55,5 +55,6 @@ add_security_test(two_hosts_over_veth two_hosts.sh 174 1500)
 set_tests_properties(security.two_hosts_over_veth PROPERTIES RUN_SERIAL TRUE)
 # Not registered yet, because it does not pass reliably (see the README):
 # lockstep.sh (domain 173): on loopback (shared memory and UDP) under
-#   ENCRYPT, one run differed from servo-experiment from cycle 512 on
-#   (4e-7 rad) and another lost the last 13 cycles at servo-launch's collector.
+#   ENCRYPT, of three runs one passed, one differed from servo-experiment from
+#   cycle 512 on (4e-7 rad) and one lost the last 13 cycles at servo-launch's
+#   collector.
