@@ -1,7 +1,8 @@
 # DDS Security and two hosts: credentials, intruders, monitor, tampering,
 # lockstep with security, and the system across two network namespaces.
 # Each test has its own DDS domain (170-179), bounds every wait and ends only
-# the processes it started.
+# the processes it started. Timeouts are generous: creating the credentials
+# (openssl, nine identities) took over 60 s on this machine under load.
 add_executable(security_probe security_probe.cpp)
 target_link_libraries(security_probe PRIVATE servo_service servo_warnings)
 
@@ -46,8 +47,8 @@ function(add_security_test name script domain timeout)
     TIMEOUT ${timeout} LABELS security)
 endfunction()
 
-add_security_test(credentials_are_signed_and_exact credentials.sh 170 120)
-add_security_test(bad_files_stop_services_at_start bad_files.sh 171 300)
+add_security_test(credentials_are_signed_and_exact credentials.sh 170 300)
+add_security_test(bad_files_stop_services_at_start bad_files.sh 171 600)
 add_security_test(intruder_is_not_matched intruder.sh 172 900)
 # Two network namespaces, a veth pair and tcpdump: alone, so no other test's
 # load slows the handshakes it waits for.
