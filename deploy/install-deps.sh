@@ -10,6 +10,7 @@ packages=(
   libzstd-dev liblz4-dev libsystemd-dev
   gnuplot-nox nodejs npm clang-format
   can-utils python3-can python3-yaml
+  libssl-dev openssl cyclonedds-dev cyclonedds-tools tcpdump iproute2 fastdds-tools
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -56,7 +56,7 @@ int run_rig_service(int argc, char** argv, const char* program, const char* usag
   if (refused) return 1;
 
   return run_guarded(program, [&]() -> int {
-    ServiceProcess process(system, "rig");
+    ServiceProcess process(system, "rig", "rig");
     dds::Writer<RigState> state_writer(process.participant(), dds::topics::kRigState,
                                        bus_qos(system.mode));
     dds::Reader<DriveCommand> command_reader(process.participant(), dds::topics::kDriveCommand,

@@ -4,6 +4,7 @@
 
 #include "runtime/monotonic_clock.h"
 #include "runtime/stop_signals.h"
+#include "service/security_config.h"
 
 namespace servo::service {
 
@@ -30,10 +31,7 @@ ServiceProcess::ServiceProcess(const SystemConfig& system, const std::string& na
     : system_(system), name_(name), path_(path) {
   runtime::install_stop_signal_handlers();
   prepare_dds_threads(system, path);
-  dds::ParticipantOptions po;
-  po.name = name;
-  po.profile_file = system.dds_profile;
-  participant_ = std::make_unique<dds::Participant>(po);
+  participant_ = std::make_unique<dds::Participant>(participant_options(system, role, name));
   heartbeat_ = std::make_unique<Heartbeat>(*participant_, name);
 }
 

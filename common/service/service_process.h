@@ -32,7 +32,9 @@ struct MatchRequirement {
 // scheduling. Build the endpoints on participant() in between.
 class ServiceProcess {
  public:
-  ServiceProcess(const SystemConfig& system, const std::string& name,
+  // role: the security identity the process takes (rig, observer,
+  // controller, supervisor, node); name: what it announces.
+  ServiceProcess(const SystemConfig& system, const std::string& role, const std::string& name,
                  CyclePath path = CyclePath::kCritical);
 
   dds::Participant& participant() { return *participant_; }

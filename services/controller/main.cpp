@@ -57,7 +57,7 @@ int run_controller(int argc, char** argv) {
     return 2;
   const std::string name = service::controller_service_name(args.id);
   return service::run_guarded(name.c_str(), [&] {
-    service::ServiceProcess process(system, name);
+    service::ServiceProcess process(system, "controller", name);
     dds::Participant& participant = process.participant();
     const dds::EndpointQos qos = service::bus_qos(system.mode);
     dds::Reader<RigState> state_reader(participant, dds::topics::kRigState, qos);

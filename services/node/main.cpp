@@ -136,7 +136,7 @@ int run_node(int argc, char** argv) {
   return service::run_guarded(kProgram, [&]() -> int {
     std::unique_ptr<node::NodeTrace> trace;
     if (!args.trace.empty()) trace = std::make_unique<node::NodeTrace>(args.trace, system, e);
-    service::ServiceProcess process(system, "node");
+    service::ServiceProcess process(system, "node", "node");
     dds::Participant& participant = process.participant();
     // Lockstep delivers every sample (reliable, paced by acknowledgements);
     // real time is best effort like the services.

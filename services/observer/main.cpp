@@ -43,7 +43,7 @@ int run_observer(int argc, char** argv) {
       }))
     return 2;
   return service::run_guarded(kProgram, [&] {
-    service::ServiceProcess process(system, "observer", service::CyclePath::kBeside);
+    service::ServiceProcess process(system, "observer", "observer", service::CyclePath::kBeside);
     dds::Reader<RigState> state_reader(process.participant(), dds::topics::kRigState,
                                        service::bus_qos(system.mode));
     dds::Writer<DisturbanceEstimate> estimate_writer(

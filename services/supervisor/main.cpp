@@ -57,7 +57,7 @@ int run_supervisor(int argc, char** argv) {
       }))
     return 2;
   return service::run_guarded(kProgram, [&] {
-    service::ServiceProcess process(system, "supervisor");
+    service::ServiceProcess process(system, "supervisor", "supervisor");
     dds::Participant& participant = process.participant();
     const dds::EndpointQos qos = service::bus_qos(system.mode);
     dds::Reader<RigState> state_reader(participant, dds::topics::kRigState, qos);
