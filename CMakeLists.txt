@@ -46,7 +46,6 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()
 
-# `cmake --install build --prefix /usr/local` puts the programs in bin/ and
-# the configuration tree in share/servo/config/, where deploy/systemd's
-# units expect them.
-install(DIRECTORY ${SERVO_CONFIG_DIR}/ DESTINATION share/servo/config)
+# Install layout and the Debian package (deploy/package.sh): programs in bin/,
+# configs in etc/servo, units with the /usr prefix.
+include(cmake/packaging.cmake)

@@ -9,6 +9,7 @@ packages=(
   googletest libgtest-dev libbenchmark-dev
   libzstd-dev liblz4-dev libsystemd-dev
   gnuplot-nox nodejs npm clang-format
+  dpkg-dev systemd-container
 )
 missing=()
 for p in "${packages[@]}"; do

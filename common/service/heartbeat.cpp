@@ -4,8 +4,6 @@
 
 #include <chrono>
 
-#include "runtime/systemd_notify.h"
-
 namespace servo::service {
 
 namespace {
@@ -14,10 +12,14 @@ dds::EndpointQos heartbeat_qos() {
   q.depth = 4;
   return q;
 }
+constexpr auto kTick = std::chrono::milliseconds(10);
+constexpr int kTicksPerPublish = 20;    // 200 ms
+constexpr int kPublishesPerStatus = 5;  // STATUS= at most once a second
 }  // namespace
 
 Heartbeat::Heartbeat(dds::Participant& participant, const std::string& name)
     : writer_(participant, kServiceStatusTopic, heartbeat_qos()), name_(name) {
+  watchdog_enabled_ = runtime::watchdog_interval().count() > 0;
   thread_ = std::thread([this] { run(); });
 }
 
@@ -50,12 +52,35 @@ void Heartbeat::publish_now() {
   writer_.write(s);
 }
 
+std::string Heartbeat::systemd_status() {
+  std::string status =
+      name_ + ": " + (ready_ ? "ready" : "starting") + ", cycle " + std::to_string(cycle_.load());
+  std::lock_guard<std::mutex> lock(detail_mutex_);
+  if (!detail_.empty()) status += ", " + detail_;
+  return status;
+}
+
+void Heartbeat::feed_systemd() {
+  // The cycle and the noted waits together: either moving is the loop moving.
+  const unsigned long long progress = cycle_.load() + waits_.load(std::memory_order_relaxed);
+  if (watchdog_enabled_ && watchdog_gate_.should_ping(ready_, progress)) runtime::notify_watchdog();
+  if (++ticks_since_status_ >= kPublishesPerStatus) {
+    ticks_since_status_ = 0;
+    std::string status = systemd_status();
+    if (status != last_status_) {
+      runtime::notify_status(status);
+      last_status_ = std::move(status);
+    }
+  }
+}
+
 void Heartbeat::run() {
   while (!stop_) {
     publish_now();
-    for (int i = 0; i < 20 && !stop_; ++i)
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    feed_systemd();
+    for (int i = 0; i < kTicksPerPublish && !stop_; ++i) std::this_thread::sleep_for(kTick);
   }
+  runtime::notify_stopping();
 }
 
 }  // namespace servo::service

@@ -19,6 +19,7 @@
 #include "experiment/open_loop_runs.h"
 #include "experiment/scores.h"
 #include "plot/trace_plots.h"
+#include "runtime/logging.h"
 
 namespace {
 
@@ -110,6 +111,7 @@ servo::experiment::Trace run_traced(const servo::experiment::ExperimentConfig& e
 }  // namespace
 
 int main(int argc, char** argv) {
+  servo::runtime::configure_logging("servo-experiment");
   using namespace servo::experiment;
   Options opt;
   try {

@@ -19,6 +19,7 @@
 #include "launch/child_process.h"
 #include "launch/run_collector.h"
 #include "plot/trace_plots.h"
+#include "runtime/logging.h"
 #include "runtime/realtime.h"
 #include "runtime/stop_signals.h"
 #include "service/heartbeat.h"
@@ -464,4 +465,7 @@ int run(int argc, char** argv) {
 
 }  // namespace servo::launch
 
-int main(int argc, char** argv) { return servo::launch::run(argc, argv); }
+int main(int argc, char** argv) {
+  servo::runtime::configure_logging("servo-launch");
+  return servo::launch::run(argc, argv);
+}

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "plot/trace_plots.h"
+#include "runtime/logging.h"
 
 namespace {
 
@@ -37,6 +38,7 @@ double positive(const std::string& option, const std::string& text) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  servo::runtime::configure_logging("servo-plot");
   servo::plot::PlotOptions options;
   options.out_dir.clear();
   std::string trace;

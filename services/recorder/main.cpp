@@ -36,6 +36,7 @@
 #include "dds/participant.h"
 #include "experiment/experiment_config.h"
 #include "recorder/bus_recorder.h"
+#include "runtime/logging.h"
 #include "runtime/realtime.h"
 #include "runtime/stop_signals.h"
 #include "runtime/systemd_notify.h"
@@ -377,4 +378,7 @@ int run(int argc, char** argv) {
 
 }  // namespace servo::recorder
 
-int main(int argc, char** argv) { return servo::recorder::run(argc, argv); }
+int main(int argc, char** argv) {
+  servo::runtime::configure_logging("servo-recorder");
+  return servo::recorder::run(argc, argv);
+}

@@ -10,11 +10,13 @@
 #include <string>
 #include <vector>
 
+#include "runtime/logging.h"
 #include "runtime/stop_signals.h"
 #include "servoctl/cli.h"
 #include "servoctl/commands.h"
 
 int main(int argc, char** argv) {
+  servo::runtime::configure_logging("servoctl");
   using namespace servo::servoctl;
   const ParseResult parsed = parse_command_line(std::vector<std::string>(argv + 1, argv + argc));
   const Invocation& inv = parsed.invocation;

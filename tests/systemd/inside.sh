@@ -1,0 +1,386 @@
+#!/usr/bin/env bash
+# The checks of the Debian package under the real systemd. Runs INSIDE
+# /work/shared/tools/systemd-sandbox (run_in_sandbox.sh starts it there):
+#
+#   inside.sh MODE DEB [MCAP_NODE_DIR]
+#
+# MODE: verify | start | runs_until_stopped | kill_controller | watchdog | trace | remove
+# Every wait is bounded (poll counts below); only PIDs that systemd reports
+# for the servo units are ever signalled.
+set -euo pipefail
+
+mode=${1:?mode}
+deb=${2:?deb}
+node_dir=${3:-}
+here=$(cd "$(dirname "$0")" && pwd)
+system_file=/etc/servo/system/sim_realtime.yaml
+units=(servo-rig-sim servo-observer servo-controller@dsftsc_feso servo-controller@pid
+  servo-supervisor servo-recorder)
+# WatchdogSec= of the units (deploy/systemd).
+watchdog_s=3
+t_start=$(date +%s.%N)
+
+now() { date +%s.%N; }
+since() { awk -v a="$1" -v b="$(now)" 'BEGIN {printf "%.1f", b - a}'; }
+log() { printf '[%6s s] %s\n' "$(since "$t_start")" "$*"; }
+fail() {
+  echo "FAIL: $*" >&2
+  echo "--- systemctl status" >&2
+  systemctl --no-pager status 'servo*' 2>&1 | head -80 >&2 || true
+  echo "--- journal of the servo units (last 60 lines)" >&2
+  journalctl --no-pager -q -u 'servo*' -n 60 >&2 || true
+  exit 1
+}
+ctl() { timeout 30 servoctl --system "$system_file" "$@"; }
+main_pid() { systemctl show -P MainPID "$1.service"; }
+restarts() { systemctl show -P NRestarts "$1.service"; }
+
+install_package() {
+  dpkg -i "$deb" >/tmp/dpkg-install.log 2>&1 || { cat /tmp/dpkg-install.log >&2; fail "dpkg -i"; }
+  log "installed $(dpkg-query -W -f='${Package} ${Version}' servo)"
+}
+
+# Starts servo.target and waits (at most $1 s) until every unit is active.
+start_system() {
+  local limit=${1:-20} t0
+  t0=$(now)
+  systemctl start --no-block servo.target
+  for _ in $(seq 1 $((limit * 5))); do
+    local inactive=()
+    for u in "${units[@]}"; do
+      [[ $(systemctl is-active "$u.service") == active ]] || inactive+=("$u")
+    done
+    if ((${#inactive[@]} == 0)); then
+      log "every unit active $(since "$t0") s after systemctl start servo.target"
+      return 0
+    fi
+    sleep 0.2
+  done
+  fail "not active ${limit} s after the start: ${inactive[*]}"
+}
+
+# Prints the supervisor's status block (exit 1 when none arrives).
+status() { ctl status 2>&1; }
+field() { status | sed -n "s/^  $1 *//p" | head -1; }
+
+# Makes sure the supervisor is RUNNING (the installed default waits for an
+# operator: arm, then start).
+ensure_running() {
+  local state
+  state=$(field state) || true
+  if [[ $state == IDLE ]]; then
+    ctl arm >/dev/null || fail "servoctl arm"
+    ctl start >/dev/null || fail "servoctl start"
+    state=$(field state)
+  fi
+  [[ $state == RUNNING ]] || fail "the supervisor is '$state', not RUNNING: $(status)"
+  log "supervisor RUNNING, active controller $(field 'active controller')"
+}
+
+# Waits (at most $2 s) until `servoctl status` has field $1 matching $3.
+wait_field() {
+  local name=$1 limit=$2 want=$3 value=""
+  for _ in $(seq 1 $((limit * 2))); do
+    value=$(field "$name") || true
+    [[ $value =~ $want ]] && return 0
+    sleep 0.5
+  done
+  fail "'$name' is '$value' after $limit s, wanted /$want/"
+}
+
+# A service announces itself ready in servoctl list (at most $2 s).
+wait_listed_ready() {
+  for _ in $(seq 1 $(($2 * 2))); do
+    ctl list 2>/dev/null | awk -v n="$1" '$1 == n && $3 == "yes" {found = 1} END {exit !found}' &&
+      return 0
+    sleep 0.5
+  done
+  fail "$1 is not listed ready after $2 s: $(ctl list 2>&1)"
+}
+
+wait_restarts() {
+  local unit=$1 want=$2 limit=$3
+  for _ in $(seq 1 $((limit * 5))); do
+    [[ $(restarts "$unit") -ge $want && $(systemctl is-active "$unit.service") == active ]] &&
+      return 0
+    sleep 0.2
+  done
+  fail "$unit: NRestarts=$(restarts "$unit"), $(systemctl is-active "$unit.service") after $limit s"
+}
+
+check_verify() {
+  install_package
+  local out
+  out=$(cd /lib/systemd/system && systemd-analyze verify servo.target servo-rig-sim.service \
+    servo-observer.service servo-controller@pid.service servo-supervisor.service \
+    servo-recorder.service $(ls servo-node.service servo-can-bridge.service 2>/dev/null) 2>&1) ||
+    fail "systemd-analyze verify failed: $out"
+  # Lines about units that are not ours come from the machine's own units.
+  local ours
+  ours=$(grep -i 'servo' <<<"$out" || true)
+  [[ -z $ours ]] || fail "systemd-analyze verify complains: $ours"
+  log "systemd-analyze verify: clean"
+  echo "exposure per unit (systemd-analyze security):"
+  for u in servo-rig-sim servo-observer servo-controller@pid servo-supervisor servo-recorder \
+    $(cd /lib/systemd/system && ls servo-node.service servo-can-bridge.service 2>/dev/null | sed 's/.service$//'); do
+    local line
+    line=$(systemd-analyze security --no-pager "$u.service" | tail -1)
+    echo "  $u: $line"
+    echo "  $u: remaining exposures:"
+    systemd-analyze security --no-pager "$u.service" | awk '$1 == "✗" {print "     " $0}' | head -40
+    local score
+    score=$(sed -n 's/.*exposure level for .*: \([0-9.]*\) .*/\1/p' <<<"$line")
+    [[ -n $score ]] || fail "no exposure level for $u: $line"
+    # "OK" is below 5.0 (systemd-analyze's scale: 10 UNSAFE ... 0 SAFE).
+    awk -v s="$score" 'BEGIN {exit !(s < 5.0)}' || fail "$u is rated $line"
+  done
+}
+
+check_start() {
+  install_package
+  start_system 20
+  ensure_running
+  local s
+  s=$(status)
+  echo "$s"
+  ctl list || fail "servoctl list"
+  # The system runs the experiment servo.env names.
+  grep -q '^SERVO_EXPERIMENT=/etc/servo/experiments/sine.yaml' /etc/servo/servo.env ||
+    fail "servo.env does not choose the sine experiment"
+  journalctl --no-pager -q -u servo-recorder -g 'recording sine' | grep -q . ||
+    fail "the recorder does not say it records the sine experiment"
+  # The cycle advances.
+  local c1 c2
+  c1=$(status | sed -n 's/^supervisor status at cycle \([0-9]*\).*/\1/p')
+  sleep 1
+  c2=$(status | sed -n 's/^supervisor status at cycle \([0-9]*\).*/\1/p')
+  ((c2 > c1)) || fail "the cycle does not advance ($c1 -> $c2)"
+  log "cycle $c1 -> $c2 in ~1 s"
+
+  local lines
+  lines=$(journalctl --no-pager -q -u servo-supervisor -p info -o cat | wc -l)
+  ((lines > 0)) || fail "journalctl -u servo-supervisor -p info shows nothing"
+  log "journalctl -u servo-supervisor -p info: $lines lines, e.g.:"
+  journalctl --no-pager -q -u servo-supervisor -p info | head -3
+  # spdlog's systemd sink: native journal protocol, the program's identifier.
+  for u in servo-recorder servo-supervisor; do
+    local native
+    native=$(journalctl --no-pager -q -u "$u" -o json | grep -c '"_TRANSPORT":"journal"' || true)
+    log "$u: $native journal lines through the systemd sink (native protocol)"
+    ((native > 0)) || fail "$u logs through stdout, not spdlog's systemd sink"
+    journalctl --no-pager -q -u "$u" -o json | grep '"_TRANSPORT":"journal"' |
+      grep -q "\"SYSLOG_IDENTIFIER\":\"$u\"" || fail "$u: no line with SYSLOG_IDENTIFIER=$u"
+  done
+
+  local ipc_lock=0 bounding
+  bounding=$(awk '/^CapBnd/ {print $2}' /proc/1/status)
+  ((0x$bounding & (1 << 14))) && ipc_lock=1  # CAP_IPC_LOCK
+  for u in "${units[@]}"; do
+    local pid user fifo=0 threads=0 locked
+    pid=$(main_pid "$u")
+    user=$(ps -o user= -p "$pid")
+    [[ $user == servo ]] || fail "$u (pid $pid) runs as '$user', not servo"
+    for t in /proc/"$pid"/task/*; do
+      threads=$((threads + 1))
+      [[ $(chrt -p "${t##*/}" 2>/dev/null) == *SCHED_FIFO* ]] && fifo=$((fifo + 1))
+    done
+    locked=$(awk '/VmLck/ {print $2 " " $3}' /proc/"$pid"/status)
+    log "$u: pid $pid user $user, $fifo of $threads threads SCHED_FIFO, VmLck $locked"
+    ((fifo > 0)) || fail "$u has no SCHED_FIFO thread"
+    if ((ipc_lock)) && [[ $u != servo-recorder ]]; then
+      [[ ${locked%% *} -gt 8192 ]] || fail "$u: memory not locked (VmLck $locked)"
+    fi
+  done
+  ((ipc_lock)) || log "this container has no CAP_IPC_LOCK (systemd-nspawn's default): mlockall is not checked"
+}
+
+check_runs_until_stopped() {
+  install_package
+  start_system 20
+  local state
+  state=$(field state)
+  [[ $state == IDLE ]] || fail "the installed default should wait for an operator (IDLE), is '$state'"
+  ctl arm >/dev/null || fail "servoctl arm"
+  ctl start >/dev/null || fail "servoctl start"
+  wait_field state 5 RUNNING
+  log "armed and started by the operator"
+  # The sine experiment lasts 10 s: its end takes the supervisor back to IDLE,
+  # and nothing exits.
+  wait_field state 25 IDLE
+  log "the experiment ended: IDLE"
+  sleep 3
+  for u in "${units[@]}"; do
+    [[ $(systemctl is-active "$u.service") == active ]] || fail "$u is not active after the run"
+    [[ $(restarts "$u") == 0 ]] || fail "$u restarted ($(restarts "$u"))"
+  done
+  local c1 c2
+  c1=$(status | sed -n 's/^supervisor status at cycle \([0-9]*\).*/\1/p')
+  sleep 1
+  c2=$(status | sed -n 's/^supervisor status at cycle \([0-9]*\).*/\1/p')
+  ((c2 > c1)) || fail "the clock stopped after the run ($c1 -> $c2)"
+  log "every unit still active after the run, the clock runs (cycle $c1 -> $c2)"
+}
+
+check_kill_controller() {
+  install_package
+  start_system 20
+  ensure_running
+  [[ $(field 'active controller') == dsftsc_feso ]] || fail "dsftsc_feso is not active"
+  local pid t0
+  pid=$(main_pid servo-controller@dsftsc_feso)
+  t0=$(now)
+  kill -KILL "$pid"
+  log "kill -9 $pid (servo-controller@dsftsc_feso, active)"
+  wait_field 'active controller' 5 '^pid$'
+  log "the supervisor fell back to pid $(since "$t0") s after the kill"
+  wait_restarts servo-controller@dsftsc_feso 1 30
+  [[ $(restarts servo-controller@dsftsc_feso) == 1 ]] || fail "NRestarts is not 1"
+  log "systemd restarted it (NRestarts=1, active) $(since "$t0") s after the kill"
+  wait_listed_ready controller/dsftsc_feso 20
+  log "controller/dsftsc_feso rejoined (ready) $(since "$t0") s after the kill"
+  [[ $(field 'active controller') == pid ]] || fail "the restarted controller took over unasked"
+  ctl switch dsftsc_feso || fail "servoctl switch dsftsc_feso"
+  wait_field 'active controller' 5 '^dsftsc_feso$'
+  wait_field state 2 RUNNING
+  log "servoctl switch dsftsc_feso: active again"
+  status
+}
+
+check_watchdog() {
+  install_package
+  start_system 20
+  ensure_running
+  local pid t0 fired=""
+  pid=$(main_pid servo-rig-sim)
+  t0=$(now)
+  kill -STOP "$pid"
+  log "kill -STOP $pid (servo-rig-sim)"
+  for _ in $(seq 1 100); do
+    if journalctl --no-pager -q -u servo-rig-sim -g 'Watchdog timeout' | grep -q .; then
+      fired=$(since "$t0")
+      break
+    fi
+    sleep 0.1
+  done
+  [[ -n $fired ]] || fail "no watchdog timeout 10 s after kill -STOP"
+  log "watchdog fired $fired s after the stop (WatchdogSec=$watchdog_s)"
+  awk -v f="$fired" -v w="$watchdog_s" 'BEGIN {exit !(f <= w + 1)}' || fail "the watchdog took $fired s"
+  wait_restarts servo-rig-sim 1 30
+  log "servo-rig-sim restarted (NRestarts=$(restarts servo-rig-sim)) $(since "$t0") s after the stop"
+  wait_listed_ready rig 20
+  local state reason
+  state=$(field state)
+  reason=$(field 'fault reason')
+  log "supervisor: $state, fault reason '$reason'"
+  case $state in
+    FAULT) [[ $reason == *rig* ]] || fail "safe stop without the rig in its reason: '$reason'" ;;
+    RUNNING | IDLE) ;;
+    *) fail "the supervisor is '$state'" ;;
+  esac
+  # Only the hung service was restarted: the others waited for it.
+  for u in "${units[@]}"; do
+    [[ $u == servo-rig-sim ]] && continue
+    [[ $(restarts "$u") == 0 ]] || fail "$u was restarted too ($(restarts "$u")): its watchdog fired while it waited for the rig"
+    [[ $(systemctl is-active "$u.service") == active ]] || fail "$u is not active"
+  done
+  log "every other unit stayed up"
+}
+
+check_trace() {
+  [[ -f $node_dir/check_trace.mjs && -d $node_dir/node_modules ]] ||
+    fail "Foxglove's readers are not set up in '$node_dir' (the mcap_node.setup test)"
+  install_package
+  start_system 20
+  ensure_running
+  sleep 3
+  local first
+  first=$(ls /var/lib/servo/traces/*.mcap)
+  [[ $(wc -l <<<"$first") == 1 ]] || fail "expected one trace, found: $first"
+  # One file per start, named by the second it started.
+  sleep 1
+  systemctl restart servo-recorder
+  log "systemctl restart servo-recorder"
+  sleep 3
+  local all
+  all=$(ls /var/lib/servo/traces/*.mcap)
+  [[ $(wc -l <<<"$all") == 2 ]] || fail "expected two traces after the restart, found: $all"
+  systemctl stop servo.target
+  for u in "${units[@]}"; do
+    [[ $(systemctl is-active "$u.service") != active ]] || fail "$u still active after stop"
+  done
+  log "systemctl stop servo.target: every unit stopped"
+  for f in $all; do
+    node "$node_dir/check_trace.mjs" "$f" >/tmp/summary.json 2>/tmp/check.err ||
+      fail "Foxglove's readers reject $f: $(cat /tmp/check.err)"
+    grep -q '"ok": true' /tmp/summary.json || fail "no ok summary for $f"
+    log "$f ($(stat -c %s "$f") bytes, owner $(stat -c %U "$f")): Foxglove's readers open it with its summary"
+    grep -o '"/servo/[a-z_/]*": [0-9]*' /tmp/summary.json | head -8 | sed 's/^/    /'
+  done
+}
+
+# What a remove and a purge may leave: files, owners, modes, sizes; the
+# account files by content (their backups and lock are shadow-utils' own).
+snapshot() {
+  find /etc /usr /lib /opt /srv /var/lib -xdev \
+    \( -path /var/lib/dpkg -o -path /var/lib/systemd -o -path /var/lib/apt -o -path /var/cache \
+    -o -path /etc/.pwd.lock -o -regex '/etc/\(passwd\|group\|shadow\|gshadow\|subuid\|subgid\)-' \) \
+    -prune -o -printf '%p %u:%g %m %s\n' 2>/dev/null | sort
+  md5sum /etc/passwd /etc/group /etc/shadow /etc/gshadow
+}
+
+run_once() {
+  install_package
+  start_system 20
+  systemctl stop servo.target
+}
+
+check_remove() {
+  snapshot >/tmp/before
+  local installed_units
+  run_once
+  installed_units=$(ls /lib/systemd/system/servo* | tr '\n' ' ')
+  local traces
+  traces=$(ls /var/lib/servo/traces/)
+  [[ -n $traces ]] || fail "no trace recorded"
+  dpkg -r servo >/tmp/dpkg-remove.log 2>&1 || { cat /tmp/dpkg-remove.log; fail "dpkg -r"; }
+  for f in /usr/bin/servo-supervisor /usr/bin/servoctl $installed_units /usr/lib/sysusers.d/servo.conf; do
+    [[ ! -e $f ]] || fail "dpkg -r left $f"
+  done
+  [[ -f /etc/servo/servo.env && -f $system_file ]] || fail "dpkg -r removed the conffiles"
+  [[ $(ls /var/lib/servo/traces/) == "$traces" ]] || fail "dpkg -r touched the traces"
+  systemctl list-units --all --no-legend 'servo*' | grep -v 'not-found' | grep -q . &&
+    fail "units still loaded after dpkg -r: $(systemctl list-units --all --no-legend 'servo*')"
+  pgrep -u servo >/dev/null && fail "servo processes after dpkg -r"
+  log "dpkg -r: programs and units gone, conffiles and traces kept"
+  dpkg --purge servo >/tmp/dpkg-purge.log 2>&1 || { cat /tmp/dpkg-purge.log; fail "dpkg --purge"; }
+  getent passwd servo >/dev/null && fail "the servo user survived the purge"
+  snapshot >/tmp/after
+  diff /tmp/before /tmp/after >/tmp/diff || fail "the purge left the machine changed: $(cat /tmp/diff)"
+  log "dpkg --purge: the machine is as it was (files, owners, modes, sizes, accounts)"
+
+  # The admin keeps the traces: KEEP in the traces directory.
+  run_once
+  touch /var/lib/servo/traces/KEEP
+  traces=$(ls /var/lib/servo/traces/)
+  dpkg --purge servo >/tmp/dpkg-purge.log 2>&1 || { cat /tmp/dpkg-purge.log; fail "dpkg --purge"; }
+  [[ $(ls /var/lib/servo/traces/) == "$traces" ]] || fail "the purge did not keep the traces"
+  snapshot >/tmp/after
+  diff /tmp/before /tmp/after | grep '^[<>]' >/tmp/diff || true
+  if grep -v '^> /var/lib/servo' /tmp/diff | grep -q .; then
+    fail "the purge with KEEP changed more than the kept traces: $(cat /tmp/diff)"
+  fi
+  grep -q '^> /var/lib/servo/traces/run_.*mcap root:root' /tmp/diff || fail "kept traces not handed to root: $(cat /tmp/diff)"
+  log "dpkg --purge with KEEP: only /var/lib/servo/traces stays ($(wc -l <<<"$traces") files, owned by root)"
+}
+
+case $mode in
+  verify) check_verify ;;
+  start) check_start ;;
+  runs_until_stopped) check_runs_until_stopped ;;
+  kill_controller) check_kill_controller ;;
+  watchdog) check_watchdog ;;
+  trace) check_trace ;;
+  remove) check_remove ;;
+  *) fail "unknown mode $mode" ;;
+esac
+log "PASS $mode"
