@@ -80,6 +80,17 @@ set(SERVO_PACKAGE_PROGRAMS servo-experiment servo-launch servo-rig-sim servo-obs
     servo-can-bridge)
 configure_file(${SERVO_SOURCE_DIR}/cmake/package_programs_only.cmake.in
                ${servo_packaging_dir}/package_programs_only.cmake @ONLY)
+# What the package needs built (deploy/package.sh): the programs, not the
+# tests and benchmarks; so installing does not first build `all`.
+add_custom_target(servo_package_programs)
+# bench_trace has an install rule of its own (bench/): built so that the
+# staging install finds it, then left out by package_programs_only.
+foreach(program IN LISTS SERVO_PACKAGE_PROGRAMS ITEMS bench_trace)
+  if(TARGET ${program})
+    add_dependencies(servo_package_programs ${program})
+  endif()
+endforeach()
+set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY ON)
 
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME servo)
