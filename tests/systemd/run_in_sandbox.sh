@@ -25,8 +25,8 @@ if [[ $mode == package ]]; then
 fi
 
 sandbox=${2:?sandbox}
-packages=${3:?package dir}
-node_dir=${4:-}
+packages=$(realpath -m "${3:?package dir}")
+node_dir=${4:+$(realpath -m "$4")}
 if [[ $(id -u) -ne 0 ]]; then echo "SKIP: the systemd sandbox needs root"; exit 77; fi
 if ! command -v systemd-nspawn >/dev/null; then
   echo "SKIP: systemd-nspawn missing (apt-get install systemd-container)"
