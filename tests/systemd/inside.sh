@@ -193,11 +193,17 @@ check_start() {
   start_watch
   ensure_running
   status
-  ctl list || log "servoctl list failed (not a check here: its heartbeat wait is short for a loaded machine)"
+  # STATUS= from each service's heartbeat, as systemctl status shows it.
+  for u in "${units[@]}"; do
+    local text
+    text=$(systemctl show -P StatusText "$u.service")
+    log "$u: STATUS=\"$text\""
+    [[ $text == *ready* ]] || fail "$u: STATUS= does not say ready: '$text'"
+  done
   # The system runs the experiment servo.env names.
   grep -q '^SERVO_EXPERIMENT=/etc/servo/experiments/sine.yaml' /etc/servo/servo.env ||
     fail "servo.env does not choose the sine experiment"
-  journalctl --no-pager -q -u servo-recorder -g 'recording sine' | grep -q . ||
+  [[ -n $(journalctl --no-pager -q -u servo-recorder -g 'recording sine') ]] ||
     fail "the recorder does not say it records the sine experiment"
   # The cycle advances.
   local c1 c2
@@ -211,15 +217,17 @@ check_start() {
   lines=$(journalctl --no-pager -q -u servo-supervisor -p info -o cat | wc -l)
   ((lines > 0)) || fail "journalctl -u servo-supervisor -p info shows nothing"
   log "journalctl -u servo-supervisor -p info: $lines lines, e.g.:"
-  journalctl --no-pager -q -u servo-supervisor -p info | head -3
+  journalctl --no-pager -q -u servo-supervisor -p info -n 3
   # spdlog's systemd sink: native journal protocol, the program's identifier.
+  # Its own lines (not systemd's about it): the native protocol
+  # (_TRANSPORT=journal) with SYSLOG_IDENTIFIER=the program, not stdout.
   for u in servo-recorder servo-supervisor; do
-    local native
-    native=$(journalctl --no-pager -q -u "$u" -o json | grep -c '"_TRANSPORT":"journal"' || true)
-    log "$u: $native journal lines through the systemd sink (native protocol)"
-    ((native > 0)) || fail "$u logs through stdout, not spdlog's systemd sink"
-    journalctl --no-pager -q -u "$u" -o json | grep '"_TRANSPORT":"journal"' |
-      grep -q "\"SYSLOG_IDENTIFIER\":\"$u\"" || fail "$u: no line with SYSLOG_IDENTIFIER=$u"
+    local json native streamed
+    json=$(journalctl --no-pager -q -u "$u" -o json _SYSTEMD_UNIT="$u.service")
+    native=$(grep '"_TRANSPORT":"journal"' <<<"$json" | grep -c "\"SYSLOG_IDENTIFIER\":\"$u\"" || true)
+    streamed=$(grep -c '"_TRANSPORT":"stdout"' <<<"$json" || true)
+    log "$u: $native lines through spdlog's systemd sink, $streamed through stdout"
+    ((native > 0 && streamed == 0)) || fail "$u does not log through spdlog's systemd sink"
   done
 
   local ipc_lock=0 bounding
@@ -312,7 +320,7 @@ check_watchdog() {
   kill -STOP "$pid"
   log "kill -STOP $pid (servo-rig-sim)"
   for _ in $(seq 1 100); do
-    if journalctl --no-pager -q -u servo-rig-sim -g 'Watchdog timeout' | grep -q .; then
+    if [[ -n $(journalctl --no-pager -q -u servo-rig-sim -g 'Watchdog timeout') ]]; then
       fired=$(since "$t0")
       break
     fi
@@ -409,12 +417,12 @@ check_remove() {
   [[ -f /etc/servo/servo.env && -f $system_file ]] || fail "dpkg -r removed the conffiles"
   [[ $(ls /var/lib/servo/traces/) == "$traces" ]] ||
     fail "dpkg -r touched the traces: before '$traces', after '$(ls /var/lib/servo/traces/)'"
-  systemctl list-units --all --no-legend 'servo*' | grep -v 'not-found' | grep -q . &&
+  [[ -z $(systemctl list-units --all --no-legend 'servo*' | grep -v 'not-found') ]] ||
     fail "units still loaded after dpkg -r: $(systemctl list-units --all --no-legend 'servo*')"
-  pgrep -u servo >/dev/null && fail "servo processes after dpkg -r"
+  ! pgrep -u servo >/dev/null || fail "servo processes after dpkg -r"
   log "dpkg -r: programs and units gone, conffiles and traces kept"
   dpkg --purge servo >/tmp/dpkg-purge.log 2>&1 || { cat /tmp/dpkg-purge.log; fail "dpkg --purge"; }
-  getent passwd servo >/dev/null && fail "the servo user survived the purge"
+  ! getent passwd servo >/dev/null || fail "the servo user survived the purge"
   snapshot >/tmp/after
   diff /tmp/before /tmp/after >/tmp/diff || fail "the purge left the machine changed: $(cat /tmp/diff)"
   log "dpkg --purge: the machine is as it was (files, owners, modes, sizes, accounts)"
