@@ -20,7 +20,7 @@ foreach(check verify start runs_until_stopped kill_controller watchdog trace rem
   add_test(NAME systemd.${check}
            COMMAND bash ${runner} ${check} ${SERVO_SYSTEMD_SANDBOX} ${packages}
                    ${SERVO_SOURCE_DIR}/tests/mcap_node)
-  set_tests_properties(systemd.${check} PROPERTIES FIXTURES_REQUIRED servo_deb TIMEOUT 200
+  set_tests_properties(systemd.${check} PROPERTIES FIXTURES_REQUIRED servo_deb TIMEOUT 300
                        LABELS systemd RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
 endforeach()
 set_tests_properties(systemd.trace PROPERTIES FIXTURES_REQUIRED "servo_deb;mcap_node")

@@ -161,6 +161,7 @@ wait_restarts() {
 
 check_verify() {
   install_package
+  local security_units=()
   local out
   out=$(cd /lib/systemd/system && systemd-analyze verify servo.target servo-rig-sim.service \
     servo-observer.service servo-controller@pid.service servo-supervisor.service \
@@ -171,14 +172,30 @@ check_verify() {
   ours=$(grep -i 'servo' <<<"$out" || true)
   [[ -z $ours ]] || fail "systemd-analyze verify complains: $ours"
   log "systemd-analyze verify: clean"
+  # The units of programs this build does not have yet (servo-node,
+  # servo-can-bridge): verified from the source tree with a stand-in program.
+  local src=$here/../../deploy/systemd staged=/run/servo-verify
+  mkdir -p "$staged"
+  for f in "$src"/*.service; do
+    local name=${f##*/}
+    [[ -e /lib/systemd/system/$name ]] && continue
+    sed 's|^ExecStart=/usr/bin/[^ ]*|ExecStart=/bin/sleep|' "$f" >"$staged/$name"
+    out=$(systemd-analyze verify "$staged/$name" 2>&1) || fail "systemd-analyze verify $name: $out"
+    ours=$(grep -i 'servo' <<<"$out" || true)
+    [[ -z $ours ]] || fail "systemd-analyze verify $name complains: $ours"
+    log "systemd-analyze verify $name (not built here, ExecStart stood in): clean"
+    security_units+=("$staged/$name")
+  done
   echo "exposure per unit (systemd-analyze security):"
   for u in servo-rig-sim servo-observer servo-controller@pid servo-supervisor servo-recorder \
-    $(cd /lib/systemd/system && ls servo-node.service servo-can-bridge.service 2>/dev/null | sed 's/.service$//'); do
-    local line
-    line=$(systemd-analyze security --no-pager "$u.service" | tail -1)
+    $(cd /lib/systemd/system && ls servo-node.service servo-can-bridge.service 2>/dev/null | sed 's/.service$//') \
+    "${security_units[@]}"; do
+    local line args=("$u.service")
+    [[ $u == /* ]] && args=(--offline=yes "$u")
+    line=$(systemd-analyze security --no-pager "${args[@]}" | tail -1)
     echo "  $u: $line"
     echo "  $u: remaining exposures:"
-    systemd-analyze security --no-pager "$u.service" | awk '$1 == "✗" {print "     " $0}' | head -40
+    systemd-analyze security --no-pager "${args[@]}" | awk '$1 == "✗" {print "     " $0}' | head -40
     local score
     score=$(sed -n 's/.*exposure level for .*: \([0-9.]*\) .*/\1/p' <<<"$line")
     [[ -n $score ]] || fail "no exposure level for $u: $line"

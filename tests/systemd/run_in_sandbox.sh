@@ -38,5 +38,5 @@ deb=$(ls "$packages"/servo_*.deb 2>/dev/null | head -1)
 shares=(--share "$packages")
 [[ -z $node_dir ]] || shares+=(--share "$node_dir")
 cd "$here"
-exec "$sandbox" --timeout "${SANDBOX_TIMEOUT:-150}" "${shares[@]}" -- \
+exec "$sandbox" --timeout "${SANDBOX_TIMEOUT:-240}" "${shares[@]}" -- \
   bash "$here/inside.sh" "$mode" "$deb" "$node_dir"
