@@ -70,10 +70,11 @@ start_system() {
 }
 
 # systemctl stop servo.target returns once the target is stopped; the units
-# it takes down (PartOf=) stop after it: waits (at most 20 s) for them.
+# it takes down (PartOf=) stop after it: waits for them, at most 70 s (the
+# recorder's TimeoutStopSec=60 and a margin).
 stop_system() {
   systemctl stop servo.target
-  for _ in $(seq 1 100); do
+  for _ in $(seq 1 350); do
     local running=()
     for u in "${units[@]}"; do
       systemctl is-active --quiet "$u.service" && running+=("$u")
@@ -82,7 +83,7 @@ stop_system() {
     ((${#running[@]} == 0)) && return 0
     sleep 0.2
   done
-  fail "still running 20 s after systemctl stop servo.target: ${running[*]}"
+  fail "still running 70 s after systemctl stop servo.target: ${running[*]}"
 }
 
 # One `servoctl status --watch` for the whole test (a servoctl a poll would
