@@ -390,12 +390,16 @@ check_trace() {
   [[ $(wc -l <<<"$all") == 2 ]] || fail "expected two traces after the restart, found: $all"
   stop_system
   log "systemctl stop servo.target: every unit stopped"
+  # A recorder that closes its file renames run_<start>_000.mcap (its first
+  # part) to run_<start>.mcap.
+  all=$(ls /var/lib/servo/traces/*.mcap)
+  [[ $(wc -l <<<"$all") == 2 ]] || fail "expected two traces after the stop, found: $all"
   for f in $all; do
     node "$node_dir/check_trace.mjs" "$f" >/tmp/summary.json 2>/tmp/check.err ||
       fail "Foxglove's readers reject $f: $(cat /tmp/check.err)"
     grep -q '"ok": true' /tmp/summary.json || fail "no ok summary for $f"
     log "$f ($(stat -c %s "$f") bytes, owner $(stat -c %U "$f")): Foxglove's readers open it with its summary"
-    grep -o '"/servo/[a-z_/]*": [0-9]*' /tmp/summary.json | head -8 | sed 's/^/    /'
+    echo "    $(tr -d '\n ' </tmp/summary.json | cut -c1-400)"
   done
 }
 
