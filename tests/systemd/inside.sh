@@ -4,7 +4,7 @@
 #
 #   inside.sh MODE DEB [MCAP_NODE_DIR]
 #
-# MODE: verify | start | runs_until_stopped | kill_controller | watchdog | trace | remove
+# MODE: verify | start | runs_until_stopped | kill_controller | watchdog | trace | upgrade | remove
 # Every wait is bounded (poll counts below); only PIDs that systemd reports
 # for the servo units are ever signalled.
 set -euo pipefail
@@ -55,13 +55,18 @@ start_system() {
   local limit=${1:-20} t0
   t0=$(now)
   systemctl start --no-block servo.target
-  for _ in $(seq 1 $((limit * 5))); do
-    local inactive=()
+  local inactive=()
+  while awk -v e="$(since "$t0")" -v l="$limit" 'BEGIN {exit !(e <= l)}'; do
+    inactive=()
     for u in "${units[@]}"; do
       [[ $(systemctl is-active "$u.service") == active ]] || inactive+=("$u")
     done
     if ((${#inactive[@]} == 0)); then
-      log "every unit active $(since "$t0") s after systemctl start servo.target"
+      local elapsed
+      elapsed=$(since "$t0")
+      awk -v e="$elapsed" -v l="$limit" 'BEGIN {exit !(e <= l)}' ||
+        fail "every unit active only $elapsed s after the start (limit $limit s)"
+      log "every unit active $elapsed s after systemctl start servo.target"
       return 0
     fi
     sleep 0.2
@@ -464,6 +469,36 @@ check_remove() {
   log "dpkg --purge with KEEP: only /var/lib/servo/traces stays ($(wc -l <<<"$traces") files, owned by root)"
 }
 
+# An upgrade (here the same package again: dpkg runs the same maintainer
+# scripts with the installed version as $2) keeps an admin's edit of a
+# conffile and restarts the running system on the new binaries.
+check_upgrade() {
+  install_package
+  use_long_sine
+  echo "# edited by the admin" >>/etc/servo/servo.env  # (use_long_sine edited it too)
+  start_system 20
+  local before after
+  before=$(for u in "${units[@]}"; do main_pid "$u"; done | tr '\n' ' ')
+  dpkg -i "$deb" >/tmp/dpkg-upgrade.log 2>&1 || { cat /tmp/dpkg-upgrade.log >&2; fail "dpkg -i over the installed package"; }
+  grep -q '^# edited by the admin$' /etc/servo/servo.env || fail "the upgrade replaced the edited servo.env"
+  log "upgrade: the admin's edit of servo.env kept"
+  for _ in $(seq 1 100); do
+    local inactive=()
+    for u in "${units[@]}"; do
+      [[ $(systemctl is-active "$u.service") == active ]] || inactive+=("$u")
+    done
+    ((${#inactive[@]} == 0)) && break
+    sleep 0.2
+  done
+  ((${#inactive[@]} == 0)) || fail "not active 20 s after the upgrade: ${inactive[*]}"
+  after=$(for u in "${units[@]}"; do main_pid "$u"; done | tr '\n' ' ')
+  log "main PIDs before the upgrade: $before, after: $after"
+  for pid in $before; do
+    [[ " $after " != *" $pid "* ]] || fail "pid $pid was not restarted by the upgrade"
+  done
+  log "upgrade: every unit restarted on the installed binaries and active"
+}
+
 case $mode in
   verify) check_verify ;;
   start) check_start ;;
@@ -472,6 +507,7 @@ case $mode in
   watchdog) check_watchdog ;;
   trace) check_trace ;;
   remove) check_remove ;;
+  upgrade) check_upgrade ;;
   *) fail "unknown mode $mode" ;;
 esac
 log "PASS $mode"
