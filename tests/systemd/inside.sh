@@ -27,6 +27,11 @@ fail() {
   echo "FAIL: $*" >&2
   echo "--- systemctl status" >&2
   systemctl --no-pager status 'servo*' 2>&1 | head -80 >&2 || true
+  if [[ -f /tmp/watch.log ]]; then
+    echo "--- servoctl status --watch (last 5 lines)" >&2
+    tail -5 /tmp/watch.log >&2
+    grep 'ended with status' /tmp/watch.log | sort | uniq -c >&2 || true
+  fi
   echo "--- journal of the servo units (last 60 lines)" >&2
   journalctl --no-pager -q -u 'servo*' -n 60 >&2 || true
   exit 1
@@ -95,8 +100,20 @@ stop_system() {
 # pay DDS discovery each time, seconds on a loaded machine): the newest
 # status block it printed is the supervisor's state.
 watch_pid=""
+# A watcher that ends (it should not) is started again, and says so in the log.
 start_watch() {
-  servoctl --system "$system_file" status --watch >/tmp/watch.log 2>&1 &
+  (
+    child=""
+    trap '[[ -z $child ]] || kill "$child" 2>/dev/null; exit 0' TERM
+    while :; do
+      servoctl --system "$system_file" status --watch >>/tmp/watch.log 2>&1 &
+      child=$!
+      rc=0
+      wait "$child" || rc=$?
+      echo "(servoctl status --watch ended with status $rc; started again)" >>/tmp/watch.log
+      sleep 0.5
+    done
+  ) &
   watch_pid=$!
   trap '[[ -z $watch_pid ]] || kill "$watch_pid" 2>/dev/null || true' EXIT
 }
