@@ -359,14 +359,18 @@ check_watchdog() {
   t0=$(now)
   kill -STOP "$pid"
   log "kill -STOP $pid (servo-rig-sim)"
-  for _ in $(seq 1 100); do
-    if [[ -n $(journalctl --no-pager -q -u servo-rig-sim -g 'Watchdog timeout') ]]; then
-      fired=$(since "$t0")
+  # When systemd logged the timeout (the journal's timestamp, not when this
+  # loop, slowed by the load, saw it).
+  for _ in $(seq 1 150); do
+    local entry
+    entry=$(journalctl --no-pager -q -u servo-rig-sim -g 'Watchdog timeout' -o json -n 1)
+    if [[ $entry =~ \"__REALTIME_TIMESTAMP\":\"([0-9]+)\" ]]; then
+      fired=$(awk -v ts="${BASH_REMATCH[1]}" -v a="$t0" 'BEGIN {printf "%.1f", ts / 1e6 - a}')
       break
     fi
-    sleep 0.1
+    sleep 0.2
   done
-  [[ -n $fired ]] || fail "no watchdog timeout 10 s after kill -STOP"
+  [[ -n $fired ]] || fail "no watchdog timeout 30 s after kill -STOP"
   log "watchdog fired $fired s after the stop (WatchdogSec=$watchdog_s)"
   awk -v f="$fired" -v w="$watchdog_s" 'BEGIN {exit !(f <= w + 1)}' || fail "the watchdog took $fired s"
   wait_restarts servo-rig-sim 1 30
@@ -430,9 +434,13 @@ check_trace() {
 # files by content; their backups and lock are shadow-utils' own). The
 # package's own paths are checked one by one besides.
 snapshot() {
-  find /etc /var/lib /lib/systemd /usr/lib/systemd /usr/lib/sysusers.d /usr/bin /usr/share/servo \
+  # /var/lib: its entries, and /var/lib/servo whole (the machine's own
+  # daemons, e.g. PostgreSQL, write in their directories meanwhile).
+  find /var/lib -mindepth 1 -maxdepth 1 -printf '%p %u:%g %m %y\n' | sort
+  find /var/lib/servo -printf '%p %u:%g %m %y %s\n' 2>/dev/null | sort || true
+  find /etc /lib/systemd /usr/lib/systemd /usr/lib/sysusers.d /usr/bin /usr/share/servo \
     /usr/share/doc/servo -xdev \
-    \( -path /var/lib/dpkg -o -path /var/lib/systemd -o -path /var/lib/apt -o -path /etc/.pwd.lock \
+    \( -path /etc/.pwd.lock \
     -o -regex '/etc/\(passwd\|group\|shadow\|gshadow\|subuid\|subgid\)-' \) \
     -prune -o -type f -printf '%p %u:%g %m %s\n' -o -printf '%p %u:%g %m %y\n' 2>/dev/null |
     sort || true
