@@ -363,7 +363,7 @@ check_watchdog() {
   # loop, slowed by the load, saw it).
   for _ in $(seq 1 150); do
     local entry
-    entry=$(journalctl --no-pager -q -u servo-rig-sim -g 'Watchdog timeout' -o json -n 1)
+    entry=$(journalctl --no-pager -q -u servo-rig-sim -g 'Watchdog timeout' -o json -n 1 || true)
     if [[ $entry =~ \"__REALTIME_TIMESTAMP\":\"([0-9]+)\" ]]; then
       fired=$(awk -v ts="${BASH_REMATCH[1]}" -v a="$t0" 'BEGIN {printf "%.1f", ts / 1e6 - a}')
       break
