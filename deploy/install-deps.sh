@@ -11,6 +11,7 @@ packages=(
   gnuplot-nox nodejs npm clang-format
   can-utils python3-can python3-yaml
   libssl-dev openssl cyclonedds-dev cyclonedds-tools tcpdump iproute2 fastdds-tools
+  dpkg-dev systemd-container
 )
 missing=()
 for p in "${packages[@]}"; do

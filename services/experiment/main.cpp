@@ -20,6 +20,7 @@
 #include "experiment/open_loop_runs.h"
 #include "experiment/scores.h"
 #include "plot/trace_plots.h"
+#include "runtime/logging.h"
 
 namespace {
 
@@ -116,6 +117,7 @@ servo::experiment::Trace run_traced(const servo::experiment::ExperimentConfig& e
 }  // namespace
 
 int main(int argc, char** argv) {
+  servo::runtime::configure_logging("servo-experiment");
   using namespace servo::experiment;
   Options opt;
   try {
