@@ -16,6 +16,7 @@
 #include "idl/Reference.h"
 #include "idl/RigState.h"
 #include "idl/SupervisorStatus.h"
+#include "runtime/logging.h"
 #include "runtime/stop_signals.h"
 #include "service/bus_qos.h"
 #include "service/component_configs.h"
@@ -93,7 +94,10 @@ int run_controller(int argc, char** argv) {
                                : duration_cast<steady_clock::duration>(
                                      duration<double>(own.input_wait_fraction * e.base_period));
     while (!runtime::stop_requested()) {
-      if (!state_reader.wait_take(state, milliseconds(50))) continue;
+      if (!state_reader.wait_take(state, milliseconds(50))) {
+        process.heartbeat().note_waiting();  // alive, waiting for the rig
+        continue;
+      }
       const unsigned long long k = state.cycle();
       const auto deadline = steady_clock::now() + wait;
       service::take_cycle(reference_reader, reference, k, deadline);
@@ -143,4 +147,7 @@ int run_controller(int argc, char** argv) {
 
 }  // namespace servo
 
-int main(int argc, char** argv) { return servo::run_controller(argc, argv); }
+int main(int argc, char** argv) {
+  servo::runtime::configure_logging("servo-controller");
+  return servo::run_controller(argc, argv);
+}

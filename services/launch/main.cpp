@@ -234,8 +234,8 @@ RunResult run_once(const service::SystemConfig& system, const experiment::Experi
     children.push_back(std::make_unique<ChildProcess>(
         "servo-node", bin + "/servo-node", with({"--id", active, "--wait-for", "launch"})));
   } else {
-    children.push_back(std::make_unique<ChildProcess>(
-        "servo-supervisor", bin + "/servo-supervisor", with({"--id", active})));
+    children.push_back(std::make_unique<ChildProcess>("servo-supervisor", bin + "/servo-supervisor",
+                                                      with({"--id", active})));
     children.push_back(
         std::make_unique<ChildProcess>("servo-observer", bin + "/servo-observer", with({})));
     for (const auto& id : system.controllers)

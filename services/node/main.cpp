@@ -20,6 +20,7 @@
 #include "idl/OperatorCommand.h"
 #include "node_publisher.h"
 #include "node_trace.h"
+#include "runtime/logging.h"
 #include "runtime/monotonic_clock.h"
 #include "runtime/periodic_loop.h"
 #include "runtime/realtime.h"
@@ -304,4 +305,7 @@ int run_node(int argc, char** argv) {
 
 }  // namespace servo
 
-int main(int argc, char** argv) { return servo::run_node(argc, argv); }
+int main(int argc, char** argv) {
+  servo::runtime::configure_logging("servo-node");
+  return servo::run_node(argc, argv);
+}

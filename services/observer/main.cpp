@@ -10,6 +10,7 @@
 #include "dds/writer.h"
 #include "idl/DisturbanceEstimate.h"
 #include "idl/RigState.h"
+#include "runtime/logging.h"
 #include "runtime/stop_signals.h"
 #include "service/bus_qos.h"
 #include "service/component_configs.h"
@@ -58,7 +59,10 @@ int run_observer(int argc, char** argv) {
     components::ObserverComponent observer(e.observer, e.base_period, own.gap_reset_periods);
     RigState state;
     while (!runtime::stop_requested()) {
-      if (!state_reader.wait_take(state, milliseconds(50))) continue;
+      if (!state_reader.wait_take(state, milliseconds(50))) {
+        process.heartbeat().note_waiting();  // alive, waiting for the rig
+        continue;
+      }
       const unsigned long resets = observer.resets();
       const components::EstimateSample estimate = observer.step(bridge::from_idl(state));
       if (observer.resets() != resets && observer.last_gap() > 0)
@@ -72,4 +76,7 @@ int run_observer(int argc, char** argv) {
 
 }  // namespace servo
 
-int main(int argc, char** argv) { return servo::run_observer(argc, argv); }
+int main(int argc, char** argv) {
+  servo::runtime::configure_logging("servo-observer");
+  return servo::run_observer(argc, argv);
+}

@@ -2,6 +2,7 @@
 // applies DriveCommand; the clock of the system in both time modes.
 #include "components/simulated_rig.h"
 #include "experiment/closed_loop_run.h"
+#include "runtime/logging.h"
 #include "service/component_configs.h"
 #include "service/rig_service.h"
 
@@ -20,6 +21,7 @@ constexpr const char* kUsage =
 
 int main(int argc, char** argv) {
   using namespace servo;
+  runtime::configure_logging("servo-rig-sim");
   return service::run_rig_service(
       argc, argv, "servo-rig-sim", kUsage, [](const service::RigServiceContext& c) {
         const experiment::ExperimentConfig& e = c.experiment;

@@ -18,6 +18,7 @@
 #include "idl/Reference.h"
 #include "idl/RigState.h"
 #include "idl/SupervisorStatus.h"
+#include "runtime/logging.h"
 #include "runtime/stop_signals.h"
 #include "service/bus_qos.h"
 #include "service/component_configs.h"
@@ -107,6 +108,7 @@ int run_supervisor(int argc, char** argv) {
     const auto last_cycle = static_cast<unsigned long long>(e.cycles());
     while (!runtime::stop_requested()) {
       const bool got_state = state_reader.wait_take(state, rig_wait);
+      if (!got_state) process.heartbeat().note_waiting();
       if (!got_state && (lockstep || !have_state)) continue;
       // The rig stops after the experiment's last cycle: silence then is the
       // end of the run, not a fault for the watchdog.
@@ -174,4 +176,7 @@ int run_supervisor(int argc, char** argv) {
 
 }  // namespace servo
 
-int main(int argc, char** argv) { return servo::run_supervisor(argc, argv); }
+int main(int argc, char** argv) {
+  servo::runtime::configure_logging("servo-supervisor");
+  return servo::run_supervisor(argc, argv);
+}
