@@ -30,6 +30,9 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(Threads REQUIRED)
+# Argument parsing and usage text (CLI11), JSON files (nlohmann/json): header-only.
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 enable_testing()
 find_package(GTest REQUIRED)

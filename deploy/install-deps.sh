@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev libyaml-cpp-dev libspdlog-dev
   googletest libgtest-dev libbenchmark-dev
   libzstd-dev liblz4-dev libsystemd-dev
+  libcli11-dev nlohmann-json3-dev
   gnuplot-nox nodejs npm clang-format
 )
 missing=()

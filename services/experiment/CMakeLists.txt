@@ -1,4 +1,4 @@
 add_executable(servo-experiment main.cpp)
-target_link_libraries(servo-experiment PRIVATE servo_experiment spdlog::spdlog servo_warnings)
+target_link_libraries(servo-experiment PRIVATE servo_experiment spdlog::spdlog CLI11::CLI11 servo_warnings)
 # --trace and --plots.
 target_link_libraries(servo-experiment PRIVATE servo_bridge servo_plot)

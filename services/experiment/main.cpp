@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -19,20 +18,9 @@
 #include "experiment/open_loop_runs.h"
 #include "experiment/scores.h"
 #include "plot/trace_plots.h"
+#include "service/command_line.h"
 
 namespace {
-
-constexpr const char* kUsage =
-    "usage: servo-experiment --config config/experiments/NAME.yaml --out DIR\n"
-    "                        [--controllers id,id,...] [--position-period SECONDS]\n"
-    "                        [--speed-ki A_PER_RAD] [--trace FILE.mcap [--plots DIR]]\n"
-    "                        [--quiet]\n"
-    "Runs every controller listed in the experiment file in one process and writes\n"
-    "DIR/metrics.json and DIR/<controller>.csv (SI units), then prints a table.\n"
-    "--position-period and --speed-ki override every controller of the file.\n"
-    "--trace FILE.mcap records every cycle of each closed-loop run (the servo topics, in\n"
-    "simulated time from 0) to one MCAP file a controller: FILE_<controller>.mcap.\n"
-    "--plots DIR then writes servo-plot's PNGs of each trace to DIR.\n";
 
 struct Options {
   std::string config, out, trace, plots;
@@ -42,51 +30,38 @@ struct Options {
   bool quiet = false;
 };
 
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> out;
-  size_t start = 0;
-  while (start <= s.size()) {
-    const size_t comma = s.find(',', start);
-    const std::string part = s.substr(start, comma == std::string::npos ? comma : comma - start);
-    if (!part.empty()) out.push_back(part);
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return out;
-}
-
-bool parse(int argc, char** argv, Options& o) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&](const char* name) -> std::string {
-      if (i + 1 >= argc) throw std::invalid_argument(std::string(name) + " needs a value");
-      return argv[++i];
-    };
-    if (a == "--help" || a == "-h") {
-      std::fputs(kUsage, stdout);
-      std::exit(0);
-    } else if (a == "--config") {
-      o.config = value("--config");
-    } else if (a == "--out") {
-      o.out = value("--out");
-    } else if (a == "--controllers") {
-      o.only = split(value("--controllers"));
-    } else if (a == "--position-period") {
-      o.position_period = std::stod(value("--position-period"));
-    } else if (a == "--speed-ki") {
-      o.speed_ki = std::stod(value("--speed-ki"));
-    } else if (a == "--trace") {
-      o.trace = value("--trace");
-    } else if (a == "--plots") {
-      o.plots = value("--plots");
-    } else if (a == "--quiet") {
-      o.quiet = true;
-    } else {
-      throw std::invalid_argument("unknown option " + a);
-    }
-  }
-  if (!o.plots.empty() && o.trace.empty()) throw std::invalid_argument("--plots needs --trace");
-  return !o.config.empty() && !o.out.empty();
+// Exits 0 on --help and 2 on a bad command line (service/command_line.h).
+Options parse(int argc, char** argv) {
+  Options o;
+  CLI::App app{
+      "Runs every controller listed in the experiment file in one process and writes\n"
+      "DIR/metrics.json and DIR/<controller>.csv (SI units), then prints a table.",
+      "servo-experiment"};
+  app.add_option("--config", o.config, "the experiment file (config/experiments/NAME.yaml)")
+      ->type_name("FILE")
+      ->required();
+  app.add_option("--out", o.out, "the result directory")->type_name("DIR")->required();
+  app.add_option("--controllers", o.only, "only these controllers of the file")
+      ->type_name("ID,ID,...")
+      ->delimiter(',');
+  app.add_option("--position-period", o.position_period,
+                 "the position-loop period of every DSFTSC controller of the file")
+      ->type_name("SECONDS");
+  app.add_option("--speed-ki", o.speed_ki, "the speed-loop ki of every controller of the file")
+      ->type_name("A_PER_RAD");
+  CLI::Option* trace =
+      app.add_option("--trace", o.trace,
+                     "records every cycle of each closed-loop run (the servo topics, in "
+                     "simulated time from 0) to one MCAP file a controller: FILE_<controller>.mcap")
+          ->type_name("FILE.mcap");
+  app.add_option("--plots", o.plots, "writes servo-plot's PNGs of each trace to DIR")
+      ->type_name("DIR")
+      ->needs(trace);
+  app.add_flag("--quiet", o.quiet, "prints no table");
+  servo::service::parse_or_exit(app, argc, argv);
+  // "--controllers a,,b" names a and b.
+  o.only.erase(std::remove(o.only.begin(), o.only.end(), std::string()), o.only.end());
+  return o;
 }
 
 // run_closed_loop, recording every cycle to `path`.
@@ -111,16 +86,7 @@ servo::experiment::Trace run_traced(const servo::experiment::ExperimentConfig& e
 
 int main(int argc, char** argv) {
   using namespace servo::experiment;
-  Options opt;
-  try {
-    if (!parse(argc, argv, opt)) {
-      std::fputs(kUsage, stderr);
-      return 2;
-    }
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "servo-experiment: %s\n%s", e.what(), kUsage);
-    return 2;
-  }
+  const Options opt = parse(argc, argv);
   try {
     ExperimentConfig e = load_experiment(opt.config);
     std::filesystem::create_directories(opt.out);
