@@ -17,8 +17,10 @@ struct ServiceArgs {
   std::string bus;  // --bus SPEC: the CAN bus of servo-can-bridge (socketcan:IF, vbus:NAME)
 };
 
-// Exits 0 after printing `usage` on --help, exits 2 with a message on a bad
-// command line; `needs_id` makes --id required.
+// Parses with CLI11 (service/command_line.h): --help prints the usage CLI11 writes and
+// exits 0; a bad command line prints "PROGRAM: reason" and the usage and exits 2.
+// `usage` describes the service: its leading "usage: ..." lines, if any, are dropped
+// in favour of CLI11's. `needs_id` makes --id required.
 ServiceArgs parse_service_args(int argc, char** argv, const char* usage, bool needs_id = false);
 
 }  // namespace servo::service
