@@ -51,6 +51,8 @@ ServiceArgs parse_service_args(int argc, char** argv, const char* usage, bool ne
       ->type_name("NAME");
   app.add_option("--bus", a.bus, "the CAN bus, socketcan:IF or vbus:NAME (servo-can-bridge)")
       ->type_name("SPEC");
+  app.add_option("--trace", a.trace, "servo-node's own recording of every topic")
+      ->type_name("FILE.mcap");
   parse_or_exit(app, argc, argv);
   return a;
 }
