@@ -1,7 +1,11 @@
 #include "experiment/scores.h"
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <fstream>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -81,25 +85,36 @@ Score score_modeling(const ExperimentConfig& e, const std::string& id, const Tra
   return s;
 }
 
+namespace {
+
+// A figure as JSON: null when not finite (JSON has no NaN), an integer when it is one
+// (fault_time_s is -1, not -1.0, for the scripts that compare it as text).
+nlohmann::ordered_json figure(double v) {
+  if (!std::isfinite(v)) return nullptr;
+  constexpr double kLargestExactInteger = 9007199254740992.0;  // 2^53
+  if (v == std::trunc(v) && std::fabs(v) <= kLargestExactInteger) {
+    return static_cast<std::int64_t>(v);
+  }
+  return v;
+}
+
+}  // namespace
+
 void write_metrics_json(const std::string& path, const std::string& experiment,
                         const std::vector<Score>& scores) {
-  std::FILE* f = std::fopen(path.c_str(), "w");
-  if (!f) throw std::runtime_error("cannot write " + path);
-  std::fprintf(f, "{\n  \"experiment\": \"%s\",\n  \"controllers\": {", experiment.c_str());
-  for (size_t i = 0; i < scores.size(); ++i) {
-    std::fprintf(f, "%s\n    \"%s\": {", i ? "," : "", scores[i].id.c_str());
-    for (size_t j = 0; j < scores[i].values.size(); ++j) {
-      const double v = scores[i].values[j].second;
-      std::fprintf(f, "%s\"%s\": ", j ? ", " : "", scores[i].values[j].first.c_str());
-      if (std::isfinite(v))
-        std::fprintf(f, "%.10g", v);
-      else
-        std::fputs("null", f);
-    }
-    std::fputs("}", f);
+  // ordered_json: the figures stay in the order they are reported.
+  nlohmann::ordered_json doc;
+  doc["experiment"] = experiment;
+  doc["controllers"] = nlohmann::ordered_json::object();
+  for (const Score& s : scores) {
+    nlohmann::ordered_json& figures = doc["controllers"][s.id];
+    figures = nlohmann::ordered_json::object();
+    for (const auto& [name, v] : s.values) figures[name] = figure(v);
   }
-  std::fputs("\n  }\n}\n", f);
-  if (std::fclose(f) != 0) throw std::runtime_error("cannot write " + path);
+  std::ofstream out(path);
+  out << doc.dump(2) << '\n';
+  out.close();
+  if (!out) throw std::runtime_error("cannot write " + path);
 }
 
 std::string format_table(const std::string& experiment, const std::vector<Score>& scores) {
