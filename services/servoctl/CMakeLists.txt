@@ -2,7 +2,8 @@
 # the operator-command rules are a library of their own, tested without DDS
 # (tests/servoctl).
 add_library(servoctl_core STATIC cli.cpp text_format.cpp operator_rules.cpp)
-target_include_directories(servoctl_core PUBLIC ${SERVO_SOURCE_DIR}/services)
+# The common/ headers: bridge/enum_names.h.
+target_include_directories(servoctl_core PUBLIC ${SERVO_SOURCE_DIR}/services ${SERVO_SOURCE_DIR}/common)
 target_link_libraries(servoctl_core PUBLIC servo_idl PRIVATE servo_warnings)
 
 add_executable(servoctl main.cpp commands.cpp)

@@ -11,6 +11,7 @@
 #include <memory>
 #include <string>
 
+#include "bridge/enum_names.h"
 #include "dds/participant.h"
 #include "dds/reader.h"
 #include "dds/topics.h"
@@ -350,7 +351,7 @@ int command_operator(Session& s) {
                   sent, seconds_text(confirm_wait), explain_silence(s, heartbeats));
     return 1;
   }
-  std::string still = "the supervisor is still " + std::string(state_name(status.state())) +
+  std::string still = "the supervisor is still " + std::string(bridge::name_of(status.state())) +
                       " at cycle " + std::to_string(status.cycle()) + ", controller " +
                       status.active_controller().to_string() + " active";
   if (status.state() == SUPERVISOR_FAULT && !status.fault_reason().to_string().empty())

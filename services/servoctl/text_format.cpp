@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <system_error>
 
+#include "bridge/enum_names.h"
+
 namespace servo::servoctl {
 
 namespace {
@@ -40,62 +42,6 @@ std::string_view view(const eprosima::fastrtps::fixed_string<N>& s) {
 std::string counts(unsigned long v) { return std::to_string(v); }
 
 }  // namespace
-
-const char* state_name(SupervisorState state) {
-  switch (state) {
-    case SUPERVISOR_IDLE:
-      return "IDLE";
-    case SUPERVISOR_ARMED:
-      return "ARMED";
-    case SUPERVISOR_RUNNING:
-      return "RUNNING";
-    case SUPERVISOR_FAULT:
-      return "FAULT";
-  }
-  return "UNKNOWN";
-}
-
-const char* idl_name(SupervisorState state) {
-  switch (state) {
-    case SUPERVISOR_IDLE:
-      return "SUPERVISOR_IDLE";
-    case SUPERVISOR_ARMED:
-      return "SUPERVISOR_ARMED";
-    case SUPERVISOR_RUNNING:
-      return "SUPERVISOR_RUNNING";
-    case SUPERVISOR_FAULT:
-      return "SUPERVISOR_FAULT";
-  }
-  return "UNKNOWN";
-}
-
-const char* idl_name(OperatorAction action) {
-  switch (action) {
-    case OPERATOR_ARM:
-      return "OPERATOR_ARM";
-    case OPERATOR_DISARM:
-      return "OPERATOR_DISARM";
-    case OPERATOR_SWITCH_CONTROLLER:
-      return "OPERATOR_SWITCH_CONTROLLER";
-    case OPERATOR_RESET_FAULT:
-      return "OPERATOR_RESET_FAULT";
-    case OPERATOR_LOAD_EXPERIMENT:
-      return "OPERATOR_LOAD_EXPERIMENT";
-    case OPERATOR_START:
-      return "OPERATOR_START";
-  }
-  return "UNKNOWN";
-}
-
-const char* idl_name(DriveMode mode) {
-  switch (mode) {
-    case DRIVE_DISABLED:
-      return "DRIVE_DISABLED";
-    case DRIVE_CURRENT:
-      return "DRIVE_CURRENT";
-  }
-  return "UNKNOWN";
-}
 
 std::string format_double(double value) {
   if (std::isnan(value)) return "nan";
@@ -163,7 +109,7 @@ std::string to_line(const DriveCommand& s) {
       .d("time_s", s.time_s())
       .d("current_command", s.current_command())
       .b("enable", s.enable())
-      .e("mode", idl_name(s.mode()))
+      .e("mode", bridge::idl_name_of(s.mode()))
       .str();
 }
 
@@ -194,7 +140,7 @@ std::string to_line(const SupervisorStatus& s) {
   return Line()
       .u("cycle", s.cycle())
       .d("time_s", s.time_s())
-      .e("state", idl_name(s.state()))
+      .e("state", bridge::idl_name_of(s.state()))
       .s("active_controller", view(s.active_controller()))
       .u("current_limit_hits", s.current_limit_hits())
       .u("speed_limit_hits", s.speed_limit_hits())
@@ -213,7 +159,7 @@ std::string to_line(const SupervisorStatus& s) {
 std::string to_line(const OperatorCommand& s) {
   return Line()
       .u("sequence", s.sequence())
-      .e("action", idl_name(s.action()))
+      .e("action", bridge::idl_name_of(s.action()))
       .s("controller_id", view(s.controller_id()))
       .s("experiment_path", view(s.experiment_path()))
       .str();
@@ -258,7 +204,7 @@ std::string status_block(const SupervisorStatus& s) {
   std::snprintf(buf, sizeof buf, "supervisor status at cycle %llu (t = %.3f s)\n",
                 static_cast<unsigned long long>(s.cycle()), s.time_s());
   out += buf;
-  row("state", state_name(s.state()));
+  row("state", bridge::name_of(s.state()));
   row("active controller", s.active_controller().size() ? s.active_controller().to_string() : "-");
   row("limit hits",
       "current " + counts(s.current_limit_hits()) + ", speed " + counts(s.speed_limit_hits()));

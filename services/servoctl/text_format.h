@@ -15,13 +15,6 @@
 // How servoctl prints messages: pure functions of the samples.
 namespace servo::servoctl {
 
-// "IDLE", "ARMED", "RUNNING", "FAULT".
-const char* state_name(SupervisorState state);
-// The IDL enumerator names: "SUPERVISOR_IDLE", "OPERATOR_ARM", "DRIVE_CURRENT".
-const char* idl_name(SupervisorState state);
-const char* idl_name(OperatorAction action);
-const char* idl_name(DriveMode mode);
-
 // A double in its shortest round-trip form ("0.001", "-1.5e-09", "nan", "inf").
 std::string format_double(double value);
 // A string as a logfmt value: as is when it is non-empty and has no space, '=',
