@@ -4,11 +4,15 @@
 // a bad command line prints "PROGRAM: reason" and the usage to stderr and exits 2.
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <memory>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace servo::service {
 
@@ -31,7 +35,7 @@ class UsageFormatter : public CLI::Formatter {
       out << " [" << get_label("OPTIONS") << "]";
     }
     for (const CLI::Option* o : app->get_options()) {
-      if (o->get_positional()) out << ' ' << make_option_usage(o);
+      if (o->get_positional()) out << ' ' << o->get_type_name();
     }
     if (!app->get_subcommands({}).empty()) out << " COMMAND";
     out << '\n';
@@ -52,6 +56,60 @@ class UsageFormatter : public CLI::Formatter {
 // An App that writes its usage the servo way.
 inline void use_servo_usage(CLI::App& app) { app.formatter(std::make_shared<UsageFormatter>()); }
 
+// A validator of numbers: `accept` says whether a finite number is in range; a text that is
+// no number, or is out of range, gets "needs NEED, not 'TEXT'".
+inline CLI::Validator number_check(bool (*accept)(double), const std::string& need) {
+  return CLI::Validator(
+      [accept, need](std::string& text) -> std::string {
+        std::size_t used = 0;
+        double value = 0.0;
+        try {
+          value = std::stod(text, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used == text.size() && std::isfinite(value) && accept(value)) return {};
+        return "needs " + need + ", not '" + text + "'";
+      },
+      "");
+}
+
+// "--max-file-mb: needs a number >= 0, not '-3'".
+inline const CLI::Validator kNonNegativeNumber =
+    number_check([](double v) { return v >= 0.0; }, "a number >= 0");
+inline const CLI::Validator kPositiveNumber =
+    number_check([](double v) { return v > 0.0; }, "a positive number");
+
+// The reason a parse failed, in words: an argument CLI11 did not expect is named as
+// "unknown option --x" (or "unexpected argument 'x'"), the rest as CLI11 says it.
+inline std::string parse_failure(const CLI::App& app, const CLI::ParseError& e) {
+  if (dynamic_cast<const CLI::ExtrasError*>(&e) != nullptr) {
+    const std::vector<std::string> extras = app.remaining();
+    if (!extras.empty()) {
+      const std::string& first = extras.front();
+      return first.size() > 1 && first[0] == '-' ? "unknown option " + first
+                                                 : "unexpected argument '" + first + "'";
+    }
+  }
+  return e.what();
+}
+
+// A list option ("--controllers a,b"): its empty items ("a,,b") dropped. Given with no item at
+// all ("--controllers ,") it is a bad command line when `refuse_none`.
+inline void drop_empty_items(const CLI::App& app, const std::string& option,
+                             std::vector<std::string>& items, bool refuse_none) {
+  const bool given = app.count(option) > 0;
+  std::vector<std::string> kept;
+  for (std::string& item : items)
+    if (!item.empty()) kept.push_back(std::move(item));
+  items = std::move(kept);
+  if (refuse_none && given && items.empty()) {
+    std::fprintf(stderr, "%s: %s needs at least one id\n%s", app.get_name().c_str(), option.c_str(),
+                 app.help().c_str());
+    std::exit(kExitBadCommandLine);
+  }
+}
+
 // Parses `argv` into the options bound to `app`; returns only when the command line is good.
 inline void parse_or_exit(CLI::App& app, int argc, char** argv) {
   use_servo_usage(app);
@@ -61,7 +119,8 @@ inline void parse_or_exit(CLI::App& app, int argc, char** argv) {
     std::fputs(app.help().c_str(), stdout);
     std::exit(0);
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "%s: %s\n%s", app.get_name().c_str(), e.what(), app.help().c_str());
+    std::fprintf(stderr, "%s: %s\n%s", app.get_name().c_str(), parse_failure(app, e).c_str(),
+                 app.help().c_str());
     std::exit(kExitBadCommandLine);
   }
 }

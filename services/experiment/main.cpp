@@ -59,8 +59,7 @@ Options parse(int argc, char** argv) {
       ->needs(trace);
   app.add_flag("--quiet", o.quiet, "prints no table");
   servo::service::parse_or_exit(app, argc, argv);
-  // "--controllers a,,b" names a and b.
-  o.only.erase(std::remove(o.only.begin(), o.only.end(), std::string()), o.only.end());
+  servo::service::drop_empty_items(app, "--controllers", o.only, false);
   return o;
 }
 
