@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "service/command_line.h"
+
 namespace servo::servoctl {
 
 namespace {
@@ -137,26 +139,30 @@ constexpr const char* kHelpUsage =
     "usage: servoctl help [COMMAND]\n"
     "Prints the tool's usage, or COMMAND's.\n";
 
-bool parse_seconds(const std::string& text, double& out) {
+// CLI11 validators, in servoctl's words ("--timeout: '0' is not a positive number of seconds").
+bool is_seconds(const std::string& text) {
   if (text.empty()) return false;
   char* end = nullptr;
   errno = 0;
   const double v = std::strtod(text.c_str(), &end);
-  if (errno != 0 || end == text.c_str() || *end != '\0' || !std::isfinite(v) || v <= 0.0 ||
-      v > 86400.0)
-    return false;
-  out = v;
-  return true;
+  return errno == 0 && end != text.c_str() && *end == '\0' && std::isfinite(v) && v > 0.0 &&
+         v <= 86400.0;
 }
 
-bool parse_count(const std::string& text, long& out) {
+bool is_count(const std::string& text) {
   if (text.empty() || text[0] == '-' || text[0] == '+') return false;
   char* end = nullptr;
   errno = 0;
   const long v = std::strtol(text.c_str(), &end, 10);
-  if (errno != 0 || end == text.c_str() || *end != '\0' || v <= 0) return false;
-  out = v;
-  return true;
+  return errno == 0 && end != text.c_str() && *end == '\0' && v > 0;
+}
+
+CLI::Validator refuse_unless(bool (*accept)(const std::string&), const char* what) {
+  return CLI::Validator(
+      [accept, what](std::string& text) -> std::string {
+        return accept(text) ? std::string() : "'" + text + "' is not " + what;
+      },
+      "");
 }
 
 }  // namespace
@@ -201,59 +207,29 @@ ParseResult parse_command_line(const std::vector<std::string>& args) {
     r.error = why;
     return r;
   };
-  for (size_t i = 0; i < args.size(); ++i) {
-    std::string arg = args[i];
-    std::string value;
-    bool has_inline_value = false;
-    if (arg.rfind("--", 0) == 0) {
-      const auto eq = arg.find('=');
-      if (eq != std::string::npos) {
-        value = arg.substr(eq + 1);
-        arg = arg.substr(0, eq);
-        has_inline_value = true;
-      }
-    }
-    auto take_value = [&](std::string& out) -> bool {
-      if (has_inline_value) {
-        out = value;
-        return true;
-      }
-      if (i + 1 >= args.size()) return false;
-      out = args[++i];
-      return true;
-    };
-    if (arg == "--help" || arg == "-h") {
-      if (has_inline_value) return fail("--help takes no value");
-      inv.help = true;
-    } else if (arg == "--system") {
-      if (!take_value(inv.system) || inv.system.empty()) return fail("--system needs a file");
-    } else if (arg == "--timeout") {
-      std::string text;
-      double s = 0.0;
-      if (!take_value(text)) return fail("--timeout needs a number of seconds");
-      if (!parse_seconds(text, s))
-        return fail("--timeout: '" + text + "' is not a positive number of seconds");
-      inv.timeout_s = s;
-    } else if (arg == "--discovery-timeout") {
-      std::string text;
-      if (!take_value(text)) return fail("--discovery-timeout needs a number of seconds");
-      if (!parse_seconds(text, inv.discovery_timeout_s))
-        return fail("--discovery-timeout: '" + text + "' is not a positive number of seconds");
-    } else if (arg == "--watch") {
-      if (has_inline_value) return fail("--watch takes no value");
-      inv.watch = true;
-    } else if (arg == "--count") {
-      std::string text;
-      long n = 0;
-      if (!take_value(text)) return fail("--count needs a number");
-      if (!parse_count(text, n))
-        return fail("--count: '" + text + "' is not a positive whole number");
-      inv.count = n;
-    } else if (arg.size() > 1 && arg[0] == '-') {
-      return fail("unknown option " + arg);
-    } else {
-      words.push_back(arg);
-    }
+  // Every option is the tool's and may stand anywhere, before or after the command; which
+  // command an option belongs to is checked below, once the command is known. --help is a
+  // plain flag: `COMMAND --help` needs none of COMMAND's arguments.
+  CLI::App app{"", "servoctl"};
+  app.set_help_flag();
+  app.add_flag("-h,--help", inv.help);
+  app.add_option("--system", inv.system)
+      ->check(refuse_unless([](const std::string& t) { return !t.empty(); }, "a file"));
+  app.add_option_function<double>("--timeout", [&](double s) { inv.timeout_s = s; })
+      ->check(refuse_unless(is_seconds, "a positive number of seconds"));
+  app.add_option("--discovery-timeout", inv.discovery_timeout_s)
+      ->check(refuse_unless(is_seconds, "a positive number of seconds"));
+  app.add_flag("--watch", inv.watch);
+  app.add_option_function<long>("--count", [&](long n) { inv.count = n; })
+      ->check(refuse_unless(is_count, "a positive whole number"));
+  app.add_option("command", words);
+  try {
+    std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes them last first
+    app.parse(reversed);
+  } catch (const CLI::ParseError& e) {
+    // The command, when known, picks the usage printed with the error.
+    if (!words.empty()) inv.command = command_of(words[0]).value_or(Command::kNone);
+    return fail(service::parse_failure(app, e));
   }
 
   if (words.empty()) {
