@@ -94,6 +94,12 @@ inline std::string parse_failure(const CLI::App& app, const CLI::ParseError& e) 
   return e.what();
 }
 
+// --controllers ID,ID,...: a comma-separated list of controller ids.
+inline CLI::Option* add_controllers_option(CLI::App& app, std::vector<std::string>& ids,
+                                           const std::string& help) {
+  return app.add_option("--controllers", ids, help)->type_name("ID,ID,...")->delimiter(',');
+}
+
 // A list option ("--controllers a,b"): its empty items ("a,,b") dropped. Given with no item at
 // all ("--controllers ,") it is a bad command line when `refuse_none`.
 inline void drop_empty_items(const CLI::App& app, const std::string& option,

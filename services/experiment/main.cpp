@@ -41,9 +41,7 @@ Options parse(int argc, char** argv) {
       ->type_name("FILE")
       ->required();
   app.add_option("--out", o.out, "the result directory")->type_name("DIR")->required();
-  app.add_option("--controllers", o.only, "only these controllers of the file")
-      ->type_name("ID,ID,...")
-      ->delimiter(',');
+  servo::service::add_controllers_option(app, o.only, "only these controllers of the file");
   app.add_option("--position-period", o.position_period,
                  "the position-loop period of every DSFTSC controller of the file")
       ->type_name("SECONDS");

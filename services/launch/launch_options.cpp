@@ -44,10 +44,8 @@ LaunchOptions parse_launch_options(int argc, char** argv) {
       ->capture_default_str()
       ->check(kExistingFile);
   app.add_option("--out", o.out, "the result directory")->type_name("DIR")->capture_default_str();
-  app.add_option("--controllers", o.only,
-                 "only these controllers of the experiment (default: every one)")
-      ->type_name("ID,ID,...")
-      ->delimiter(',');
+  service::add_controllers_option(app, o.only,
+                                  "only these controllers of the experiment (default: every one)");
   app.add_flag("--allow-controller-loss", o.allow_controller_loss,
                "a controller process may die during the run (the supervisor's watchdog is then "
                "what is tested)");

@@ -7,4 +7,4 @@ target_link_libraries(servo_plot
   PRIVATE servo_warnings)
 
 add_executable(servo-plot main.cpp)
-target_link_libraries(servo-plot PRIVATE servo_plot servo_warnings)
+target_link_libraries(servo-plot PRIVATE servo_plot CLI11::CLI11 servo_warnings)

@@ -39,6 +39,7 @@
 #include "runtime/realtime.h"
 #include "runtime/stop_signals.h"
 #include "runtime/systemd_notify.h"
+#include "service/command_line.h"
 #include "service/heartbeat.h"
 #include "service/realtime_process.h"
 #include "service/system_config.h"
@@ -50,21 +51,6 @@
 
 namespace servo::recorder {
 namespace {
-
-constexpr const char* kUsage =
-    "usage: servo-recorder --system SYSTEM.yaml --experiment EXPERIMENT.yaml --out FILE.mcap\n"
-    "                      [--controllers id,id,...] [--max-file-mb N] [--max-file-s S]\n"
-    "                      [--chunk-kb N]\n"
-    "Records every servo topic (RigState, DriveCommand, DisturbanceEstimate, Reference,\n"
-    "SupervisorStatus, OperatorCommand and each controller's output) to MCAP, each sample as\n"
-    "its wire CDR, log time = the sample's time_s. Heartbeat \"recorder\", ready once every\n"
-    "per-cycle topic has a matched writer. On SIGTERM/SIGINT the file is finished and renamed\n"
-    "from FILE_000.mcap (its name while recording) to FILE.\n"
-    "  --controllers   the output topics to record (default: every controller of the system)\n"
-    "  --max-file-mb   rotate before a file's data passes N MiB: FILE, FILE_001.mcap, ...\n"
-    "  --max-file-s    rotate when a file spans S seconds of sample time\n"
-    "  --chunk-kb      uncompressed chunk size (default 1024); a chunk is also closed after\n"
-    "                  1 s of wall time, bounding what a SIGKILL loses\n";
 
 constexpr char kMcapSuffix[] = ".mcap";
 // What the recorder saw on the bus, written at the end of the recording.
@@ -80,71 +66,36 @@ struct Options {
   double chunk_kb = 0.0;
 };
 
-[[noreturn]] void usage_error(const std::string& why) {
-  std::fprintf(stderr, "servo-recorder: %s\n%s", why.c_str(), kUsage);
-  std::exit(2);
-}
-
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> out;
-  std::string part;
-  for (const char ch : s) {
-    if (ch == ',') {
-      if (!part.empty()) out.push_back(part);
-      part.clear();
-    } else {
-      part += ch;
-    }
-  }
-  if (!part.empty()) out.push_back(part);
-  return out;
-}
-
-double non_negative(const std::string& option, const std::string& text) {
-  std::size_t used = 0;
-  double value = 0.0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || !std::isfinite(value) || value < 0.0)
-    usage_error(option + " needs a number >= 0, not '" + text + "'");
-  return value;
-}
-
 Options parse(int argc, char** argv) {
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--help" || a == "-h") {
-      std::fputs(kUsage, stdout);
-      std::exit(0);
-    }
-    if (i + 1 >= argc) usage_error(a + " needs a value");
-    const std::string v = argv[++i];
-    if (a == "--system") {
-      o.system = v;
-    } else if (a == "--experiment") {
-      o.experiment = v;
-    } else if (a == "--out") {
-      o.out = v;
-    } else if (a == "--controllers") {
-      o.controllers = split(v);
-      if (o.controllers.empty()) usage_error("--controllers needs at least one id");
-    } else if (a == "--max-file-mb") {
-      o.max_file_mb = non_negative(a, v);
-    } else if (a == "--max-file-s") {
-      o.max_file_s = non_negative(a, v);
-    } else if (a == "--chunk-kb") {
-      o.chunk_kb = non_negative(a, v);
-    } else {
-      usage_error("unknown option " + a);
-    }
-  }
-  if (o.system.empty()) usage_error("--system is required");
-  if (o.experiment.empty()) usage_error("--experiment is required");
-  if (o.out.empty()) usage_error("--out is required");
+  CLI::App app{
+      "Records every servo topic (RigState, DriveCommand, DisturbanceEstimate, Reference,\n"
+      "SupervisorStatus, OperatorCommand and each controller's output) to MCAP, each sample as\n"
+      "its wire CDR, log time = the sample's time_s. Heartbeat \"recorder\", ready once every\n"
+      "per-cycle topic has a matched writer. On SIGTERM/SIGINT the file is finished and renamed\n"
+      "from FILE_000.mcap (its name while recording) to FILE.",
+      "servo-recorder"};
+  app.add_option("--system", o.system, "the system file")->type_name("SYSTEM.yaml")->required();
+  app.add_option("--experiment", o.experiment, "the experiment being run")
+      ->type_name("EXPERIMENT.yaml")
+      ->required();
+  app.add_option("--out", o.out, "the MCAP file")->type_name("FILE.mcap")->required();
+  service::add_controllers_option(
+      app, o.controllers, "the output topics to record (default: every controller of the system)");
+  app.add_option("--max-file-mb", o.max_file_mb,
+                 "rotate before a file's data passes N MiB: FILE, FILE_001.mcap, ...")
+      ->type_name("N")
+      ->check(service::kNonNegativeNumber);
+  app.add_option("--max-file-s", o.max_file_s, "rotate when a file spans S seconds of sample time")
+      ->type_name("S")
+      ->check(service::kNonNegativeNumber);
+  app.add_option("--chunk-kb", o.chunk_kb,
+                 "uncompressed chunk size (default 1024); a chunk is also closed after 1 s of "
+                 "wall time, bounding what a SIGKILL loses")
+      ->type_name("N")
+      ->check(service::kNonNegativeNumber);
+  service::parse_or_exit(app, argc, argv);
+  service::drop_empty_items(app, "--controllers", o.controllers, true);
   return o;
 }
 
