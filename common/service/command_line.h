@@ -101,7 +101,7 @@ inline CLI::Option* add_controllers_option(CLI::App& app, std::vector<std::strin
 }
 
 // A list option ("--controllers a,b"): its empty items ("a,,b") dropped. Given with no item at
-// all ("--controllers ,") it is a bad command line when `refuse_none`.
+// all (--controllers "") it is a bad command line when `refuse_none`.
 inline void drop_empty_items(const CLI::App& app, const std::string& option,
                              std::vector<std::string>& items, bool refuse_none) {
   const bool given = app.count(option) > 0;
