@@ -5,5 +5,5 @@ add_library(servo_service STATIC ${servo_service_sources})
 target_include_directories(servo_service PUBLIC ${SERVO_SOURCE_DIR}/common)
 target_link_libraries(servo_service
   PUBLIC servo_dds servo_runtime servo_experiment servo_config servo_bridge servo_components
-         spdlog::spdlog
+         spdlog::spdlog CLI11::CLI11
   PRIVATE servo_warnings)
