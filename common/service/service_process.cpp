@@ -27,7 +27,8 @@ int run_guarded(const char* program, const std::function<int()>& body) {
   }
 }
 
-ServiceProcess::ServiceProcess(const SystemConfig& system, const std::string& name, CyclePath path)
+ServiceProcess::ServiceProcess(const SystemConfig& system, const std::string& role,
+                               const std::string& name, CyclePath path)
     : system_(system), name_(name), path_(path) {
   runtime::install_stop_signal_handlers();
   prepare_dds_threads(system, path);
