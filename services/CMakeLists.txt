@@ -9,7 +9,8 @@ endforeach()
 # Every program of the product is installed beside the others: servo-launch
 # finds the services in its own directory.
 foreach(program servo-experiment servo-launch servo-rig-sim servo-observer servo-controller
-        servo-supervisor servo-recorder servoctl servo-plot servo-node)
+        servo-supervisor servo-recorder servoctl servo-plot servo-node servo-can-bridge
+        servo-can-drive-sim)
   if(TARGET ${program})
     install(TARGETS ${program} RUNTIME DESTINATION bin)
   endif()

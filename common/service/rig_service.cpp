@@ -150,7 +150,8 @@ int run_rig_service(int argc, char** argv, const char* program, const char* usag
     heartbeat.set_detail("done");
     heartbeat.publish_now();
     std::this_thread::sleep_for(milliseconds(100));
-    spdlog::info("{}: finished at cycle {}", program, rig->next_cycle() - 1);
+    // The cycle the rig would sample next: every cycle before it ran.
+    spdlog::info("{}: finished at cycle {}", program, rig->next_cycle());
     return 0;
   });
 }

@@ -48,8 +48,10 @@ TEST(NodeCycle, LockstepReproducesTheInProcessRunForEveryController) {
 }
 
 TEST(NodeCycle, CompensatesOnTheNewestEstimateLikeTheInProcessRun) {
+  // The sine: the step's DSC runs past the supervisor's hard overspeed trip,
+  // which the in-process run does not have.
   experiment::ExperimentConfig e =
-      experiment::load_experiment(test::config_path("experiments/step_disturbance.yaml"));
+      experiment::load_experiment(test::config_path("experiments/sine.yaml"));
   e.observer.update = FesoUpdate::kNewestMeasurement;
   e.observer.compensation_delay_cycles = 0;
   expect_node_reproduces_in_process(e);

@@ -1,6 +1,6 @@
 # DDS Security and two hosts: credentials, intruders, monitor, tampering,
 # lockstep with security, and the system across two network namespaces.
-# Each test has its own DDS domain (170-179), bounds every wait and ends only
+# Each test has its own DDS domain (200-209), bounds every wait and ends only
 # the processes it started. Timeouts are generous: creating the credentials
 # (openssl, nine identities) took over 60 s on this machine under load.
 add_executable(security_probe security_probe.cpp)
@@ -47,15 +47,15 @@ function(add_security_test name script domain timeout)
     TIMEOUT ${timeout} LABELS security)
 endfunction()
 
-add_security_test(credentials_are_signed_and_exact credentials.sh 170 300)
-add_security_test(bad_files_stop_services_at_start bad_files.sh 171 600)
-add_security_test(intruder_is_not_matched intruder.sh 172 900)
+add_security_test(credentials_are_signed_and_exact credentials.sh 200 300)
+add_security_test(bad_files_stop_services_at_start bad_files.sh 201 600)
+add_security_test(intruder_is_not_matched intruder.sh 202 900)
 # Two network namespaces, a veth pair and tcpdump: alone, so no other test's
 # load slows the handshakes it waits for.
-add_security_test(two_hosts_over_veth two_hosts.sh 174 1500)
+add_security_test(two_hosts_over_veth two_hosts.sh 204 1500)
 set_tests_properties(security.two_hosts_over_veth PROPERTIES RUN_SERIAL TRUE)
 # Not registered yet, because it does not pass reliably (see the README):
-# lockstep.sh (domain 173): on loopback (shared memory and UDP) under
+# lockstep.sh (domain 203): on loopback (shared memory and UDP) under
 #   ENCRYPT, of three runs one passed, one differed from servo-experiment from
 #   cycle 512 on (4e-7 rad) and one lost the last 13 cycles at servo-launch's
 #   collector.

@@ -29,7 +29,7 @@ ctl disarm > /dev/null 2> "$scratch/err"; code_disarm=$?
 ctl arm > /dev/null 2>> "$scratch/err"; code_arm=$?
 set -e
 cat "$scratch/err"
-[ "$code_disarm" = 1 ] && grep -q "disarm refused: the supervisor is in FAULT (overspeed" "$scratch/err" ||
+[ "$code_disarm" = 1 ] && grep -Eq "disarm refused: the supervisor is in FAULT \((hard )?overspeed" "$scratch/err" ||
   fail "disarm in FAULT: exit $code_disarm"
 [ "$code_arm" = 1 ] && grep -q "arm refused: the supervisor is in FAULT" "$scratch/err" ||
   fail "arm in FAULT: exit $code_arm"
