@@ -35,7 +35,9 @@ fi
 [[ -x $sandbox ]] || { echo "FAIL: no systemd sandbox at $sandbox"; exit 1; }
 deb=$(ls "$packages"/servo_*.deb 2>/dev/null | head -1)
 [[ -n $deb ]] || { echo "FAIL: no package in $packages (the systemd.package test makes it)"; exit 1; }
-shares=(--share "$packages")
+# What lies under /tmp is gone inside but for the current directory and the
+# shares: a checkout under /tmp (a clean-clone CI run) needs its units shared.
+shares=(--share "$packages" --share "$root/deploy/systemd")
 [[ -z $node_dir ]] || shares+=(--share "$node_dir")
 cd "$here"
 exec "$sandbox" --timeout "${SANDBOX_TIMEOUT:-240}" "${shares[@]}" -- \
