@@ -1,10 +1,13 @@
 #include "dds/participant.h"
 
 #include <algorithm>
+#include <memory>
 #include <set>
 
 #include <spdlog/spdlog.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/log/Log.hpp>
+#include <fastdds/dds/log/StdoutErrConsumer.hpp>
 
 #include "dds/domain.h"
 #include "dds/errors.h"
@@ -52,6 +55,17 @@ void release_participant_id(int32_t id) {
   g_ids_in_use.erase(id);
 }
 
+// Debian's Fast DDS logs its warnings and errors to stdout, from its own
+// thread, in the middle of whatever a tool prints there (servoctl's answers,
+// a probe's key=value lines). They belong on stderr.
+void route_fastdds_log_to_stderr() {
+  static std::once_flag routed;
+  std::call_once(routed, [] {
+    fdds::Log::ClearConsumers();
+    fdds::Log::RegisterConsumer(std::make_unique<fdds::StdoutErrConsumer>());
+  });
+}
+
 }  // namespace
 
 Participant::Participant(const ParticipantOptions& options)
@@ -59,6 +73,7 @@ Participant::Participant(const ParticipantOptions& options)
       profile_file_(options.profile_file.empty() ? default_profile_path() : options.profile_file),
       network_(options.network) {
   discovery_.set_network(network_);
+  route_fastdds_log_to_stderr();
   // Everything that can refuse does so before a participant exists.
   if (options.security) {
     verify_security_files(*options.security);

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <fastdds/dds/log/Log.hpp>
 
 #include "dds/errors.h"
 #include "dds/participant.h"
@@ -150,6 +151,20 @@ TEST(Discovery, WaitReportsMissingNames) {  // domain 116
   EXPECT_TRUE(first.discovery().wait_for_participants({"second"}, kDiscoveryTimeout, &missing));
   EXPECT_FALSE(first.discovery().wait_for_participants({"second", "absent"}, 200ms, &missing));
   EXPECT_EQ(missing, std::vector<std::string>{"absent"});
+}
+
+// Tools print their answers on stdout; Fast DDS's own errors must not land
+// in the middle of them.
+TEST(Participant, FastDdsErrorsGoToStderrNotStdout) {  // domain 118
+  Participant participant(options_for(118, "logger"));
+  ::testing::internal::CaptureStdout();
+  ::testing::internal::CaptureStderr();
+  EPROSIMA_LOG_ERROR(SERVO_TEST, "marker-of-a-fast-dds-error");
+  eprosima::fastdds::dds::Log::Flush();
+  const std::string out = ::testing::internal::GetCapturedStdout();
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(out.find("marker-of-a-fast-dds-error"), std::string::npos) << out;
+  EXPECT_NE(err.find("marker-of-a-fast-dds-error"), std::string::npos) << err;
 }
 
 }  // namespace
