@@ -14,6 +14,8 @@ servo::RigState to_idl(const RigSample& sample, const components::DriveSideStatu
   }
   m.deadline_misses(deadline_misses);
   m.command_latency_us(command_latency_us);
+  m.safe_stop_latched(drive.safe_stop_latched);
+  m.drive_fault_reason(drive.fault_reason ? drive.fault_reason : "");
   return m;
 }
 
@@ -95,6 +97,9 @@ servo::SupervisorStatus to_idl(const components::SupervisorStatusSample& s) {
   m.trips(static_cast<uint32_t>(snap.trips));
   m.switches(static_cast<uint32_t>(snap.switches));
   m.fault_reason(std::string(snap.fault_reason));
+  m.fallback_available(snap.fallback_available);
+  m.observer_available(snap.observer_available);
+  m.operator_result(std::string(snap.operator_result));
   m.deadline_misses(s.deadline_misses);
   m.latency_min_us(s.latency_min_us);
   m.latency_median_us(s.latency_median_us);

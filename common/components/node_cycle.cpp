@@ -63,6 +63,12 @@ const NodeCycleRecord& NodeCycle::step(const supervision::OperatorRequest& reque
     s.outputs[i] = r.output_present[i] ? &r.outputs[i] : nullptr;
   }
   if (!estimate_first_) r.estimate = observer_.step(r.rig);
+  // In one process the observer never goes missing: its estimate is of k.
+  s.observer_present = true;
+  s.observer_cycle = r.estimate.cycle;
+  s.drive.present = true;
+  s.drive.safe_stop_latched = r.drive.safe_stop_latched;
+  s.drive.reason = r.drive.fault_reason ? r.drive.fault_reason : "";
   s.request = request;
 
   SupervisorCycleOutputs out;

@@ -22,6 +22,7 @@ struct DriveSideStatus {
   std::uint32_t rejected_commands = 0;  // non-finite or implausible commands, never applied
   bool safe_stop_latched = false;       // the drive stopped by itself (commands lost)
   bool truth_valid = false;             // the sample carries simulation truth
+  const char* fault_reason = "";        // why it stopped; the rig owns the text
 };
 
 // The rig, seen from the cycle: the simulated rig and the CAN drive bridge

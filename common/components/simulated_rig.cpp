@@ -4,12 +4,23 @@
 
 namespace servo::components {
 
+namespace {
+
+QuickStopConfig with_rig_limits(QuickStopConfig c, double period, const DriveLimits& limits) {
+  c.period = period;
+  c.current_limit = limits.current_limit;
+  return c;
+}
+
+}  // namespace
+
 SimulatedRig::SimulatedRig(const RigParameters& truth, const DisturbanceSchedule& disturbances,
                            double period, double truth_b0, const DriveLimits& limits,
                            const DriveSideConfig& drive, const PlantState& initial)
     : rig_(truth, disturbances, period, truth_b0),
       limiter_(limits),
       drive_(drive),
+      quick_stop_(with_rig_limits(drive.quick_stop, period, limits)),
       period_(period) {
   rig_.reset(initial);
 }
@@ -33,25 +44,23 @@ double SimulatedRig::accept(const DriveCommandSample& c, double motor_speed) {
 }
 
 void SimulatedRig::end_cycle(const DriveCommandSample* command) {
+  // The quick stop holds a late command through jitter, and stops the motor
+  // by itself when commands are lost.
+  servo::DriveCommandSample period_command;
   if (command) {
-    last_accepted_ = accept(*command, last_motor_speed_);
-    held_ = last_accepted_;
-    missing_periods_ = 0;
-    return;
+    period_command.present = true;
+    period_command.enable = command->enable && command->current_mode;
+    period_command.current = accept(*command, last_motor_speed_);
   }
-  // Hold the last command through a late cycle or two, then stop.
-  if (++missing_periods_ < drive_.command_timeout_periods) {
-    held_ = last_accepted_;
-  } else {
-    last_accepted_ = 0.0;
-    held_ = 0.0;
-  }
+  held_ = quick_stop_.step(period_command, last_motor_speed_);
 }
 
 DriveSideStatus SimulatedRig::drive_status() const {
   DriveSideStatus s;
   s.rejected_commands = rejected_ + static_cast<std::uint32_t>(limiter_.counters().rejected);
   s.truth_valid = true;
+  s.safe_stop_latched = quick_stop_.latched();
+  s.fault_reason = quick_stop_.reason();
   return s;
 }
 

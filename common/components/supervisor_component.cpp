@@ -46,6 +46,9 @@ void SupervisorComponent::step(const SupervisorCycleInputs& in, SupervisorCycleO
     c.speed_command = o->outputs.speed_command;
     c.valid = o->valid;
   }
+  s.observer.present = in.observer_present;
+  s.observer.cycle = in.observer_cycle;
+  s.drive = in.drive;
   s.request = in.request;
   out.decision = core_.step(s);
   const supervision::SupervisorDecision& d = out.decision;

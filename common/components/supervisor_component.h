@@ -19,6 +19,13 @@ struct SupervisorCycleInputs {
   // The newest output of each controller (indexed like the system's list),
   // nullptr when none: only those stamped k count.
   std::array<const ControllerOutputSample*, supervision::kMaxControllers> outputs{};
+  // The newest observer estimate held (present) and its cycle: fresh when
+  // of k or k - 1.
+  bool observer_present = false;
+  std::uint64_t observer_cycle = 0;
+  // The drive's own report: the rig's quick stop (RigState), or a CAN
+  // drive's state (DriveStatus).
+  supervision::DriveStatusInput drive;
   supervision::OperatorRequest request;
 };
 

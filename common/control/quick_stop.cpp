@@ -26,6 +26,8 @@ void validate(const QuickStopConfig& c) {
   if (!positive(c.period)) refuse("period must be > 0");
   if (!positive(c.current_limit)) refuse("current_limit must be > 0");
   if (c.command_timeout_periods < 1) refuse("command_timeout_periods must be >= 1");
+  if (c.hold_periods < 0 || c.hold_periods >= c.command_timeout_periods)
+    refuse("command_hold_periods must be >= 0 and below command_timeout_periods");
   if (!positive(c.deceleration)) refuse("quick_stop_deceleration_rad_per_s2 must be > 0");
   if (!positive(c.speed_gain)) refuse("quick_stop_speed_gain_a_per_rad_per_s must be > 0");
   if (!positive(c.standstill_speed)) refuse("quick_stop_standstill_rad_per_s must be > 0");
@@ -101,7 +103,8 @@ double QuickStop::step(const DriveCommandSample& command, double motor_speed) {
       held_current_ = command.enable ? command.current : 0.0;
       return held_current_;
     } else if (++missing_periods_ < config_.command_timeout_periods) {
-      return held_current_;  // jitter: hold
+      // Jitter: hold; a longer gap coasts until it is a loss.
+      return missing_periods_ <= config_.hold_periods ? held_current_ : 0.0;
     } else {
       const int lost = missing_periods_;
       std::snprintf(reason_, sizeof reason_, "commands lost for %d periods", lost);

@@ -20,11 +20,12 @@ namespace servo {
 //
 // Normal operation passes the command through: its current when enabled, 0
 // when not; a missing command holds the last one for up to
-// command_timeout_periods - 1 periods (real-time jitter), the N-th missing
-// period triggers the stop.
+// command_hold_periods periods (real-time jitter), then applies 0 A, and the
+// command_timeout_periods-th missing period in a row triggers the stop.
 //
 // Config keys of config/services/rig_sim.yaml (the field after each):
 //   command_timeout_periods                 command_timeout_periods
+//   command_hold_periods                    hold_periods
 //   quick_stop_deceleration_rad_per_s2      deceleration
 //   quick_stop_speed_gain_a_per_rad_per_s   speed_gain
 //   quick_stop_standstill_rad_per_s         standstill_speed
@@ -34,6 +35,7 @@ struct QuickStopConfig {
   double period = 0.001;            // s, one step() per period
   double current_limit = 20.0;      // A, the drive's
   int command_timeout_periods = 3;  // missing commands in a row that trigger the stop
+  int hold_periods = 2;             // of those, how many hold the last current (< timeout)
   double deceleration = 3000.0;     // rad/s^2 of the motor: the ramp's rate (CiA 402 0x6085)
   double speed_gain = 0.2;          // A per rad/s of the ramp's tracking error
   double standstill_speed = 5.0;    // rad/s: below it, with the ramp at 0, the motor is stopped

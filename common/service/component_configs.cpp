@@ -10,8 +10,15 @@ namespace servo::service {
 components::DriveSideConfig load_drive_side_config(const std::string& path) {
   const config::ConfigNode root = config::ConfigNode::load(path);
   components::DriveSideConfig c;
-  c.command_timeout_periods = static_cast<int>(root.integer_in("command_timeout_periods", 1, 1000));
+  QuickStopConfig& q = c.quick_stop;
+  q.command_timeout_periods = static_cast<int>(root.integer_in("command_timeout_periods", 1, 1000));
+  q.hold_periods =
+      static_cast<int>(root.integer_in("command_hold_periods", 0, q.command_timeout_periods - 1));
   c.reject_current_above = root.positive("reject_current_above_a");
+  q.deceleration = root.positive("quick_stop_deceleration_rad_per_s2");
+  q.speed_gain = root.positive("quick_stop_speed_gain_a_per_rad_per_s");
+  q.standstill_speed = root.positive("quick_stop_standstill_rad_per_s");
+  q.max_time = root.positive("quick_stop_max_time_s");
   root.finish();
   return c;
 }
@@ -66,6 +73,13 @@ supervision::SupervisorConfig supervisor_core_config(const SystemConfig& system,
   c.auto_run = own.auto_run;
   for (const auto& sw : e.switches)
     c.scripted_switches.push_back({static_cast<unsigned long long>(sw.cycle), sw.controller});
+  // Those that compensate the FESO's estimate need the observer alive: its
+  // loss switches away from them (or trips).
+  const experiment::ControllerSet set =
+      experiment::load_controller_set(e.controller_set_file, e.nominal, e.base_period);
+  for (const auto& id : system.controllers)
+    if (const CascadeParameters* p = set.find(id); p && p->feso_compensation)
+      c.controllers_needing_observer.push_back(id);
   try {
     supervision::validate(c);
   } catch (const std::invalid_argument& ex) {

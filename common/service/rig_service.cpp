@@ -94,35 +94,82 @@ int run_rig_service(int argc, char** argv, const char* program, const char* usag
     const nanoseconds handshake = 4 * process.lockstep_timeout();
     // Publishes the sample of cycle k and waits for its DriveCommand until
     // `until`; true when it came.
+    // A command for a later cycle (the supervisor stepped ahead of a late
+    // rig sample) is kept for that cycle, not thrown away.
+    DriveCommand early;
+    bool have_early = false;
     auto exchange = [&](const RigSample& s, unsigned long misses, double latency_us,
                         nanoseconds until) {
       state = bridge::to_idl(s, rig->drive_status(), static_cast<uint32_t>(misses), latency_us);
       state_writer.write(state);
       heartbeat.set_cycle(s.cycle);
+      if (have_early && early.cycle() <= s.cycle) {
+        have_early = false;
+        if (early.cycle() == s.cycle) {
+          command = early;
+          return true;
+        }
+      }
       while (!runtime::stop_requested()) {
         const nanoseconds left = until - runtime::monotonic_now();
         if (left <= nanoseconds(0)) return false;
-        if (command_reader.wait_take(command, std::min<nanoseconds>(left, milliseconds(20))) &&
-            command.cycle() == s.cycle)
-          return true;
+        if (!command_reader.wait_take(command, std::min<nanoseconds>(left, milliseconds(20))))
+          continue;
+        if (command.cycle() == s.cycle) return true;
+        if (command.cycle() > s.cycle) {
+          // The supervisor has decided this cycle without our sample.
+          early = command;
+          have_early = true;
+          return false;
+        }
       }
       return false;
     };
 
+    // The drive's own safe stop, logged as it latches and releases.
+    bool stop_latched = false;
+    auto note_drive = [&](std::uint64_t cycle) {
+      const components::DriveSideStatus d = rig->drive_status();
+      if (d.safe_stop_latched == stop_latched) return;
+      stop_latched = d.safe_stop_latched;
+      if (stop_latched)
+        spdlog::error("{}: drive safe stop latched at cycle {}: {}", program, cycle,
+                      d.fault_reason ? d.fault_reason : "");
+      else
+        spdlog::info("{}: drive safe stop released at cycle {}", program, cycle);
+    };
     // Lockstep steps every cycle this way. Real time does so for cycle 0
     // only: every process sends its first sample of the run then, and first
     // sends are slow, so the periodic clock starts when that command is back.
+    // A command not back within the handshake means the supervisor is lost:
+    // the drive stops by itself (its quick stop, latched), and the rig steps
+    // on at one period of wall time a cycle until commands come back.
+    const nanoseconds period = duration_cast<nanoseconds>(duration<double>(e.base_period));
     const long handshake_cycles = lockstep ? cycles : 1;
+    bool commands_lost = false;
     for (long k = 0; k < handshake_cycles && !runtime::stop_requested(); ++k) {
       const RigSample s = rig->begin_cycle();
-      if (!exchange(s, 0, 0.0, runtime::monotonic_now() + handshake)) {
-        if (runtime::stop_requested()) break;
+      const nanoseconds wait = commands_lost ? period : handshake;
+      if (exchange(s, 0, 0.0, runtime::monotonic_now() + wait)) {
+        if (commands_lost) spdlog::info("{}: DriveCommand back at cycle {}", program, s.cycle);
+        commands_lost = false;
+        const components::DriveCommandSample c = bridge::to_sample(command);
+        rig->end_cycle(&c);
+        note_drive(s.cycle);
+        continue;
+      }
+      if (runtime::stop_requested()) break;
+      if (!lockstep) {
         spdlog::error("{}: no DriveCommand for cycle {} within {} s", program, s.cycle,
                       4 * system.lockstep_timeout);
         return 1;
       }
-      const components::DriveCommandSample c = bridge::to_sample(command);
-      rig->end_cycle(&c);
+      if (!commands_lost)
+        spdlog::error("{}: no DriveCommand for cycle {} within {} s: the drive stops by itself",
+                      program, s.cycle, 4 * system.lockstep_timeout);
+      commands_lost = true;
+      rig->end_cycle(nullptr);
+      note_drive(s.cycle);
     }
     if (!lockstep && !runtime::stop_requested() && cycles > 1) {
       process.enter_loop();
@@ -142,6 +189,7 @@ int run_rig_service(int argc, char** argv, const char* program, const char* usag
           ++misses;
           rig->end_cycle(nullptr);
         }
+        note_drive(s.cycle);
         return static_cast<long>(rig->next_cycle()) < cycles;
       });
       spdlog::info("{}: {} late commands, {} loop overruns", program, misses,

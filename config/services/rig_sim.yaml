@@ -1,7 +1,20 @@
 # servo-rig-sim: the simulated rig, the clock of the system.
-# Drive side: a DriveCommand missing this many periods in a row (real-time
-# mode) stops the motor: zero current until commands come back.
-command_timeout_periods: 3
+# Drive side: a DriveCommand missing this many periods in a row (the
+# supervisor died, froze or lost the bus) starts the drive's own quick stop;
+# the first command_hold_periods of them hold the last current (real-time
+# jitter), the rest apply 0 A. Real time over DDS here misses up to ~1.5 % of
+# deadlines, a few in a row under load: 3 was too tight to be a loss.
+command_timeout_periods: 10
+command_hold_periods: 2
 # The drive's own plausibility bound: a command above it is rejected and
 # counted (the drive's current limit, from the rig file, clamps the rest).
 reject_current_above_a: 1000
+# The quick stop (CiA 402 0x605A/0x6085 for a current-controlled drive): the
+# motor speed follows a ramp to zero at this deceleration, tracked by a
+# proportional current law clamped to the current limit; the drive disables
+# at standstill, or at the latest after quick_stop_max_time_s. Latched until
+# the commands show enable=false, then enable=true (reset, arm, start).
+quick_stop_deceleration_rad_per_s2: 3000
+quick_stop_speed_gain_a_per_rad_per_s: 0.2
+quick_stop_standstill_rad_per_s: 5
+quick_stop_max_time_s: 0.5

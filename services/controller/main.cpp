@@ -93,14 +93,30 @@ int run_controller(int argc, char** argv) {
     const auto wait = lockstep ? duration_cast<steady_clock::duration>(process.lockstep_timeout())
                                : duration_cast<steady_clock::duration>(
                                      duration<double>(own.input_wait_fraction * e.base_period));
+    // Lockstep only: real time waits a bounded fraction of the period for
+    // each input every cycle anyway, and takes what is late as it comes.
+    bool reference_lost = false;
+    bool estimate_lost = false;
+    bool status_lost = false;
+    auto note_input = [&](bool fresh, bool& lost, const char* what, unsigned long long cycle) {
+      if (!lockstep || fresh == !lost) return;
+      lost = !fresh;
+      if (lost)
+        spdlog::warn("{}: {} of cycle {} missing; polled until it comes back", name, what, cycle);
+      else
+        spdlog::info("{}: {} back at cycle {}", name, what, cycle);
+    };
     while (!runtime::stop_requested()) {
       if (!state_reader.wait_take(state, milliseconds(50))) {
         process.heartbeat().note_waiting();  // alive, waiting for the rig
         continue;
       }
       const unsigned long long k = state.cycle();
-      const auto deadline = steady_clock::now() + wait;
-      service::take_cycle(reference_reader, reference, k, deadline);
+      const auto now = steady_clock::now();
+      const auto deadline = now + wait;
+      note_input(
+          service::take_cycle(reference_reader, reference, k, reference_lost ? now : deadline),
+          reference_lost, "Reference", k);
       if (reference.cycle() == kNoCycle && !lockstep) {
         // No setpoint yet (the first cycle of a real-time run): a controller
         // without one has nothing to compute, so it waits longer, once.
@@ -113,14 +129,19 @@ int run_controller(int argc, char** argv) {
       }
       // The estimate of the previous cycle: the observer works on RigState(k)
       // beside this controller, and its estimate (k - 1) came a period ago.
-      if (k > 0) service::take_cycle(estimate_reader, estimate, k - 1, deadline);
+      // Lockstep: an input that did not come within the wait is lost, and
+      // only polled until it comes back, so a dead observer or supervisor
+      // costs one wait, not one a cycle; the supervisor judges what is stale.
+      if (k > 0) {
+        const bool fresh =
+            service::take_cycle(estimate_reader, estimate, k - 1, estimate_lost ? now : deadline);
+        note_input(fresh, estimate_lost, "DisturbanceEstimate", k - 1);
+      }
       // The supervisor's word after the previous cycle says who is active now.
-      if (k > 0) service::take_cycle(status_reader, status, k - 1, deadline);
-      if (lockstep && (reference.cycle() != k || (k > 0 && estimate.cycle() != k - 1) ||
-                       (k > 0 && status.cycle() != k - 1))) {
-        spdlog::error("{}: inputs of cycle {} missing after {} s", name, k,
-                      system.lockstep_timeout);
-        return 1;
+      if (k > 0) {
+        const bool fresh =
+            service::take_cycle(status_reader, status, k - 1, status_lost ? now : deadline);
+        note_input(fresh, status_lost, "SupervisorStatus", k - 1);
       }
       components::ControllerCycleInputs in;
       in.rig = bridge::from_idl(state);

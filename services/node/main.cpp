@@ -91,6 +91,8 @@ NodeConfiguration load(const servo::service::ServiceArgs& args) {
   }
   c.supervisor = service::load_supervisor_service_config(c.system.supervisor_config);
   c.supervisor_core = service::supervisor_core_config(c.system, e, c.supervisor, args.id);
+  // One cycle steps everything, once: a jump in the sequence cannot be jitter.
+  c.supervisor_core.cycle_gap_is_fault = true;
   return c;
 }
 

@@ -9,10 +9,12 @@
 
 #include "bridge/component_conversions.h"
 #include "components/supervisor_component.h"
+#include "components/supervisor_cycle_sequence.h"
 #include "dds/reader.h"
 #include "dds/topics.h"
 #include "dds/writer.h"
 #include "idl/ControllerOutput.h"
+#include "idl/DisturbanceEstimate.h"
 #include "idl/DriveCommand.h"
 #include "idl/OperatorCommand.h"
 #include "idl/Reference.h"
@@ -55,6 +57,9 @@ int run_supervisor(int argc, char** argv) {
                                                                           : args.config);
         e = experiment::load_experiment(args.experiment);
         core_config = service::supervisor_core_config(system, e, own, args.id);
+        // This loop steps every cycle once (SupervisorCycleSequence): a jump
+        // in the sequence is the supervisor's own freeze or a restarted rig.
+        core_config.cycle_gap_is_fault = true;
       }))
     return 2;
   return service::run_guarded(kProgram, [&] {
@@ -63,6 +68,8 @@ int run_supervisor(int argc, char** argv) {
     const dds::EndpointQos qos = service::bus_qos(system.mode);
     dds::Reader<RigState> state_reader(participant, dds::topics::kRigState, qos);
     dds::Reader<OperatorCommand> operator_reader(participant, dds::topics::kOperatorCommand, qos);
+    dds::Reader<DisturbanceEstimate> estimate_reader(participant, dds::topics::kDisturbanceEstimate,
+                                                     qos);
     std::vector<std::unique_ptr<dds::Reader<ControllerOutput>>> outputs;
     for (const auto& id : system.controllers)
       outputs.push_back(std::make_unique<dds::Reader<ControllerOutput>>(
@@ -89,6 +96,9 @@ int run_supervisor(int argc, char** argv) {
     components::ReferenceMessage reference;
     OperatorCommand op;
     std::string op_controller;
+    DisturbanceEstimate estimate;
+    bool have_estimate = false;
+    std::string drive_reason;
     constexpr unsigned long long kNoCycle = std::numeric_limits<unsigned long long>::max();
     std::vector<components::ControllerOutputSample> latest(outputs.size());
     for (auto& l : latest) l.cycle = kNoCycle;
@@ -96,49 +106,44 @@ int run_supervisor(int argc, char** argv) {
     const auto wait = lockstep ? duration_cast<steady_clock::duration>(process.lockstep_timeout())
                                : duration_cast<steady_clock::duration>(
                                      duration<double>(own.output_wait_fraction * e.base_period));
-    const auto rig_wait = lockstep
-                              ? milliseconds(50)
-                              : duration_cast<milliseconds>(duration<double>(e.base_period * 2));
-    unsigned long long cycle = 0;
+    const auto period = duration_cast<steady_clock::duration>(duration<double>(e.base_period));
+    // How long the rig may be silent before it is lost and its next cycle
+    // is stepped as missing: the lockstep timeout, or in real time the
+    // watchdog's N periods (the rig is the clock: stepping ahead of a late
+    // rig would make it miss the commands). While it stays lost, one cycle a
+    // period is stepped, so the rig watchdog trips N periods later.
+    const auto rig_silence = lockstep
+                                 ? duration_cast<steady_clock::duration>(process.lockstep_timeout())
+                                 : core_config.watchdog_periods * period;
+    bool rig_lost = false;
+    auto silent_since = steady_clock::now();
+    components::SupervisorCycleSequence sequence(
+        static_cast<std::uint64_t>(core_config.watchdog_periods));
     // Lockstep waits for every controller each cycle; one that has been
     // silent for the watchdog's N periods is only polled after that, so a
     // dead process costs the run N timeouts, not one a cycle.
     std::vector<int> silent(outputs.size(), 0);
-    bool have_state = false;
     const auto last_cycle = static_cast<unsigned long long>(e.cycles());
-    while (!runtime::stop_requested()) {
-      const bool got_state = state_reader.wait_take(state, rig_wait);
-      if (!got_state) process.heartbeat().note_waiting();
-      if (!got_state && (lockstep || !have_state)) continue;
-      // The rig stops after the experiment's last cycle: silence then is the
-      // end of the run, not a fault for the watchdog.
-      if (!got_state && cycle + 1 >= last_cycle) continue;
-      // Real-time: a missing rig sample still steps the supervisor, so its
-      // watchdog sees it.
-      if (got_state) {
-        cycle = state.cycle();
-        have_state = true;
-      } else {
-        ++cycle;
-      }
-      if (got_state && supervisor.reference_due(cycle, reference))
+
+    // Steps cycle k: with RigState(k) when `rig_present`, else as missing
+    // (then no controller is waited for: nothing new is coming for k).
+    auto step_cycle = [&](unsigned long long cycle, bool rig_present) {
+      if (rig_present && supervisor.reference_due(cycle, reference))
         reference_writer.write(bridge::to_idl(reference));
       components::SupervisorCycleInputs in;
       in.cycle = cycle;
-      in.rig_present = got_state;
+      in.rig_present = rig_present;
       in.motor_speed = state.motor_speed();
       in.rig_deadline_misses = state.deadline_misses();
       in.command_latency_us = state.command_latency_us();
       // Every controller's output for this cycle, until the deadline.
       const auto deadline = steady_clock::now() + wait;
       for (size_t i = 0; i < outputs.size(); ++i) {
-        // Real-time: only the active controller and the fallback are worth
-        // waiting for; the others are taken as they come, so the slowest
-        // shadow controller never delays the command.
-        const int index = static_cast<int>(i);
-        const bool needed =
-            lockstep || index == supervisor.driving() || index == supervisor.fallback();
-        const bool poll_only = silent[i] >= own.watchdog_periods || !needed;
+        // Real time waits for the driving controller only: the others
+        // (shadows, the fallback) are taken as they come, so none of them
+        // ever delays the command.
+        const bool needed = lockstep || static_cast<int>(i) == supervisor.driving();
+        const bool poll_only = !rig_present || silent[i] >= own.watchdog_periods || !needed;
         while (latest[i].cycle != cycle) {
           const auto now = steady_clock::now();
           ControllerOutput o;
@@ -157,6 +162,21 @@ int run_supervisor(int argc, char** argv) {
         silent[i] = present ? 0 : silent[i] + 1;
         in.outputs[i] = latest[i].cycle == kNoCycle ? nullptr : &latest[i];
       }
+      // The newest estimate: the core judges its freshness.
+      DisturbanceEstimate newest;
+      while (estimate_reader.take(newest)) {
+        estimate = newest;
+        have_estimate = true;
+      }
+      in.observer_present = have_estimate;
+      in.observer_cycle = have_estimate ? estimate.cycle() : 0;
+      // The drive's own latch, as the rig reports it.
+      in.drive.present = rig_present;
+      if (rig_present) {
+        in.drive.safe_stop_latched = state.safe_stop_latched();
+        drive_reason = state.drive_fault_reason().to_string();
+        in.drive.reason = drive_reason;
+      }
       if (operator_reader.take(op)) {
         in.request.action = bridge::from_idl(op.action());
         op_controller = op.controller_id().to_string();
@@ -164,11 +184,41 @@ int run_supervisor(int argc, char** argv) {
         log.operator_command(op, cycle);
       }
       supervisor.step(in, out);
+      sequence.stepped(cycle);
       command_writer.write(bridge::to_idl(out.command));
       reference_writer.write(bridge::to_idl(out.next_reference));
       log.decision(out.decision, cycle);
       status_writer.write(bridge::to_idl(out.status));
       process.heartbeat().set_cycle(cycle);
+    };
+
+    while (!runtime::stop_requested()) {
+      const auto budget = rig_lost ? period : rig_silence;
+      const auto slice = std::max<steady_clock::duration>(
+          std::min<steady_clock::duration>(budget, milliseconds(50)), milliseconds(1));
+      if (state_reader.wait_take(state, slice)) {
+        rig_lost = false;
+        silent_since = steady_clock::now();
+        const auto plan = sequence.on_sample(state.cycle());
+        if (plan.drop) continue;
+        for (auto k = plan.missing_from; k < plan.cycle; ++k) step_cycle(k, false);
+        step_cycle(plan.cycle, true);
+        continue;
+      }
+      process.heartbeat().note_waiting();
+      // Before the rig's clock runs there is no cycle to miss: real time
+      // shakes hands on cycle 0, then the rig's periodic loop starts (slowly,
+      // the first time). After the experiment's last cycle the rig has
+      // stopped: silence is the end of the run, not a fault for the watchdog.
+      const bool clock_running = sequence.started() && (lockstep || sequence.last() >= 1);
+      if (!clock_running || sequence.on_silence() >= last_cycle) continue;
+      if (steady_clock::now() - silent_since < budget) continue;
+      if (!rig_lost)
+        spdlog::warn("{}: no RigState after cycle {}; stepping on as missing", kProgram,
+                     sequence.last());
+      rig_lost = true;
+      silent_since = steady_clock::now();
+      step_cycle(sequence.on_silence(), false);
     }
     return 0;
   });

@@ -54,21 +54,64 @@ TEST(SimulatedRig, AppliesWhatTheDriveAcceptsAndCountsWhatItRefuses) {
   EXPECT_DOUBLE_EQ(rig.begin_cycle().measured_current, e.limits.current_limit);
 }
 
-TEST(SimulatedRig, HoldsALateCommandThenStopsTheMotor) {
+TEST(SimulatedRig, HoldsALateCommandThenStopsTheMotorByItself) {
   const experiment::ExperimentConfig e = sine();
   DriveSideConfig drive;
-  drive.command_timeout_periods = 3;
+  drive.quick_stop.command_timeout_periods = 3;
   SimulatedRig rig = make_rig(e, drive);
   rig.begin_cycle();
-  const DriveCommandSample c = command(0, 1.5);
-  rig.end_cycle(&c);
-  std::vector<double> applied;
-  for (int i = 0; i < 5; ++i) {
-    applied.push_back(rig.begin_cycle().measured_current);
-    rig.end_cycle(nullptr);
+  // Spin the motor up so there is something to stop.
+  for (std::uint64_t k = 0; k < 50; ++k) {
+    const DriveCommandSample c = command(k, 5.0);
+    rig.end_cycle(&c);
+    rig.begin_cycle();
   }
-  // Cycle 1 ran the command; the next two missing periods hold it, the third stops.
-  EXPECT_EQ(applied, (std::vector<double>{1.5, 1.5, 1.5, 0.0, 0.0}));
+  std::vector<double> applied;
+  double speed = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    rig.end_cycle(nullptr);
+    const RigSample s = rig.begin_cycle();
+    applied.push_back(s.measured_current);
+    speed = s.measured.motor_speed;
+  }
+  // The two missing periods hold the command, the third starts the quick
+  // stop: a current against the motion, latched, with its reason.
+  EXPECT_EQ(applied[0], 5.0);
+  EXPECT_EQ(applied[1], 5.0);
+  EXPECT_LT(applied[2], 0.0);
+  ASSERT_GT(speed, drive.quick_stop.standstill_speed);
+  EXPECT_TRUE(rig.drive_status().safe_stop_latched);
+  EXPECT_STREQ(rig.drive_status().fault_reason, "commands lost for 3 periods");
+  // Within the stop's time bound the drive is disabled; after that only the
+  // shaft's free oscillation (a few rad/s) remains.
+  const int bound = static_cast<int>(drive.quick_stop.max_time / e.base_period) + 1;
+  const double initial_speed = std::fabs(speed);
+  int disabled_after = -1;
+  double speed_after = 0.0;
+  for (int i = 0; i < bound; ++i) {
+    rig.end_cycle(nullptr);
+    const RigSample s = rig.begin_cycle();
+    if (disabled_after < 0 && s.measured_current == 0.0) disabled_after = i;
+    if (disabled_after >= 0) {
+      EXPECT_EQ(s.measured_current, 0.0) << i;
+      speed_after = std::fmax(speed_after, std::fabs(s.measured.motor_speed));
+    }
+  }
+  EXPECT_GE(disabled_after, 0);
+  EXPECT_LT(speed_after, 0.05 * initial_speed);
+  // Commands coming back do not release it: only enable=false, then true.
+  const DriveCommandSample enabled = command(1000, 2.0);
+  rig.end_cycle(&enabled);
+  EXPECT_EQ(rig.begin_cycle().measured_current, 0.0);
+  EXPECT_TRUE(rig.drive_status().safe_stop_latched);
+  const DriveCommandSample disabled = command(1001, 0.0, false);
+  rig.end_cycle(&disabled);
+  rig.begin_cycle();
+  const DriveCommandSample again = command(1002, 2.0);
+  rig.end_cycle(&again);
+  EXPECT_EQ(rig.begin_cycle().measured_current, 2.0);
+  EXPECT_FALSE(rig.drive_status().safe_stop_latched);
+  EXPECT_STREQ(rig.drive_status().fault_reason, "");
 }
 
 TEST(ObserverComponent, IntegratesContiguousSamplesAndRestartsAfterAGap) {

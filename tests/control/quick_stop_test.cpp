@@ -279,5 +279,33 @@ TEST(QuickStop, ABadConfigIsRefusedNamingTheKey) {
   EXPECT_NO_THROW(QuickStop{config()});
 }
 
+// A gap longer than the hold but shorter than the timeout coasts at 0 A
+// (not latched); the timeout still triggers the stop.
+TEST(QuickStop, AGapBeyondTheHoldCoastsUntilItIsALoss) {
+  QuickStopConfig c = config();
+  c.command_timeout_periods = 6;
+  c.hold_periods = 1;
+  QuickStop stop(c);
+  EXPECT_EQ(stop.step(command(true, 4.0), 100.0), 4.0);
+  EXPECT_EQ(stop.step(kNoCommand, 100.0), 4.0);
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_EQ(stop.step(kNoCommand, 100.0), 0.0) << k;
+    EXPECT_FALSE(stop.latched());
+  }
+  // Commands back within the timeout: nothing latched, the command applies.
+  EXPECT_EQ(stop.step(command(true, 3.0), 100.0), 3.0);
+  for (int k = 0; k < 5; ++k) stop.step(kNoCommand, 100.0);
+  EXPECT_FALSE(stop.latched());
+  stop.step(kNoCommand, 100.0);
+  EXPECT_EQ(stop.phase(), QuickStopPhase::kRamping);
+  EXPECT_STREQ(stop.reason(), "commands lost for 6 periods");
+}
+
+TEST(QuickStop, AHoldAsLongAsTheTimeoutIsRefused) {
+  QuickStopConfig c = config();
+  c.hold_periods = c.command_timeout_periods;
+  EXPECT_THROW(validate(c), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace servo
