@@ -2,9 +2,11 @@
 # Drive side: a DriveCommand missing this many periods in a row (the
 # supervisor died, froze or lost the bus) starts the drive's own quick stop;
 # the first command_hold_periods of them hold the last current (real-time
-# jitter), the rest apply 0 A. Real time over DDS here misses up to ~1.5 % of
-# deadlines, a few in a row under load: 3 was too tight to be a loss.
-command_timeout_periods: 10
+# jitter), the rest apply 0 A. 20 periods, as the real-time supervisor's
+# watchdog: the first cycles after start-up, when every process sends for the
+# first time, run late by several periods on this machine (3, then 10, were
+# too tight: the drive stopped at cycle 28 of a healthy start).
+command_timeout_periods: 20
 command_hold_periods: 2
 # The drive's own plausibility bound: a command above it is rejected and
 # counted (the drive's current limit, from the rig file, clamps the rest).

@@ -8,6 +8,7 @@
 #include "components/observer_component.h"
 #include "components/simulated_rig.h"
 #include "components/supervisor_component.h"
+#include "components/supervisor_cycle_sequence.h"
 #include "node_test_support.h"
 
 namespace servo::components {
@@ -235,6 +236,38 @@ TEST(SupervisorComponent, SendsTheReferenceAheadAndAnnouncesWhoDrives) {
   }
   EXPECT_EQ(supervisor.driving(), supervisor.fallback());
   EXPECT_EQ(out.status.announced_controller.view(), "pid");
+}
+
+TEST(SupervisorCycleSequence, StepsEveryCycleOnceAndLeavesLongJumpsToTheCore) {
+  SupervisorCycleSequence seq(5);
+  // The first sample sets the sequence.
+  auto p = seq.on_sample(100);
+  EXPECT_FALSE(p.drop);
+  EXPECT_EQ(p.missing_from, 100u);
+  seq.stepped(100);
+  p = seq.on_sample(101);
+  EXPECT_EQ(p.missing_from, 101u);
+  EXPECT_EQ(p.cycle, 101u);
+  seq.stepped(101);
+  // A short jump: the skipped cycles step as missing first.
+  p = seq.on_sample(105);
+  EXPECT_EQ(p.missing_from, 102u);
+  EXPECT_EQ(p.cycle, 105u);
+  seq.stepped(105);
+  // A late sample of a cycle stepped already is dropped.
+  EXPECT_TRUE(seq.on_sample(103).drop);
+  // Silence steps the next cycle.
+  EXPECT_EQ(seq.on_silence(), 106u);
+  seq.stepped(106);
+  // A long jump ahead (a freeze) and a jump back (a restarted rig) go to the
+  // core as they came, to be judged.
+  p = seq.on_sample(112);
+  EXPECT_FALSE(p.drop);
+  EXPECT_EQ(p.missing_from, 112u);
+  p = seq.on_sample(3);
+  EXPECT_FALSE(p.drop);
+  EXPECT_EQ(p.missing_from, 3u);
+  EXPECT_EQ(p.cycle, 3u);
 }
 
 }  // namespace

@@ -1,0 +1,24 @@
+# The fault matrix (issue 13): each victim, SIGKILLed or frozen 2 s, in real
+# time and in lockstep; the declared outcome, the periods to it, the current,
+# the speed, and every survivor exiting 0 on SIGTERM. Domains 220-229 (one a
+# mode); the cases of a mode run one after another (RUN_SERIAL): they share
+# the domain, and real time needs the machine.
+add_executable(fault_probe fault_probe.cpp)
+target_link_libraries(fault_probe PRIVATE servo_service servo_warnings)
+
+set(fault_victims observer supervisor rig active fallback recorder stop_supervisor stop_rig)
+foreach(mode realtime lockstep)
+  if(mode STREQUAL realtime)
+    set(domain 220)
+  else()
+    set(domain 221)
+  endif()
+  foreach(victim ${fault_victims})
+    add_test(NAME faults.${victim}.${mode}
+             COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/fault_case.py ${victim} ${mode}
+             WORKING_DIRECTORY ${SERVO_SOURCE_DIR})
+    set_tests_properties(faults.${victim}.${mode} PROPERTIES
+      ENVIRONMENT "SERVO_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};SERVO_SOURCE=${SERVO_SOURCE_DIR};FAULT_PROBE=$<TARGET_FILE:fault_probe>;SERVO_DDS_DOMAIN=${domain}"
+      TIMEOUT 240 LABELS faults RUN_SERIAL TRUE)
+  endforeach()
+endforeach()

@@ -1,0 +1,21 @@
+# The fault matrix in real time: the shipped real-time system (sim_realtime),
+# dsftsc_feso active and pid as fallback, with the recorder.
+mode: realtime
+period_s: 0.001
+rig_program: servo-rig-sim
+controllers: [dsftsc_feso, pid]
+services:
+  rig: ../../../config/services/rig_sim.yaml
+  observer: ../../../config/services/observer.yaml
+  controller: ../../../config/services/controller.yaml
+  supervisor: ../../../config/services/supervisor_realtime.yaml
+dds_profile: ../../../config/dds/loopback_profile.xml
+startup_timeout_s: 20
+lockstep_timeout_s: 5
+realtime:
+  fifo_priority: 80
+  lock_memory: true
+  minimal_timer_slack: true
+  dds_thread_priority: 70
+  observer_priority: 60
+  watcher_priority: 10

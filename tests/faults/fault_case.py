@@ -1,0 +1,328 @@
+#!/usr/bin/env python3
+"""One case of the fault matrix: start the system service by service (as the
+units do), let the sine run, SIGKILL or freeze one process, and check what the
+survivors declare, how many periods it took, what current flowed and how fast
+the motor went; then SIGTERM every survivor and check each exits 0.
+
+    fault_case.py VICTIM MODE      VICTIM: observer supervisor rig active
+                                   fallback recorder stop_supervisor stop_rig
+                                   MODE: realtime lockstep
+
+Bounds come from the configuration (watchdog_periods, command_timeout_periods,
+quick_stop_max_time_s), in cycles, never from wall-clock time; the waits are
+bounded in time only so that a hung case ends. SERVO_FAULT_RESULTS, if set,
+names a JSON-lines file the case appends its outcome to (the README table).
+"""
+import json
+import math
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+BIN = os.environ["SERVO_BIN"]
+SOURCE = os.environ["SERVO_SOURCE"]
+PROBE = os.environ["FAULT_PROBE"]
+HERE = os.path.join(SOURCE, "tests", "faults")
+EXPERIMENT = os.path.join(SOURCE, "tests", "servoctl", "configs", "sine_long.yaml")
+
+IDLE, ARMED, RUNNING, FAULT = 0, 1, 2, 3
+SPEED_LIMIT = 3000 * 2 * math.pi / 60  # rad/s, the experiment's speed_limit_rpm
+HARD_SPEED = 1.1 * SPEED_LIMIT
+
+
+def fail(message):
+    print(f"FAIL: {message}", file=sys.stderr)
+    sys.exit(1)
+
+
+def yaml_value(path, key):
+    """A top-level scalar of one of our flat config files."""
+    with open(path) as f:
+        for line in f:
+            line = line.split("#", 1)[0].strip()
+            if line.startswith(key + ":"):
+                return float(line.split(":", 1)[1])
+    raise KeyError(f"{path}: {key}")
+
+
+class Case:
+    def __init__(self, victim, mode):
+        self.victim, self.mode = victim, mode
+        self.system = os.path.join(HERE, "configs", f"{mode}.yaml")
+        services = os.path.join(SOURCE, "config", "services")
+        sup = "supervisor_realtime.yaml" if mode == "realtime" else "supervisor.yaml"
+        self.watchdog = int(yaml_value(os.path.join(services, sup), "watchdog_periods"))
+        rig = os.path.join(services, "rig_sim.yaml")
+        self.command_timeout = int(yaml_value(rig, "command_timeout_periods"))
+        self.stop_periods = int(round(yaml_value(rig, "quick_stop_max_time_s") / 0.001))
+        self.scratch = tempfile.mkdtemp(prefix=f"servo-fault-{victim}-{mode}.")
+        self.csv = os.path.join(self.scratch, "probe.csv")
+        self.procs = {}  # name -> Popen, only what this case started
+
+    def start(self, name, argv):
+        log = open(os.path.join(self.scratch, name.replace("/", "_") + ".log"), "w")
+        self.procs[name] = subprocess.Popen(argv, stdout=log, stderr=subprocess.STDOUT, cwd=SOURCE)
+
+    def service(self, name, program, *extra):
+        self.start(name, [os.path.join(BIN, program), "--system", self.system,
+                          "--experiment", EXPERIMENT, *extra])
+
+    def start_system(self):
+        self.start("probe", [PROBE, self.system, self.csv])
+        self.service("supervisor", "servo-supervisor", "--id", "dsftsc_feso")
+        self.service("observer", "servo-observer")
+        self.service("controller/dsftsc_feso", "servo-controller", "--id", "dsftsc_feso")
+        self.service("controller/pid", "servo-controller", "--id", "pid")
+        self.service("recorder", "servo-recorder", "--out", os.path.join(self.scratch, "trace.mcap"))
+        self.service("rig", "servo-rig-sim")
+
+    def read(self):
+        rows = {"R": [], "S": [], "C": [], "E": [], "O": []}
+        try:
+            with open(self.csv) as f:
+                for line in f:
+                    fields = line.rstrip("\n").split(",")
+                    if fields[0] in rows and len(fields) >= 3:
+                        rows[fields[0]].append(fields)
+        except FileNotFoundError:
+            pass
+        return rows
+
+    def wait_until(self, predicate, seconds, what):
+        deadline = time.monotonic() + seconds
+        while time.monotonic() < deadline:
+            rows = self.read()
+            if predicate(rows):
+                return rows
+            for name, p in self.procs.items():
+                if p.poll() is not None and name != self.victim_name():
+                    self.dump()
+                    fail(f"{name} exited with {p.returncode} while waiting for {what}")
+            time.sleep(0.1)
+        self.dump()
+        fail(f"no {what} within {seconds} s")
+
+    def victim_name(self):
+        return {"active": "controller/dsftsc_feso", "fallback": "controller/pid",
+                "stop_supervisor": "supervisor", "stop_rig": "rig"}.get(self.victim, self.victim)
+
+    def dump(self):
+        for name in self.procs:
+            path = os.path.join(self.scratch, name.replace("/", "_") + ".log")
+            with open(path) as f:
+                lines = f.readlines()
+            print(f"--- {name} (last lines)", file=sys.stderr)
+            sys.stderr.writelines(lines[-15:])
+
+    def stop_survivors(self):
+        """SIGTERM every process still alive; each must exit 0 within 20 s."""
+        survivors = {n: p for n, p in self.procs.items() if p.poll() is None}
+        for p in survivors.values():
+            p.send_signal(signal.SIGTERM)
+        bad = []
+        for name, p in survivors.items():
+            try:
+                rc = p.wait(timeout=20)
+            except subprocess.TimeoutExpired:
+                p.kill()
+                p.wait()
+                bad.append(f"{name} hung after SIGTERM")
+                continue
+            if rc != 0 and name != "probe":
+                bad.append(f"{name} exited {rc} on SIGTERM")
+        return [n for n in survivors if n != "probe"], bad
+
+
+def first(rows, predicate):
+    for r in rows:
+        if predicate(r):
+            return r
+    return None
+
+
+def clean_shared_memory():
+    """Fast DDS's shared-memory ports of processes that died (the victims):
+    a port whose mutex a SIGKILLed process held makes the next user abort
+    (boost interprocess_exception), so the next case must not inherit it.
+    `fastdds shm clean` removes only what no live process holds."""
+    subprocess.run(["fastdds", "shm", "clean"], stdout=subprocess.DEVNULL,
+                   stderr=subprocess.DEVNULL, timeout=60, check=False)
+
+
+def main():
+    victim, mode = sys.argv[1], sys.argv[2]
+    case = Case(victim, mode)
+    N, T, Q = case.watchdog, case.command_timeout, case.stop_periods
+    clean_shared_memory()
+    case.start_system()
+    try:
+        run(case, N, T, Q)
+    finally:
+        # Whatever is left after a failure: SIGTERM, then SIGKILL.
+        left = [p for p in case.procs.values() if p.poll() is None]
+        for p in left:
+            try:
+                os.kill(p.pid, signal.SIGCONT)
+                p.terminate()
+            except ProcessLookupError:
+                pass
+        for p in left:
+            try:
+                p.wait(timeout=20)
+            except subprocess.TimeoutExpired:
+                p.kill()
+                p.wait()
+        clean_shared_memory()
+
+
+def run(case, N, T, Q):
+    victim, mode = case.victim, case.mode
+    case.wait_until(
+        lambda r: any(int(s[3]) == RUNNING and int(s[2]) >= 1500 for s in r["S"]), 90,
+        "RUNNING past cycle 1500")
+    name = case.victim_name()
+    proc = case.procs[name]
+    if victim.startswith("stop_"):
+        proc.send_signal(signal.SIGSTOP)
+        time.sleep(2.0)
+        injected = case.read()
+        proc.send_signal(signal.SIGCONT)
+        action = "SIGSTOP 2 s"
+    else:
+        proc.kill()
+        proc.wait()
+        injected = case.read()
+        action = "SIGKILL"
+    print(f"{action} {name} ({mode})")
+
+    # What the victim last did, as the probe saw it.
+    def last_cycle(rows, kind, cond=lambda r: True):
+        c = [int(r[2]) for r in rows[kind] if cond(r)]
+        return max(c) if c else None
+
+    outcome, periods, bound = "", None, None
+    if victim in ("observer",):
+        last = last_cycle(injected, "E")
+        rows = case.wait_until(lambda r: any(s[4] == "pid" and int(s[2]) > last for s in r["S"]), 30,
+                               "a switch to pid")
+        sw = first(rows["S"], lambda s: s[4] == "pid" and int(s[2]) > last)
+        periods, bound = int(sw[2]) - last, N + 2
+        time.sleep(1.0)
+        rows = case.read()
+        end = rows["S"][-1]
+        if int(end[3]) != RUNNING or end[4] != "pid":
+            fail(f"not RUNNING on pid at the end: {end}")
+        if int(end[6]) != 0:
+            fail("observer_available still true")
+        outcome = "switch to pid (observer lost), RUNNING"
+    elif victim in ("active", "fallback"):
+        vid = "dsftsc_feso" if victim == "active" else "pid"
+        last = last_cycle(injected, "O", lambda o: o[3] == vid)
+        if victim == "active":
+            rows = case.wait_until(lambda r: any(s[4] == "pid" and int(s[2]) > last for s in r["S"]),
+                                   30, "a switch to pid")
+            sw = first(rows["S"], lambda s: s[4] == "pid" and int(s[2]) > last)
+            outcome = "switch to pid (watchdog), RUNNING"
+        else:
+            rows = case.wait_until(
+                lambda r: any(int(s[5]) == 0 and int(s[2]) > last for s in r["S"]), 30,
+                "fallback_available false")
+            sw = first(rows["S"], lambda s: int(s[5]) == 0 and int(s[2]) > last)
+            outcome = "fallback_available false, dsftsc_feso RUNNING"
+        periods, bound = int(sw[2]) - last, N + 2
+        time.sleep(1.0)
+        end = case.read()["S"][-1]
+        want = "pid" if victim == "active" else "dsftsc_feso"
+        if int(end[3]) != RUNNING or end[4] != want:
+            fail(f"not RUNNING on {want} at the end: {end}")
+    elif victim == "recorder":
+        last = last_cycle(injected, "S")
+        time.sleep(2.0)
+        rows = case.read()
+        after = [s for s in rows["S"] if int(s[2]) > last]
+        if len(after) < 100:
+            fail(f"only {len(after)} statuses after the recorder's death")
+        if any(int(s[3]) != RUNNING or s[4] != "dsftsc_feso" for s in after):
+            fail("the recorder's death changed the state or the controller")
+        outcome, periods, bound = "no effect, RUNNING", 0, 0
+    elif victim in ("supervisor", "stop_supervisor"):
+        last = last_cycle(injected, "C")
+        rows = case.wait_until(
+            lambda r: any(int(x[5]) == 1 and int(x[2]) > last for x in r["R"]), 30,
+            "the rig's safe stop")
+        latch = first(rows["R"], lambda x: int(x[5]) == 1 and int(x[2]) > last)
+        if "commands lost" not in latch[6]:
+            fail(f"safe stop reason: {latch[6]}")
+        periods, bound = int(latch[2]) - last, T + 2
+        rows = case.wait_until(
+            lambda r: any(int(x[2]) > int(latch[2]) + Q + 2 for x in r["R"]), 30,
+            "the end of the quick stop's time bound")
+        late = [x for x in rows["R"] if int(x[2]) > int(latch[2]) + Q + 1]
+        if any(float(x[4]) != 0.0 for x in late):
+            fail("current after the quick stop's bound")
+        if any(int(x[5]) != 1 for x in late):
+            fail("the safe stop released by itself")
+        outcome = f"rig quick stop, latched ({latch[6]})"
+        if victim == "stop_supervisor":
+            # Back from the freeze, the supervisor must not command again.
+            rows = case.wait_until(
+                lambda r: any(int(s[3]) == FAULT for s in r["S"] if int(s[2]) > last), 30,
+                "the supervisor's FAULT after the freeze")
+            fault = first(rows["S"], lambda s: int(s[3]) == FAULT and int(s[2]) > last)
+            time.sleep(1.0)
+            rows = case.read()
+            if any(int(c[4]) == 1 for c in rows["C"] if int(c[2]) > int(fault[2])):
+                fail("the supervisor enabled the drive after its freeze")
+            outcome += f"; supervisor FAULT ({fault[9]})"
+    elif victim in ("rig", "stop_rig"):
+        last = last_cycle(injected, "R")
+        rows = case.wait_until(lambda r: any(int(s[3]) == FAULT for s in r["S"]), 30,
+                               "the supervisor's FAULT")
+        fault = first(rows["S"], lambda s: int(s[3]) == FAULT)
+        if "rig" not in fault[9]:
+            fail(f"fault reason: {fault[9]}")
+        periods, bound = int(fault[2]) - last, N + 2
+        time.sleep(1.0)
+        rows = case.read()
+        if any(int(c[4]) == 1 for c in rows["C"] if int(c[2]) > int(fault[2])):
+            fail("the drive was enabled after the FAULT")
+        if victim == "stop_rig":
+            late = [x for x in rows["R"] if int(x[2]) > last + T + Q + 2]
+            if any(float(x[4]) != 0.0 for x in late):
+                fail("current after the rig came back from its freeze")
+        outcome = f"supervisor FAULT ({fault[9]})"
+    else:
+        fail(f"unknown victim {victim}")
+
+    rows = case.read()
+    top = max((abs(float(x[3])) for x in rows["R"]), default=0.0)
+    if top > HARD_SPEED:
+        fail(f"motor speed {top:.1f} rad/s above 110 % of the limit ({HARD_SPEED:.1f})")
+    if periods is not None and bound and periods > bound:
+        fail(f"{periods} periods to the outcome, bound {bound}")
+    survivors, bad = case.stop_survivors()
+    if bad:
+        case.dump()
+        fail("; ".join(bad))
+    print(f"outcome: {outcome}")
+    print(f"periods to it: {periods} (bound {bound}); max |motor speed| {top:.1f} rad/s "
+          f"(110 % of the limit: {HARD_SPEED:.1f})")
+    print(f"survivors exited 0 on SIGTERM: {', '.join(survivors)}")
+    results = os.environ.get("SERVO_FAULT_RESULTS")
+    if results:
+        with open(results, "a") as f:
+            f.write(json.dumps({"victim": victim, "mode": mode, "action": action_of(victim),
+                                "outcome": outcome, "periods": periods, "bound": bound,
+                                "max_speed_rad_s": round(top, 1)}) + "\n")
+    print("PASS")
+
+
+def action_of(victim):
+    return "SIGSTOP 2 s" if victim.startswith("stop_") else "SIGKILL"
+
+
+if __name__ == "__main__":
+    main()
