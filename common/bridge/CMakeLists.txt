@@ -5,6 +5,7 @@ add_library(servo_bridge STATIC
   control_conversions.cpp
   experiment_trace.cpp
   git_revision.cpp
+  trace_file.cpp
   trace_session.cpp
 )
 target_include_directories(servo_bridge PUBLIC ${SERVO_SOURCE_DIR}/common)

@@ -19,15 +19,6 @@ namespace {
 // The IDL's string<32>.
 constexpr std::size_t kControllerIdCapacity = 32;
 
-std::size_t largest_message() {
-  return std::max({CdrCodec<servo::RigState>::max_size(), CdrCodec<servo::Reference>::max_size(),
-                   CdrCodec<servo::DisturbanceEstimate>::max_size(),
-                   CdrCodec<servo::ControllerOutput>::max_size(),
-                   CdrCodec<servo::DriveCommand>::max_size(),
-                   CdrCodec<servo::SupervisorStatus>::max_size(),
-                   CdrCodec<servo::OperatorCommand>::max_size()});
-}
-
 trace::SchemaId add_schema(trace::TraceRecorder& recorder, const char* type_name) {
   const char* text = servo::idl::schema_text(type_name);
   if (text == nullptr) throw std::logic_error(std::string("no IDL text for ") + type_name);
@@ -48,6 +39,15 @@ std::string read_text(const std::string& path) {
 }
 
 }  // namespace
+
+std::size_t largest_message_size() {
+  return std::max({CdrCodec<servo::RigState>::max_size(), CdrCodec<servo::Reference>::max_size(),
+                   CdrCodec<servo::DisturbanceEstimate>::max_size(),
+                   CdrCodec<servo::ControllerOutput>::max_size(),
+                   CdrCodec<servo::DriveCommand>::max_size(),
+                   CdrCodec<servo::SupervisorStatus>::max_size(),
+                   CdrCodec<servo::OperatorCommand>::max_size()});
+}
 
 std::uint64_t to_nanoseconds(double seconds) noexcept {
   if (!std::isfinite(seconds) || seconds <= 0.0) return 0;
@@ -93,7 +93,7 @@ TraceSession::TraceSession(trace::TraceRecorder& recorder, std::vector<std::stri
   channels_.operator_command =
       add_channel(add_schema(recorder_, type_names::kOperatorCommand), topics::kOperatorCommand);
 
-  buffer_.resize(largest_message());
+  buffer_.resize(largest_message_size());
 }
 
 TraceSession::~TraceSession() = default;

@@ -70,6 +70,9 @@ struct RunMetadata {
   std::string git_directory = ".";
 };
 
+// The largest wire CDR of any servo message: what one record() may encode.
+std::size_t largest_message_size();
+
 // Seconds to integer nanoseconds, rounded; negative and non-finite times become 0.
 std::uint64_t to_nanoseconds(double seconds) noexcept;
 

@@ -30,8 +30,7 @@
 #include <thread>
 #include <vector>
 
-#include "bridge/cdr_codec.h"
-#include "bridge/experiment_trace.h"
+#include "bridge/trace_file.h"
 #include "bridge/trace_session.h"
 #include "dds/participant.h"
 #include "experiment/experiment_config.h"
@@ -44,20 +43,14 @@
 #include "service/heartbeat.h"
 #include "service/realtime_process.h"
 #include "service/system_config.h"
+#include "service/system_trace_metadata.h"
 #include "trace/trace_recorder.h"
-
-#ifndef SERVO_VERSION
-#define SERVO_VERSION "0.0.0"
-#endif
 
 namespace servo::recorder {
 namespace {
 
-constexpr char kMcapSuffix[] = ".mcap";
 // What the recorder saw on the bus, written at the end of the recording.
 constexpr char kRecorderMetadata[] = "servo.recorder";
-// A whole second of the 1 kHz bus, every topic, several times over.
-constexpr std::size_t kQueueCapacity = 16384;
 
 struct Options {
   std::string system, experiment, out;
@@ -100,55 +93,21 @@ Options parse(int argc, char** argv) {
   return o;
 }
 
-std::string stem_of(const std::string& path) {
-  const std::string suffix(kMcapSuffix);
-  if (path.size() > suffix.size() &&
-      path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0)
-    return path.substr(0, path.size() - suffix.size());
-  return path;
-}
-
-std::size_t largest_message() {
-  return std::max({bridge::CdrCodec<RigState>::max_size(), bridge::CdrCodec<Reference>::max_size(),
-                   bridge::CdrCodec<DisturbanceEstimate>::max_size(),
-                   bridge::CdrCodec<ControllerOutput>::max_size(),
-                   bridge::CdrCodec<DriveCommand>::max_size(),
-                   bridge::CdrCodec<SupervisorStatus>::max_size(),
-                   bridge::CdrCodec<OperatorCommand>::max_size()});
-}
-
+// The shared servo trace file, with this command line's chunk size and rotation.
 trace::TraceRecorderOptions recorder_options(const Options& o) {
-  trace::TraceRecorderOptions options;
-  options.output_stem = stem_of(o.out);
-  options.writer.library_version = SERVO_VERSION;
+  trace::TraceRecorderOptions options = bridge::trace_file_options(o.out);
   if (o.chunk_kb > 0.0)
     options.writer.chunk_size =
         std::max<std::size_t>(1024, static_cast<std::size_t>(o.chunk_kb * 1024));
   options.max_file_bytes = static_cast<std::uint64_t>(o.max_file_mb * 1024.0 * 1024.0);
   options.max_file_duration_ns = bridge::to_nanoseconds(o.max_file_s);
-  options.queue_capacity = kQueueCapacity;
-  options.max_sample_bytes = std::max<std::size_t>(512, largest_message());
-  options.threading = trace::WriterThreading::kBackgroundThread;
   return options;
 }
 
-// The experiment's files and rig (as servo-experiment records them), plus the system file, the
-// services' own configs, and how this recording was made.
+// The system's run metadata, and how this recording rotates.
 bridge::RunMetadata metadata_for(const service::SystemConfig& system,
                                  const experiment::ExperimentConfig& e, const Options& o) {
-  bridge::RunMetadata metadata = bridge::run_metadata(e);
-  metadata.config_files.push_back({"system", system.file});
-  metadata.config_files.push_back({"rig_service", system.rig_config});
-  metadata.config_files.push_back({"observer_service", system.observer_config});
-  metadata.config_files.push_back({"controller_service", system.controller_config});
-  for (const auto& [id, file] : system.controller_configs)
-    metadata.config_files.push_back({"controller_service_" + id, file});
-  metadata.config_files.push_back({"supervisor_service", system.supervisor_config});
-  metadata.config_files.push_back({"dds_profile", system.dds_profile});
-  metadata.run["recorder"] = "servo-recorder";
-  metadata.run["mode"] =
-      system.mode == service::SystemConfig::Mode::kLockstep ? "lockstep" : "realtime";
-  metadata.run["log_time"] = "the sample's time_s";
+  bridge::RunMetadata metadata = service::system_run_metadata(system, e, "servo-recorder");
   metadata.run["max_file_mb"] = std::to_string(o.max_file_mb);
   metadata.run["max_file_s"] = std::to_string(o.max_file_s);
   return metadata;
@@ -158,20 +117,6 @@ std::string join(const std::vector<std::string>& items) {
   std::string out;
   for (const auto& item : items) out += (out.empty() ? "" : ",") + item;
   return out;
-}
-
-// The first file takes the requested name; rotated files keep theirs. Returns the final names.
-std::vector<std::string> rename_first(const std::vector<std::string>& files,
-                                      const std::string& out) {
-  std::vector<std::string> names = files;
-  if (names.empty()) return names;
-  std::error_code failure;
-  std::filesystem::rename(names.front(), out, failure);
-  if (failure)
-    throw std::runtime_error("cannot rename " + names.front() + " to " + out + ": " +
-                             failure.message());
-  names.front() = out;
-  return names;
 }
 
 std::uint64_t total_bytes(const std::vector<std::string>& files) {
@@ -216,9 +161,6 @@ int run(int argc, char** argv) {
   }
   runtime::install_stop_signal_handlers();
 
-  const std::filesystem::path parent = std::filesystem::path(opt.out).parent_path();
-  std::error_code dir_failure;
-  if (!parent.empty()) std::filesystem::create_directories(parent, dir_failure);
   trace::TraceRecorder recorder(recorder_options(opt));
   std::vector<std::string> files;
   trace::TraceCounters written;
@@ -311,7 +253,7 @@ int run(int argc, char** argv) {
     return 1;
   }
   try {
-    files = rename_first(recorder.files(), opt.out);
+    files = bridge::rename_first_file(recorder.files(), opt.out);
   } catch (const std::exception& ex) {
     spdlog::error("servo-recorder: {}", ex.what());
     return 1;
