@@ -1,6 +1,8 @@
 # Interoperability: traces written by servo_trace, checked by Foxglove's own TypeScript readers.
 add_executable(servo-trace-selftest trace_selftest.cpp)
-target_link_libraries(servo-trace-selftest PRIVATE servo_trace servo_warnings)
+# service/command_line.h is header-only (CLI11): the servo command-line convention without DDS.
+target_link_libraries(servo-trace-selftest
+  PRIVATE servo_trace CLI11::CLI11 nlohmann_json::nlohmann_json servo_warnings)
 
 find_program(SERVO_NODE_EXECUTABLE node)
 find_program(SERVO_NPM_EXECUTABLE npm)

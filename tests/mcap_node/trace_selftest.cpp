@@ -21,11 +21,15 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <map>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
+#include "service/command_line.h"
 #include "trace/trace_recorder.h"
 
 namespace {
@@ -156,51 +160,36 @@ struct Arguments {
   std::uint64_t max_seconds = 60;
 };
 
-[[noreturn]] void usage(const char* problem) {
-  std::fprintf(stderr,
-               "servo-trace-selftest: %s\n"
-               "usage: servo-trace-selftest write STEM [--compression zstd|lz4|none] "
-               "[--cycles N] [--chunk-size B] [--max-file-bytes B]\n"
-               "       servo-trace-selftest slow STEM [--period-us US] [--max-seconds S] "
-               "[--chunk-size B]\n",
-               problem);
-  std::exit(2);
-}
-
 Arguments parseArguments(int argc, char** argv) {
-  if (argc < 3) usage("missing mode or STEM");
   Arguments arguments;
-  arguments.mode = argv[1];
-  arguments.stem = argv[2];
-  for (int i = 3; i < argc; i += 2) {
-    if (i + 1 >= argc) usage("option without value");
-    const std::string option = argv[i];
-    const std::string value = argv[i + 1];
-    if (option == "--compression") {
-      if (value == "zstd") {
-        arguments.compression = Compression::kZstd;
-      } else if (value == "lz4") {
-        arguments.compression = Compression::kLz4;
-      } else if (value == "none") {
-        arguments.compression = Compression::kNone;
-      } else {
-        usage("unknown compression");
-      }
-    } else if (option == "--cycles") {
-      arguments.cycles = std::stoull(value);
-    } else if (option == "--chunk-size") {
-      arguments.chunk_size = std::stoull(value);
-    } else if (option == "--max-file-bytes") {
-      arguments.max_file_bytes = std::stoull(value);
-    } else if (option == "--period-us") {
-      arguments.period_us = std::stoull(value);
-    } else if (option == "--max-seconds") {
-      arguments.max_seconds = std::stoull(value);
-    } else {
-      usage("unknown option");
-    }
+  CLI::App app{"Writes MCAP traces through TraceRecorder for the Node.js checks.",
+               "servo-trace-selftest"};
+  app.require_subcommand(1);
+  CLI::App* write = app.add_subcommand(
+      "write",
+      "records N cycles, then closes; prints each file written and leaves STEM.expected.json "
+      "and STEM.expected.csv");
+  CLI::App* slow = app.add_subcommand(
+      "slow",
+      "records one cycle a period until SIGTERM/SIGINT (closes, exit 0) or max-seconds "
+      "(exit 4, unclosed)");
+  for (CLI::App* mode : {write, slow}) {
+    mode->add_option("STEM", arguments.stem, "the files' stem")->required();
+    mode->add_option("--chunk-size", arguments.chunk_size, "uncompressed chunk size")
+        ->type_name("B");
   }
-  if (arguments.mode != "write" && arguments.mode != "slow") usage("unknown mode");
+  const std::map<std::string, Compression> compressions{
+      {"zstd", Compression::kZstd}, {"lz4", Compression::kLz4}, {"none", Compression::kNone}};
+  write->add_option("--compression", arguments.compression, "chunk compression")
+      ->transform(CLI::CheckedTransformer(compressions));
+  write->add_option("--cycles", arguments.cycles, "cycles to record")->type_name("N");
+  write->add_option("--max-file-bytes", arguments.max_file_bytes, "rotate past B bytes")
+      ->type_name("B");
+  slow->add_option("--period-us", arguments.period_us, "period")->type_name("US");
+  slow->add_option("--max-seconds", arguments.max_seconds, "give up after S seconds")
+      ->type_name("S");
+  servo::service::parse_or_exit(app, argc, argv);
+  arguments.mode = write->parsed() ? "write" : "slow";
   return arguments;
 }
 
@@ -280,11 +269,10 @@ int writeMode(const Arguments& arguments) {
     return 1;
   }
 
-  std::FILE* counts = std::fopen((arguments.stem + ".expected.json").c_str(), "w");
-  if (counts == nullptr) return 1;
-  std::fprintf(counts, "{\"/servo/sample\": %" PRIu64 ", \"/servo/rig_state\": %" PRIu64 "}\n",
-               sample_count, rig_state_count);
-  std::fclose(counts);
+  std::ofstream counts(arguments.stem + ".expected.json");
+  counts << nlohmann::json{{"/servo/sample", sample_count}, {"/servo/rig_state", rig_state_count}}
+         << '\n';
+  if (!counts) return 1;
   for (const std::string& file : recorder.files()) std::printf("%s\n", file.c_str());
   return 0;
 }
