@@ -3,6 +3,9 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <memory>
+#include <sstream>
+#include <utility>
 
 #include "service/command_line.h"
 
@@ -27,93 +30,58 @@ std::optional<Command> command_of(const std::string& word) {
   return std::nullopt;
 }
 
-constexpr const char* kToolUsage =
-    "usage: servoctl [--system SYSTEM.yaml] [--timeout S] [--discovery-timeout S]\n"
-    "                COMMAND [ARGS]\n"
-    "       servoctl COMMAND --help\n"
-    "The operator's tool for a running servo system (servo-launch, systemd units, or\n"
-    "services started by hand): reads the supervisor's status and the services'\n"
-    "heartbeats, sends operator commands, prints topics. It joins the system's DDS\n"
-    "domain ($SERVO_DDS_DOMAIN, else the profile's) through the loopback-only profile\n"
-    "the system file names.\n"
-    "\n"
-    "commands:\n"
-    "  status [--watch]   the supervisor's state, active controller, counters, latency\n"
-    "  arm                IDLE -> ARMED (drive enabled, no current)\n"
-    "  start              ARMED -> RUNNING (the active controller drives)\n"
-    "  disarm             any state but FAULT -> IDLE\n"
-    "  reset              FAULT -> IDLE, once the fault's cause has cleared\n"
-    "  switch ID          make controller ID the active one (from the next cycle)\n"
-    "  echo TOPIC [--count N]  print a topic's samples, one line each\n"
-    "  list               the running services, from their heartbeats\n"
-    "  help [COMMAND]     this text, or a command's\n"
-    "\n"
-    "options:\n"
-    "  --system FILE   the system file: mode (lockstep: reliable, realtime: best\n"
-    "                  effort operator commands), controllers, DDS profile\n"
-    "                  (default config/system/sim_lockstep.yaml)\n"
-    "  --timeout S     how long each bounded wait lasts once the peers are discovered\n"
-    "                  (defaults: status 2 s, commands 3 s, list 1 s, echo unbounded)\n"
-    "  --discovery-timeout S\n"
-    "                  how long DDS discovery of the supervisor (status, commands) or\n"
-    "                  of the system's services (list) may take first (default 5 s: a\n"
-    "                  peer can take up to ~3 s, its next periodic announcement)\n"
-    "  -h, --help      usage, of the tool or of COMMAND\n"
-    "\n"
-    "Results go to stdout, errors to stderr. Exit status: 0 done; 1 nothing arrived, or\n"
-    "the command was refused or not confirmed in time; 2 bad command line or system\n"
-    "file; 130/143 interrupted (SIGINT/SIGTERM) before the command finished (status\n"
-    "--watch and echo without --count end with 0 on a signal).\n";
+// The prose of the usage texts; their usage lines and option lists are CLI11's options.
+constexpr const char* kToolDescription =
+    "The operator's tool for a running servo system (servo-launch, systemd units, or services "
+    "started by hand): reads the supervisor's status and the services' heartbeats, sends "
+    "operator commands, prints topics. It joins the system's DDS domain ($SERVO_DDS_DOMAIN, "
+    "else the profile's) through the loopback-only profile the system file names.";
 
-constexpr const char* kStatusUsage =
-    "usage: servoctl [--system FILE] [--timeout S] status [--watch]\n"
-    "Waits up to S seconds (default 2) for a servo::SupervisorStatus on\n"
-    "servo/supervisor/status and prints the newest: state, active controller, current\n"
-    "and speed limit hits, rejected samples, trips, switches, fault reason, the rig's\n"
-    "deadline misses and the command latency min/median/p99/max (real-time mode).\n"
-    "Exits 1 when none arrives, saying what the heartbeats show (supervisor absent, not\n"
-    "ready, or waiting for a rig that has stopped).\n"
-    "  --watch   print the newest status every 0.5 s until SIGINT/SIGTERM (exit 0)\n";
+constexpr const char* kToolFooter =
+    "Results go to stdout, errors to stderr. Exit status: 0 done; 1 nothing arrived, or the "
+    "command was refused or not confirmed in time; 2 bad command line or system file; 130/143 "
+    "interrupted (SIGINT/SIGTERM) before the command finished (status --watch and echo without "
+    "--count end with 0 on a signal).";
 
-constexpr const char* kArmUsage =
-    "usage: servoctl [--system FILE] [--timeout S] arm\n"
-    "Asks the supervisor to go from IDLE to ARMED (OPERATOR_ARM) and waits up to S\n"
-    "seconds (default 3) for a SupervisorStatus that shows ARMED. Refused (exit 1)\n"
-    "unless the supervisor is IDLE; already ARMED is success.\n";
+constexpr const char* kStatusText =
+    "Waits up to S seconds (default 2) for a servo::SupervisorStatus on servo/supervisor/status "
+    "and prints the newest: state, active controller, current and speed limit hits, rejected "
+    "samples, trips, switches, fault reason, the rig's deadline misses and the command latency "
+    "min/median/p99/max (real-time mode). Exits 1 when none arrives, saying what the heartbeats "
+    "show (supervisor absent, not ready, or waiting for a rig that has stopped).";
 
-constexpr const char* kStartUsage =
-    "usage: servoctl [--system FILE] [--timeout S] start\n"
-    "Asks the supervisor to go from ARMED to RUNNING (OPERATOR_START): the active\n"
-    "controller drives from the next cycle. Waits up to S seconds (default 3) for a\n"
-    "status that shows RUNNING. Refused (exit 1) unless ARMED; already RUNNING is\n"
-    "success.\n";
+constexpr const char* kArmText =
+    "Asks the supervisor to go from IDLE to ARMED (OPERATOR_ARM) and waits up to S seconds "
+    "(default 3) for a SupervisorStatus that shows ARMED. Refused (exit 1) unless the supervisor "
+    "is IDLE; already ARMED is success.";
 
-constexpr const char* kDisarmUsage =
-    "usage: servoctl [--system FILE] [--timeout S] disarm\n"
-    "Asks the supervisor to go to IDLE at once (OPERATOR_DISARM): no current, drive\n"
-    "disabled. Waits up to S seconds (default 3) for a status that shows IDLE.\n"
-    "Refused (exit 1) in FAULT: use `servoctl reset`.\n";
+constexpr const char* kStartText =
+    "Asks the supervisor to go from ARMED to RUNNING (OPERATOR_START): the active controller "
+    "drives from the next cycle. Waits up to S seconds (default 3) for a status that shows "
+    "RUNNING. Refused (exit 1) unless ARMED; already RUNNING is success.";
 
-constexpr const char* kResetUsage =
-    "usage: servoctl [--system FILE] [--timeout S] reset\n"
-    "Asks the supervisor to clear a FAULT (OPERATOR_RESET_FAULT): FAULT -> IDLE, only\n"
-    "once the fault's cause has cleared (the rig sample present, the speed within its\n"
-    "limit, the active controller's sample usable). Waits up to S seconds (default 3)\n"
-    "for a status that shows IDLE; exit 1 if the supervisor stays in FAULT. Refused\n"
-    "when there is no fault (ARMED, RUNNING); IDLE is success.\n";
+constexpr const char* kDisarmText =
+    "Asks the supervisor to go to IDLE at once (OPERATOR_DISARM): no current, drive disabled. "
+    "Waits up to S seconds (default 3) for a status that shows IDLE. Refused (exit 1) in FAULT: "
+    "use `servoctl reset`.";
 
-constexpr const char* kSwitchUsage =
-    "usage: servoctl [--system FILE] [--timeout S] switch ID\n"
-    "Asks the supervisor to make controller ID active (OPERATOR_SWITCH_CONTROLLER):\n"
-    "it drives from the next cycle, seeded with the current the motor has. ID must be\n"
-    "one of the system file's controllers. Waits up to S seconds (default 3) for a\n"
-    "status that names ID as active; already active is success.\n";
+constexpr const char* kResetText =
+    "Asks the supervisor to clear a FAULT (OPERATOR_RESET_FAULT): FAULT -> IDLE, only once the "
+    "fault's cause has cleared (the rig sample present, the speed within its limit, the active "
+    "controller's sample usable). Waits up to S seconds (default 3) for a status that shows "
+    "IDLE; exit 1 if the supervisor stays in FAULT. Refused when there is no fault (ARMED, "
+    "RUNNING); IDLE is success.";
 
-constexpr const char* kEchoUsage =
-    "usage: servoctl [--system FILE] [--timeout S] echo TOPIC [--count N]\n"
-    "Prints the samples of TOPIC, one line each, as field=value pairs (strings quoted\n"
-    "when they need it, enums by their IDL names, doubles in shortest round-trip form).\n"
-    "TOPIC is one of:\n"
+constexpr const char* kSwitchText =
+    "Asks the supervisor to make controller ID active (OPERATOR_SWITCH_CONTROLLER): it drives "
+    "from the next cycle, seeded with the current the motor has. ID must be one of the system "
+    "file's controllers. Waits up to S seconds (default 3) for a status that names ID as "
+    "active; already active is success.";
+
+// Kept as lines: the topic table is laid out by hand.
+constexpr const char* kEchoText =
+    "Prints the samples of TOPIC, one line each, as field=value pairs (strings quoted when they "
+    "need it, enums by their IDL names, doubles in shortest round-trip form). TOPIC is one of:\n"
     "  servo/rig/state               servo::RigState\n"
     "  servo/rig/command             servo::DriveCommand\n"
     "  servo/observer/estimate       servo::DisturbanceEstimate\n"
@@ -122,22 +90,17 @@ constexpr const char* kEchoUsage =
     "  servo/operator/command        servo::OperatorCommand\n"
     "  servo/service/status          servo::ServiceStatus\n"
     "  servo/controller/ID/output    servo::ControllerOutput\n"
-    "The reader is best effort: it never slows a lockstep system down, and drops\n"
-    "samples when the terminal cannot keep up.\n"
-    "  --count N   stop after N samples (default: until SIGINT/SIGTERM)\n"
-    "With --timeout S: stop after S seconds, exit 1 if fewer than N samples (with\n"
-    "--count) or none (without) arrived.\n";
+    "The reader is best effort: it never slows a lockstep system down, and drops samples when "
+    "the terminal cannot keep up. With --timeout S: stop after S seconds, exit 1 if fewer than "
+    "N samples (with --count) or none (without) arrived.";
 
-constexpr const char* kListUsage =
-    "usage: servoctl [--system FILE] [--timeout S] list\n"
-    "Listens S seconds (default 1) to the services' heartbeats (servo::ServiceStatus\n"
-    "on servo/service/status, every 200 ms) and prints one row a service: name, pid,\n"
-    "ready, cycle, deadline misses, detail; then the services the system file expects\n"
-    "that did not answer. Exits 1 when no service answered.\n";
+constexpr const char* kListText =
+    "Listens S seconds (default 1) to the services' heartbeats (servo::ServiceStatus on "
+    "servo/service/status, every 200 ms) and prints one row a service: name, pid, ready, cycle, "
+    "deadline misses, detail; then the services the system file expects that did not answer. "
+    "Exits 1 when no service answered.";
 
-constexpr const char* kHelpUsage =
-    "usage: servoctl help [COMMAND]\n"
-    "Prints the tool's usage, or COMMAND's.\n";
+constexpr const char* kHelpText = "Prints the tool's usage, or COMMAND's.";
 
 // CLI11 validators, in servoctl's words ("--timeout: '0' is not a positive number of seconds").
 bool is_seconds(const std::string& text) {
@@ -165,6 +128,235 @@ CLI::Validator refuse_unless(bool (*accept)(const std::string&), const char* wha
       "");
 }
 
+// servoctl's whole command line on CLI11, bound to `invocation` and `words`: the tool's options
+// (before or after the command), one subcommand a command with its own options and positional
+// words. Both the parser and every usage text are made from it.
+class CommandLine {
+ public:
+  CommandLine() {
+    app_.set_help_flag();  // --help is a plain flag: `COMMAND --help` needs no arguments
+    app_.require_subcommand(0, 1);
+    app_.footer(kToolFooter);
+    app_.add_option("--system", invocation.system,
+                    "the system file: mode (lockstep: reliable, realtime: best effort operator "
+                    "commands), controllers, DDS profile (default " +
+                        std::string(kDefaultSystem) + ")")
+        ->type_name("FILE")
+        ->check(refuse_unless([](const std::string& t) { return !t.empty(); }, "a file"));
+    app_.add_option_function<double>(
+            "--timeout", [this](double s) { invocation.timeout_s = s; },
+            "how long each bounded wait lasts once the peers are discovered (defaults: status "
+            "2 s, commands 3 s, list 1 s, echo unbounded)")
+        ->type_name("S")
+        ->check(refuse_unless(is_seconds, "a positive number of seconds"));
+    app_.add_option("--discovery-timeout", invocation.discovery_timeout_s,
+                    "how long DDS discovery of the supervisor (status, commands) or of the "
+                    "system's services (list) may take first (default 5 s: a peer can take up "
+                    "to ~3 s, its next periodic announcement)")
+        ->type_name("S")
+        ->check(refuse_unless(is_seconds, "a positive number of seconds"));
+    app_.add_flag("-h,--help", invocation.help, "usage, of the tool or of COMMAND");
+
+    CLI::App* status = add(Command::kStatus,
+                           "the supervisor's state, active controller, "
+                           "counters, latency",
+                           kStatusText);
+    status->add_flag("--watch", invocation.watch,
+                     "print the newest status every 0.5 s until SIGINT/SIGTERM (exit 0)");
+    add(Command::kArm, "IDLE -> ARMED (drive enabled, no current)", kArmText);
+    add(Command::kStart, "ARMED -> RUNNING (the active controller drives)", kStartText);
+    add(Command::kDisarm, "any state but FAULT -> IDLE", kDisarmText);
+    add(Command::kReset, "FAULT -> IDLE, once the fault's cause has cleared", kResetText);
+    add(Command::kSwitch, "make controller ID the active one (from the next cycle)", kSwitchText)
+        ->add_option("ID", words, "a controller of the system file")
+        ->type_name("ID");
+    CLI::App* echo = add(Command::kEcho, "print a topic's samples, one line each", kEchoText);
+    echo->add_option("TOPIC", words, "the topic")->type_name("TOPIC");
+    echo->add_option_function<long>(
+            "--count", [this](long n) { invocation.count = n; },
+            "stop after N samples (default: until SIGINT/SIGTERM)")
+        ->type_name("N")
+        ->check(refuse_unless(is_count, "a positive whole number"));
+    add(Command::kList, "the running services, from their heartbeats", kListText);
+    add(Command::kHelp, "this text, or a command's", kHelpText)
+        ->add_option("COMMAND", words, "the command")
+        ->type_name("[COMMAND]");
+  }
+  CommandLine(const CommandLine&) = delete;
+  CommandLine& operator=(const CommandLine&) = delete;
+
+  // The command CLI11 got to (also when the parse failed after it): kNone when none.
+  Command parsed_command() const {
+    for (const auto& [command, sub] : commands_)
+      if (sub->parsed()) return command;
+    return Command::kNone;
+  }
+
+  std::string usage(Command command) const {
+    std::ostringstream out;
+    const CLI::App* sub = find(command);
+    if (sub == nullptr) {
+      std::vector<std::string> pieces = option_pieces(app_);
+      pieces.push_back("COMMAND [ARGS]");
+      out << usage_line(pieces) << "       servoctl COMMAND --help\n"
+          << wrapped(app_.get_description(), 0) << "\ncommands:\n";
+      for (const auto& entry : commands_)
+        out << item(command_synopsis(*entry.second), entry.second->get_description());
+      out << "\noptions:\n";
+      for (const CLI::Option* o : app_.get_options())
+        out << item(option_synopsis(*o), o->get_description());
+      out << '\n' << wrapped(app_.get_footer(), 0);
+      return out.str();
+    }
+    std::vector<std::string> pieces;  // help needs no tool option
+    if (command != Command::kHelp) pieces = option_pieces(app_);
+    for (std::string& piece : command_pieces(*sub)) pieces.push_back(std::move(piece));
+    out << usage_line(pieces) << wrapped(sub->get_footer(), 0);
+    bool options = false;
+    for (const CLI::Option* o : sub->get_options()) {
+      if (!o->nonpositional()) continue;
+      if (!options) out << "\noptions:\n";
+      options = true;
+      out << item(option_synopsis(*o), o->get_description());
+    }
+    return out.str();
+  }
+
+  CLI::App& app() { return app_; }
+
+  Invocation invocation;
+  std::vector<std::string> words;  // the command's positional arguments
+
+ private:
+  static constexpr std::size_t kWidth = 80;
+  static constexpr std::size_t kItemColumn = 20;
+
+  CLI::App* add(Command command, const char* summary, const char* text) {
+    CLI::App* sub = app_.add_subcommand(command_name(command), summary);
+    sub->fallthrough();  // the tool's options after the command too
+    sub->footer(text);
+    commands_.emplace_back(command, sub);
+    return sub;
+  }
+
+  const CLI::App* find(Command command) const {
+    for (const auto& [c, sub] : commands_)
+      if (c == command) return sub;
+    return nullptr;
+  }
+
+  // "--timeout S", "-h, --help", "--watch".
+  static std::string option_synopsis(const CLI::Option& o) {
+    std::string names;
+    for (const std::string& s : o.get_snames()) names += "-" + s + ", ";
+    for (const std::string& l : o.get_lnames()) names += "--" + l + ", ";
+    names.resize(names.size() - 2);
+    return o.get_type_name().empty() ? names : names + ' ' + o.get_type_name();
+  }
+
+  // "[--system FILE]", "[--timeout S]", ...: the options but --help.
+  static std::vector<std::string> option_pieces(const CLI::App& app) {
+    std::vector<std::string> pieces;
+    for (const CLI::Option* o : app.get_options()) {
+      if (!o->nonpositional() || o->check_lname("help")) continue;
+      pieces.push_back("[--" + o->get_lnames().front() +
+                       (o->get_type_name().empty() ? "" : " " + o->get_type_name()) + "]");
+    }
+    return pieces;
+  }
+
+  // "echo TOPIC", "[--count N]": the command stays with its arguments on one line.
+  static std::vector<std::string> command_pieces(const CLI::App& sub) {
+    std::vector<std::string> pieces{sub.get_name()};
+    for (const CLI::Option* o : sub.get_options())
+      if (o->get_positional()) pieces.front() += ' ' + o->get_type_name();
+    for (std::string& piece : option_pieces(sub)) pieces.push_back(std::move(piece));
+    return pieces;
+  }
+
+  static std::string command_synopsis(const CLI::App& sub) {
+    std::string out;
+    for (const std::string& piece : command_pieces(sub)) out += (out.empty() ? "" : " ") + piece;
+    return out;
+  }
+
+  // "usage: servoctl PIECE ...", broken between pieces to fit kWidth.
+  static std::string usage_line(const std::vector<std::string>& pieces) {
+    const std::string start = "usage: servoctl";
+    std::string out = start;
+    std::size_t column = out.size();
+    for (const std::string& piece : pieces) {
+      if (column + 1 + piece.size() > kWidth) {
+        out += '\n' + std::string(start.size(), ' ');
+        column = start.size();
+      }
+      out += ' ' + piece;
+      column += 1 + piece.size();
+    }
+    return out + '\n';
+  }
+
+  // Words filled to kWidth, every line indented by `indent`; a line that starts with spaces in
+  // `text` (a table row) is kept as it stands.
+  static std::string wrapped(const std::string& text, std::size_t indent) {
+    std::string out;
+    std::istringstream lines(text);
+    std::string line;
+    while (std::getline(lines, line)) {
+      if (line.rfind("  ", 0) == 0) {
+        out += std::string(indent, ' ') + line + '\n';
+        continue;
+      }
+      std::istringstream words(line);
+      std::string word, current;
+      while (words >> word) {
+        if (!current.empty() && indent + current.size() + 1 + word.size() > kWidth) {
+          out += std::string(indent, ' ') + current + '\n';
+          current.clear();
+        }
+        current += (current.empty() ? "" : " ") + word;
+      }
+      if (!current.empty()) out += std::string(indent, ' ') + current + '\n';
+    }
+    return out;
+  }
+
+  // "  NAME   description", the description wrapped in its column (on the next line when NAME
+  // is too long for it).
+  static std::string item(const std::string& name, const std::string& description) {
+    std::string body = wrapped(description, kItemColumn);
+    std::string head = "  " + name;
+    if (head.size() + 1 > kItemColumn || body.empty()) return head + '\n' + body;
+    return head + body.substr(head.size());
+  }
+
+  CLI::App app_{kToolDescription, "servoctl"};
+  std::vector<std::pair<Command, CLI::App*>> commands_;
+};
+
+// Why the parse failed, in servoctl's words: a word or option CLI11 did not expect is named
+// with what it would have belonged to.
+std::string failure_reason(CommandLine& line, const CLI::ParseError& e) {
+  if (dynamic_cast<const CLI::ExtrasError*>(&e) == nullptr)
+    return service::parse_failure(line.app(), e);
+  const std::vector<std::string> extras = line.app().remaining(true);
+  if (extras.empty()) return e.what();
+  const std::string& first = extras.front();
+  const Command command = line.parsed_command();
+  if (first.size() > 1 && first[0] == '-') {
+    // An option of another command ("list --watch"), or of none.
+    for (const auto& entry : kCommands) {
+      const CLI::App* sub = line.app().get_subcommand(entry.name);
+      for (const CLI::Option* o : sub->get_options())
+        if (o->nonpositional() && o->check_name(first.substr(0, first.find('='))))
+          return first.substr(0, first.find('=')) + " belongs to " + entry.name;
+    }
+    return "unknown option " + first;
+  }
+  if (command == Command::kNone) return "unknown command '" + first + "'";
+  return std::string(command_name(command)) + " takes no argument ('" + first + "')";
+}
+
 }  // namespace
 
 const char* command_name(Command command) {
@@ -173,105 +365,60 @@ const char* command_name(Command command) {
   return "";
 }
 
-std::string usage(Command command) {
-  switch (command) {
-    case Command::kNone:
-      return kToolUsage;
-    case Command::kHelp:
-      return kHelpUsage;
-    case Command::kStatus:
-      return kStatusUsage;
-    case Command::kArm:
-      return kArmUsage;
-    case Command::kStart:
-      return kStartUsage;
-    case Command::kDisarm:
-      return kDisarmUsage;
-    case Command::kReset:
-      return kResetUsage;
-    case Command::kSwitch:
-      return kSwitchUsage;
-    case Command::kEcho:
-      return kEchoUsage;
-    case Command::kList:
-      return kListUsage;
-  }
-  return kToolUsage;
-}
+std::string usage(Command command) { return CommandLine().usage(command); }
 
 ParseResult parse_command_line(const std::vector<std::string>& args) {
   ParseResult r;
-  Invocation& inv = r.invocation;
-  std::vector<std::string> words;  // the command and its positional arguments
-  auto fail = [&](const std::string& why) {
+  CommandLine line;
+  // The result: `why` empty for a good command line.
+  auto finish = [&](const std::string& why) {
+    r.invocation = line.invocation;
     r.error = why;
     return r;
   };
-  // Every option is the tool's and may stand anywhere, before or after the command; which
-  // command an option belongs to is checked below, once the command is known. --help is a
-  // plain flag: `COMMAND --help` needs none of COMMAND's arguments.
-  CLI::App app{"", "servoctl"};
-  app.set_help_flag();
-  app.add_flag("-h,--help", inv.help);
-  app.add_option("--system", inv.system)
-      ->check(refuse_unless([](const std::string& t) { return !t.empty(); }, "a file"));
-  app.add_option_function<double>("--timeout", [&](double s) { inv.timeout_s = s; })
-      ->check(refuse_unless(is_seconds, "a positive number of seconds"));
-  app.add_option("--discovery-timeout", inv.discovery_timeout_s)
-      ->check(refuse_unless(is_seconds, "a positive number of seconds"));
-  app.add_flag("--watch", inv.watch);
-  app.add_option_function<long>("--count", [&](long n) { inv.count = n; })
-      ->check(refuse_unless(is_count, "a positive whole number"));
-  app.add_option("command", words);
   try {
     std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes them last first
-    app.parse(reversed);
+    line.app().parse(reversed);
   } catch (const CLI::ParseError& e) {
     // The command, when known, picks the usage printed with the error.
-    if (!words.empty()) inv.command = command_of(words[0]).value_or(Command::kNone);
-    return fail(service::parse_failure(app, e));
+    line.invocation.command = line.parsed_command();
+    return finish(failure_reason(line, e));
   }
+  Invocation& inv = line.invocation;
+  inv.command = line.parsed_command();
+  const std::vector<std::string>& words = line.words;
 
-  if (words.empty()) {
-    if (inv.help) return r;  // servoctl --help
-    return fail("no command given");
+  if (inv.command == Command::kNone) {
+    if (inv.help) return finish("");  // servoctl --help
+    return finish("no command given");
   }
-  const auto command = command_of(words[0]);
-  if (!command) return fail("unknown command '" + words[0] + "'");
-  inv.command = *command;
-
   if (inv.command == Command::kHelp) {
     // servoctl help [COMMAND]
     inv.help = true;
     inv.command = Command::kNone;
-    if (words.size() > 2) return fail("help takes at most one command");
-    if (words.size() == 2) {
-      const auto topic = command_of(words[1]);
-      if (!topic) return fail("unknown command '" + words[1] + "'");
-      inv.command = *topic == Command::kHelp ? Command::kHelp : *topic;
+    if (words.size() > 1) return finish("help takes at most one command");
+    if (words.size() == 1) {
+      const auto topic = command_of(words[0]);
+      if (!topic) return finish("unknown command '" + words[0] + "'");
+      inv.command = *topic;
     }
-    return r;
+    return finish("");
   }
-  if (inv.help) return r;  // COMMAND --help: the rest need not be complete
+  if (inv.help) return finish("");  // COMMAND --help: the rest need not be complete
 
-  const std::string name = command_name(inv.command);
-  const size_t positional = words.size() - 1;
   switch (inv.command) {
     case Command::kSwitch:
-      if (positional != 1) return fail("switch needs one controller id");
-      inv.argument = words[1];
+      if (words.size() != 1) return finish("switch needs one controller id");
+      inv.argument = words[0];
       break;
     case Command::kEcho:
-      if (positional != 1) return fail("echo needs one topic");
-      inv.argument = words[1];
+      if (words.size() != 1) return finish("echo needs one topic");
+      inv.argument = words[0];
       break;
     default:
-      if (positional != 0) return fail(name + " takes no argument ('" + words[1] + "')");
       break;
   }
-  if (inv.watch && inv.command != Command::kStatus) return fail("--watch belongs to status");
-  if (inv.count && inv.command != Command::kEcho) return fail("--count belongs to echo");
-  return r;
+  return finish("");
 }
 
 }  // namespace servo::servoctl
