@@ -22,6 +22,7 @@
 #include "service/component_configs.h"
 #include "service/cycle_wait.h"
 #include "service/service_args.h"
+#include "service/service_configuration.h"
 #include "service/service_process.h"
 
 namespace {
@@ -43,19 +44,19 @@ namespace servo {
 int run_controller(int argc, char** argv) {
   using namespace std::chrono;
   const service::ServiceArgs args = service::parse_service_args(argc, argv, kUsage, true);
-  service::SystemConfig system;
-  experiment::ExperimentConfig e;
-  service::ControllerServiceConfig own;
   CascadeParameters params;
-  if (!service::load_configuration(kProgram, [&] {
-        system = service::load_system(args.system);
-        own = service::load_controller_service_config(
-            args.config.empty() ? system.controller_config_for(args.id) : args.config);
-        e = experiment::load_experiment(args.experiment);
-        service::check_per_process_compensation_delay(e);
-        params = service::controller_parameters(e, args.id);
-      }))
-    return 2;
+  const auto config = service::load_service_configuration<service::ControllerServiceConfig>(
+      kProgram, args,
+      [&](const service::SystemConfig& s) { return s.controller_config_for(args.id); },
+      service::load_controller_service_config,
+      [&](const auto& loaded) {
+        service::check_per_process_compensation_delay(loaded.experiment);
+        params = service::controller_parameters(loaded.experiment, args.id);
+      });
+  if (!config) return 2;
+  const service::SystemConfig& system = config->system;
+  const service::ControllerServiceConfig& own = config->own;
+  const experiment::ExperimentConfig& e = config->experiment;
   const std::string name = service::controller_service_name(args.id);
   return service::run_guarded(name.c_str(), [&] {
     service::ServiceProcess process(system, "controller", name);

@@ -15,6 +15,7 @@
 #include "service/bus_qos.h"
 #include "service/component_configs.h"
 #include "service/service_args.h"
+#include "service/service_configuration.h"
 #include "service/service_process.h"
 
 namespace {
@@ -33,16 +34,13 @@ namespace servo {
 int run_observer(int argc, char** argv) {
   using namespace std::chrono;
   const service::ServiceArgs args = service::parse_service_args(argc, argv, kUsage);
-  service::SystemConfig system;
-  experiment::ExperimentConfig e;
-  service::ObserverServiceConfig own;
-  if (!service::load_configuration(kProgram, [&] {
-        system = service::load_system(args.system);
-        own = service::load_observer_service_config(args.config.empty() ? system.observer_config
-                                                                        : args.config);
-        e = experiment::load_experiment(args.experiment);
-      }))
-    return 2;
+  const auto config = service::load_service_configuration<service::ObserverServiceConfig>(
+      kProgram, args, [](const service::SystemConfig& s) { return s.observer_config; },
+      service::load_observer_service_config);
+  if (!config) return 2;
+  const service::SystemConfig& system = config->system;
+  const service::ObserverServiceConfig& own = config->own;
+  const experiment::ExperimentConfig& e = config->experiment;
   return service::run_guarded(kProgram, [&] {
     service::ServiceProcess process(system, "observer", "observer", service::CyclePath::kBeside);
     dds::Reader<RigState> state_reader(process.participant(), dds::topics::kRigState,
