@@ -7,19 +7,12 @@
 
 #include "bridge/trace_session.h"
 
-#ifndef SERVO_VERSION
-#define SERVO_VERSION "0.0.0"
-#endif
+// SERVO_VERSION: the project's version, defined for servo_bridge by its CMakeLists.txt.
 
 namespace servo::bridge {
-namespace {
-
-constexpr char kMcapSuffix[] = ".mcap";
-
-}  // namespace
 
 std::string trace_stem(const std::string& path) {
-  const std::string suffix(kMcapSuffix);
+  const std::string suffix = ".mcap";
   if (path.size() > suffix.size() &&
       path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0)
     return path.substr(0, path.size() - suffix.size());

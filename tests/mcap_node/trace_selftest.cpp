@@ -180,8 +180,10 @@ Arguments parseArguments(int argc, char** argv) {
   }
   const std::map<std::string, Compression> compressions{
       {"zstd", Compression::kZstd}, {"lz4", Compression::kLz4}, {"none", Compression::kNone}};
-  write->add_option("--compression", arguments.compression, "chunk compression")
-      ->transform(CLI::CheckedTransformer(compressions));
+  std::string compression = "zstd";
+  write->add_option("--compression", compression, "chunk compression")
+      ->type_name("zstd|lz4|none")
+      ->check(CLI::IsMember({"zstd", "lz4", "none"}));
   write->add_option("--cycles", arguments.cycles, "cycles to record")->type_name("N");
   write->add_option("--max-file-bytes", arguments.max_file_bytes, "rotate past B bytes")
       ->type_name("B");
@@ -189,6 +191,7 @@ Arguments parseArguments(int argc, char** argv) {
   slow->add_option("--max-seconds", arguments.max_seconds, "give up after S seconds")
       ->type_name("S");
   servo::service::parse_or_exit(app, argc, argv);
+  arguments.compression = compressions.at(compression);
   arguments.mode = write->parsed() ? "write" : "slow";
   return arguments;
 }
