@@ -157,10 +157,9 @@ class CommandLine {
         ->check(refuse_unless(is_seconds, "a positive number of seconds"));
     app_.add_flag("-h,--help", invocation.help, "usage, of the tool or of COMMAND");
 
-    CLI::App* status = add(Command::kStatus,
-                           "the supervisor's state, active controller, "
-                           "counters, latency",
-                           kStatusText);
+    CLI::App* status =
+        add(Command::kStatus, "the supervisor's state, active controller, counters, latency",
+            kStatusText);
     status->add_flag("--watch", invocation.watch,
                      "print the newest status every 0.5 s until SIGINT/SIGTERM (exit 0)");
     add(Command::kArm, "IDLE -> ARMED (drive enabled, no current)", kArmText);
