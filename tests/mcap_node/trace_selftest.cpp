@@ -29,6 +29,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "../trace/trace_test_support.h"
 #include "service/command_line.h"
 #include "trace/trace_recorder.h"
 
@@ -38,15 +39,8 @@ using servo::trace::ChannelId;
 using servo::trace::Compression;
 using servo::trace::TraceRecorder;
 using servo::trace::TraceRecorderOptions;
-
-constexpr char kSampleIdl[] =
-    "module servo {\n"
-    "  @final struct Sample {\n"
-    "    unsigned long long cycle;\n"
-    "    double time;\n"
-    "    double value;\n"
-    "  };\n"
-    "};\n";
+// The trace tests' servo::Sample.
+using servo::trace::testing::kSampleIdl;
 
 constexpr char kRigStateIdl[] =
     "module servo {\n"
