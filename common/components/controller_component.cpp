@@ -16,8 +16,10 @@ bool ControllerComponent::step(const ControllerCycleInputs& in, ControllerOutput
   seeded_last_step_ = false;
   if (!in.reference) return false;
   const std::uint64_t k = in.rig.cycle;
-  // Before the first estimate the observer is at rest: no compensation.
-  const double compensation = in.estimate ? in.estimate->compensation_current : 0.0;
+  // Before the first estimate the observer is at rest: no compensation, the
+  // very value an observer at rest gives (-z5/b0 with z5 = 0 is -0.0), so
+  // traces equal the in-process run's bit for bit.
+  const double compensation = in.estimate ? in.estimate->compensation_current : -0.0;
   ControlInputs c;
   c.cycle = k;
   c.measured = in.rig.measured;
