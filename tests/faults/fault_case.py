@@ -136,6 +136,21 @@ class Case:
         return [n for n in survivors if n != "probe"], bad
 
 
+def rejoin(case, column, what):
+    """Restarts the victim; the supervisor must take it back (the flag in
+    SupervisorStatus column `column` true again), within 30 s."""
+    name = case.victim_name()
+    program = "servo-observer" if name == "observer" else "servo-controller"
+    extra = [] if name == "observer" else ["--id", name.split("/")[1]]
+    since = max(int(s[2]) for s in case.read()["S"])
+    case.service(name, program, *extra)
+    rows = case.wait_until(
+        lambda r: any(int(s[column]) == 1 and int(s[2]) > since for s in r["S"]), 30,
+        f"{what} again after the restart")
+    back = first(rows["S"], lambda s: int(s[column]) == 1 and int(s[2]) > since)
+    return f"; restarted, {what} again at cycle {back[2]}"
+
+
 def first(rows, predicate):
     for r in rows:
         if predicate(r):
@@ -209,7 +224,8 @@ def run(case, N, T, Q):
         rows = case.wait_until(lambda r: any(s[4] == "pid" and int(s[2]) > last for s in r["S"]), 30,
                                "a switch to pid")
         sw = first(rows["S"], lambda s: s[4] == "pid" and int(s[2]) > last)
-        periods, bound = int(sw[2]) - last, N + 2
+        # Fresh means of k or k - 1: the loss shows one cycle later.
+        periods, bound = int(sw[2]) - last, N + 3
         time.sleep(1.0)
         rows = case.read()
         end = rows["S"][-1]
@@ -218,6 +234,7 @@ def run(case, N, T, Q):
         if int(end[6]) != 0:
             fail("observer_available still true")
         outcome = "switch to pid (observer lost), RUNNING"
+        outcome += rejoin(case, 6, "observer_available")
     elif victim in ("active", "fallback"):
         vid = "dsftsc_feso" if victim == "active" else "pid"
         last = last_cycle(injected, "O", lambda o: o[3] == vid)
@@ -232,6 +249,7 @@ def run(case, N, T, Q):
                 "fallback_available false")
             sw = first(rows["S"], lambda s: int(s[5]) == 0 and int(s[2]) > last)
             outcome = "fallback_available false, dsftsc_feso RUNNING"
+            outcome += rejoin(case, 5, "fallback_available")
         periods, bound = int(sw[2]) - last, N + 2
         time.sleep(1.0)
         end = case.read()["S"][-1]
