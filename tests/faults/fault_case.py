@@ -48,14 +48,24 @@ def yaml_value(path, key):
     raise KeyError(f"{path}: {key}")
 
 
+def system_entry(path, service):
+    """The config file a system file names for `service` (under services:)."""
+    with open(path) as f:
+        for line in f:
+            line = line.split("#", 1)[0]
+            if line.startswith("  ") and line.strip().startswith(service + ":"):
+                return line.split(":", 1)[1].strip()
+    raise KeyError(f"{path}: services.{service}")
+
+
 class Case:
     def __init__(self, victim, mode):
         self.victim, self.mode = victim, mode
         self.system = os.path.join(HERE, "configs", f"{mode}.yaml")
-        services = os.path.join(SOURCE, "config", "services")
-        sup = "supervisor_realtime.yaml" if mode == "realtime" else "supervisor.yaml"
-        self.watchdog = int(yaml_value(os.path.join(services, sup), "watchdog_periods"))
-        rig = os.path.join(services, "rig_sim.yaml")
+        here = os.path.dirname(self.system)
+        sup = os.path.join(here, system_entry(self.system, "supervisor"))
+        rig = os.path.join(here, system_entry(self.system, "rig"))
+        self.watchdog = int(yaml_value(sup, "watchdog_periods"))
         self.command_timeout = int(yaml_value(rig, "command_timeout_periods"))
         self.stop_periods = int(round(yaml_value(rig, "quick_stop_max_time_s") / 0.001))
         self.scratch = tempfile.mkdtemp(prefix=f"servo-fault-{victim}-{mode}.")

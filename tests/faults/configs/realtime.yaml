@@ -1,14 +1,15 @@
 # The fault matrix in real time: the shipped real-time system (sim_realtime),
-# dsftsc_feso active and pid as fallback, with the recorder.
+# dsftsc_feso active and pid as fallback, with the recorder; the supervisor's
+# watchdog and the rig's command timeout at 100 periods (see those files).
 mode: realtime
 period_s: 0.001
 rig_program: servo-rig-sim
 controllers: [dsftsc_feso, pid]
 services:
-  rig: ../../../config/services/rig_sim.yaml
+  rig: rig_sim_realtime.yaml
   observer: ../../../config/services/observer.yaml
   controller: ../../../config/services/controller.yaml
-  supervisor: ../../../config/services/supervisor_realtime.yaml
+  supervisor: supervisor_realtime.yaml
 dds_profile: ../../../config/dds/loopback_profile.xml
 startup_timeout_s: 20
 lockstep_timeout_s: 5
