@@ -12,6 +12,7 @@
 #include "dds/domain.h"
 #include "dds/errors.h"
 #include "dds/locality.h"
+#include "dds/shm_cleanup.h"
 
 namespace servo::dds {
 
@@ -97,6 +98,8 @@ Participant::Participant(const ParticipantOptions& options)
   }
   profile.qos.wire_protocol().participant_id = participant_id_;
 
+  // What killed processes left in /dev/shm goes before this process adds its own.
+  clean_stale_shm_segments_once();
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   participant_ =
       factory->create_participant(domain_id_, profile.qos, &discovery_, fdds::StatusMask::none());
