@@ -53,11 +53,12 @@ constexpr const char* kToolUsage =
     "                  effort operator commands), controllers, DDS profile\n"
     "                  (default config/system/sim_lockstep.yaml)\n"
     "  --timeout S     how long each bounded wait lasts once the peers are discovered\n"
-    "                  (defaults: status 2 s, commands 3 s, list 1 s, echo unbounded)\n"
+    "                  (defaults: status 2 s, commands 3 s, echo unbounded; list: the\n"
+    "                  least it listens, default until every service is heard)\n"
     "  --discovery-timeout S\n"
     "                  how long DDS discovery of the supervisor (status, commands) or\n"
-    "                  of the system's services (list) may take first (default 5 s: a\n"
-    "                  peer can take up to ~3 s, its next periodic announcement)\n"
+    "                  of the system's services (list) may take first (default 5 s, list\n"
+    "                  8 s: a peer can take up to ~3 s, its next periodic announcement)\n"
     "  -h, --help      usage, of the tool or of COMMAND\n"
     "\n"
     "Results go to stdout, errors to stderr. Exit status: 0 done; 1 nothing arrived, or\n"
@@ -130,10 +131,13 @@ constexpr const char* kEchoUsage =
 
 constexpr const char* kListUsage =
     "usage: servoctl [--system FILE] [--timeout S] list\n"
-    "Listens S seconds (default 1) to the services' heartbeats (servo::ServiceStatus\n"
-    "on servo/service/status, every 200 ms) and prints one row a service: name, pid,\n"
-    "ready, cycle, deadline misses, detail; then the services the system file expects\n"
-    "that did not answer. Exits 1 when no service answered.\n";
+    "Listens to the services' heartbeats (servo::ServiceStatus on\n"
+    "servo/service/status, every 200 ms) until every service the system file names\n"
+    "has answered (then 0.25 s more for the others), at least S seconds with\n"
+    "--timeout, and prints one row a service: name, pid, ready, cycle, deadline\n"
+    "misses, detail. A service not heard is waited for up to --discovery-timeout\n"
+    "(default 8 s here), 5 s more if its DDS participant is discovered; those still\n"
+    "silent are named last. Exits 1 when no service answered.\n";
 
 constexpr const char* kHelpUsage =
     "usage: servoctl help [COMMAND]\n"
@@ -217,7 +221,11 @@ ParseResult parse_command_line(const std::vector<std::string>& args) {
       ->check(refuse_unless([](const std::string& t) { return !t.empty(); }, "a file"));
   app.add_option_function<double>("--timeout", [&](double s) { inv.timeout_s = s; })
       ->check(refuse_unless(is_seconds, "a positive number of seconds"));
-  app.add_option("--discovery-timeout", inv.discovery_timeout_s)
+  app.add_option_function<double>("--discovery-timeout",
+                                  [&](double s) {
+                                    inv.discovery_timeout_s = s;
+                                    inv.discovery_timeout_given = true;
+                                  })
       ->check(refuse_unless(is_seconds, "a positive number of seconds"));
   app.add_flag("--watch", inv.watch);
   app.add_option_function<long>("--count", [&](long n) { inv.count = n; })

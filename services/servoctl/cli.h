@@ -1,4 +1,5 @@
 #pragma once
+#include <chrono>
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,11 +14,18 @@ inline constexpr char kDefaultSystem[] = "config/system/sim_lockstep.yaml";
 // Default bounded waits, seconds.
 inline constexpr double kStatusWait = 2.0;   // status: for the first SupervisorStatus
 inline constexpr double kConfirmWait = 3.0;  // arm, start, ...: for the effect
-inline constexpr double kListWait = 1.0;     // list: heartbeats are every 200 ms
+// list: once every expected service is heard, one heartbeat period more for
+// the others; a service whose participant is discovered but not heard yet is
+// waited for this long after the discovery bound.
+inline constexpr std::chrono::milliseconds kListGrace{250};
+inline constexpr double kListHeartbeatAfterDiscovery = 5.0;
 // Discovery comes first and is bounded on its own: a new participant often
 // finds a peer at once, but sometimes only at that peer's next periodic
 // announcement, up to ~3 s later (Fast DDS 2.9, unicast-only loopback profile).
 inline constexpr double kDiscoveryWait = 5.0;
+// list, unless --discovery-timeout says otherwise: a peer's periodic
+// announcement lost under load means one period (3 s) more.
+inline constexpr double kListDiscoveryWait = 8.0;
 
 struct Invocation {
   std::string system = kDefaultSystem;
@@ -25,6 +33,7 @@ struct Invocation {
   std::optional<double> timeout_s;
   // --discovery-timeout S: how long DDS discovery of the peers may take.
   double discovery_timeout_s = kDiscoveryWait;
+  bool discovery_timeout_given = false;
   Command command = Command::kNone;
   // --help (or `servoctl help [COMMAND]`): print the usage of `command`
   // (kNone: the tool's) to stdout and exit 0.

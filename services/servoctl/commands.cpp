@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "bridge/enum_names.h"
@@ -412,36 +413,67 @@ int command_echo(Session& s) {
 
 int command_list(Session& s) {
   Heartbeats heartbeats(*s.participant);
-  const double wait = s.wait(kListWait);
-  // At least `wait`; longer, up to the discovery bound, while a service the
-  // system file names has not been heard (its discovery may lag).
   const auto expected = s.system.service_names();
-  auto all_heard = [&] {
+  const auto begin = Clock::now();
+  // --timeout S: listen at least S; by default, only until every service the
+  // system file names has been heard, plus a heartbeat period for the others
+  // (launch, recorder). A service not heard yet is waited for up to the
+  // discovery bound; one whose DDS participant is discovered but whose first
+  // heartbeat has not come (its endpoints still matching: a lost discovery
+  // message is repaired only at the next periodic heartbeat, ~3 s) up to
+  // kListHeartbeatAfterDiscovery longer. Printing earlier, as the tool did,
+  // reported running services as missing.
+  const auto listen_until =
+      s.inv.timeout_s ? deadline_after(*s.inv.timeout_s) : Clock::time_point::min();
+  const double discovery_s =
+      s.inv.discovery_timeout_given ? s.inv.discovery_timeout_s : kListDiscoveryWait;
+  const auto discovery_deadline =
+      begin + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
+                  std::max(s.inv.timeout_s.value_or(0.0), discovery_s)));
+  const auto discovered_deadline =
+      discovery_deadline + std::chrono::duration_cast<Clock::duration>(
+                               std::chrono::duration<double>(kListHeartbeatAfterDiscovery));
+  auto unheard = [&] {
+    std::vector<std::string> out;
     for (const auto& n : expected)
-      if (!heartbeats.find(n)) return false;
-    return true;
+      if (!heartbeats.find(n)) out.push_back(n);
+    return out;
   };
-  if (!heartbeats.listen(deadline_after(wait))) return interrupted_status();
-  const auto discovery_deadline = deadline_after(std::max(0.0, s.inv.discovery_timeout_s - wait));
-  while (!all_heard() && Clock::now() < discovery_deadline)
-    if (!heartbeats.listen(std::min(discovery_deadline, Clock::now() + kSlice)))
-      return interrupted_status();
+  std::optional<Clock::time_point> all_heard_at;
+  while (true) {
+    if (!heartbeats.listen(Clock::now() + kSlice)) return interrupted_status();
+    const auto now = Clock::now();
+    const auto missing = unheard();
+    if (missing.empty()) {
+      if (!all_heard_at) all_heard_at = now;
+      if (now >= std::max(*all_heard_at + kListGrace, listen_until)) break;
+      continue;
+    }
+    if (now < listen_until || now < discovery_deadline) continue;
+    const bool some_discovered = std::any_of(missing.begin(), missing.end(),
+                                             [&](const auto& n) { return peer_known(s, n); });
+    if (!some_discovered || now >= discovered_deadline) break;
+  }
+  const double waited = std::chrono::duration<double>(Clock::now() - begin).count();
   if (heartbeats.latest().empty()) {
     spdlog::error(
         "servoctl list: no service heartbeat on {} within {} in {} (DDS participants "
         "discovered: {})",
-        dds::topics::kServiceStatus, seconds_text(std::max(wait, s.inv.discovery_timeout_s)),
-        s.domain(), peers_text(s));
+        dds::topics::kServiceStatus, seconds_text(waited), s.domain(), peers_text(s));
     return 1;
   }
   std::vector<ServiceStatus> rows;
   for (const auto& [name, status] : heartbeats.latest()) rows.push_back(status);
   std::string out = service_table(rows);
-  std::string missing;
-  for (const auto& n : expected)
-    if (!heartbeats.find(n)) missing += (missing.empty() ? "" : ", ") + n;
-  if (!missing.empty())
-    out += "not answering (expected by " + s.system.file + "): " + missing + "\n";
+  std::string absent, silent;
+  for (const auto& n : unheard()) {
+    std::string& list = peer_known(s, n) ? silent : absent;
+    list += (list.empty() ? "" : ", ") + n;
+  }
+  if (!absent.empty()) out += "not answering (expected by " + s.system.file + "): " + absent + "\n";
+  if (!silent.empty())
+    out += "discovered, but no heartbeat within " + seconds_text(waited) + " (expected by " +
+           s.system.file + "): " + silent + "\n";
   emit(out);
   return 0;
 }

@@ -21,3 +21,5 @@ endfunction()
 add_servoctl_test(command_line command_line.sh 160 60)
 add_servoctl_test(operates_a_lockstep_system operate_lockstep.sh 161 120)
 add_servoctl_test(resets_a_fault fault_reset.sh 162 120)
+# `servoctl list` 20 times with every service up (issue 13): DDS domain 231.
+add_servoctl_test(list_sees_every_service_every_time list_every_time.sh 231 90)
