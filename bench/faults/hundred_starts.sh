@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # Start-up reliability: runs a short real-time experiment N times in a row
 # (100 by default) through servo-launch and counts the runs that finish
-# (cleanly, or with a supervisor FAULT), fail and deadlock. A run deadlocks when it is still going after its bound (3x
-# the experiment plus a start-up allowance), or when the rig reports it got
-# no DriveCommand for cycle 0 (the rig gives up on its own after 4x
-# lockstep_timeout: the cycle-0 deadlock, turned into an error).
+# (cleanly, or with a supervisor FAULT), fail and deadlock. A run deadlocks
+# when it is still going after its bound (3x the experiment plus a start-up
+# allowance) and its rig has not stepped its last cycle, or when the rig
+# reports it got no DriveCommand for cycle 0 (the rig gives up on its own
+# after 4x lockstep_timeout: the cycle-0 deadlock, turned into an error). Over
+# the bound with every cycle stepped is "slow".
 #   bash bench/faults/hundred_starts.sh [--runs N] [--system FILE] [--experiment FILE]
 #        [--build DIR] [--keep DIR]
 # Every run is niced (nice -n 10); a run over its bound is ended by PID:
@@ -23,7 +25,7 @@ while [ $# -gt 0 ]; do
     --experiment) experiment=$2; shift 2 ;;
     --build) build=$2; shift 2 ;;
     --keep) keep=$2; shift 2 ;;
-    *) sed -n '2,12p' "$0" >&2; exit 2 ;;
+    *) sed -n "2,13p" "$0" >&2; exit 2 ;;
   esac
 done
 bin=$build/bin
@@ -36,6 +38,8 @@ duration=$(sed -n 's/^duration_s: *//p' "$experiment")
 # seconds; 3x (experiment + 5 s) stays under the rig's own 20 s cycle-0 limit
 # only for short experiments, so the cycle-0 message is checked too.
 bound=$(python3 -c "print(int(3 * ($duration + 5)))")
+period=$(sed -n 's/^base_period_s: *//p' "$experiment")
+cycles=$(python3 -c "print(round($duration / $period))")
 out=$(mktemp -d /tmp/servo-starts.XXXXXX)
 pid=
 trap 'rm -rf "$out"' EXIT
@@ -65,7 +69,13 @@ for i in $(seq 1 "$runs"); do
   status=
   while kill -0 "$pid" 2>/dev/null; do
     if python3 -c "import sys; sys.exit(0 if $(date +%s.%N) - $start > $bound else 1)"; then
-      status=deadlocked
+      # Over the bound: a deadlock if the rig has not stepped its last cycle,
+      # else a run slowed (e.g. by the machine's load) after its cycles.
+      if grep -q ": finished at cycle $cycles\b" "$log"; then
+        status=slow
+      else
+        status=deadlocked
+      fi
       end_run "$pid"
       break
     fi

@@ -9,17 +9,17 @@ def main(results, system, experiment):
         for line in f:
             run, status, code, wall, why = (line.rstrip("\n").split("\t") + [""])[:5]
             rows.append((int(run), status, int(code), float(wall), why))
-    statuses = ("finished", "faulted", "failed", "deadlocked")
+    statuses = ("finished", "faulted", "failed", "slow", "deadlocked")
     count = {s: sum(1 for r in rows if r[1] == s) for s in statuses}
     walls = [r[3] for r in rows if r[1] in ("finished", "faulted")]
     print(f"Real-time starts: {system}, {experiment}")
-    print("| runs | finished | of them with a FAULT | failed | deadlocked "
-          "| median wall (s) | max wall (s) |")
-    print("|---|---|---|---|---|---|---|")
+    print("| runs | finished | of them with a FAULT | failed | slow (over the bound, all cycles "
+          "done) | deadlocked | median wall (s) | max wall (s) |")
+    print("|---|---|---|---|---|---|---|---|")
     median = f"{statistics.median(walls):.2f}" if walls else "-"
     longest = f"{max(walls):.2f}" if walls else "-"
     print(f"| {len(rows)} | {count['finished'] + count['faulted']} | {count['faulted']} "
-          f"| {count['failed']} | {count['deadlocked']} | {median} | {longest} |")
+          f"| {count['failed']} | {count['slow']} | {count['deadlocked']} | {median} | {longest} |")
     reasons = {}
     for run, status, code, wall, why in rows:
         if status == "faulted":
