@@ -109,4 +109,4 @@ done
 python3 "$root/bench/faults/starts_table.py" "$results" "$system" "$experiment" || true
 # Every run ended cleanly or was ended: what did they leave in /dev/shm?
 sleep 2
-bash "$root/tests/shm/no_leftover_segments.sh" --since "$out/mark" || true
+bash "$root/tests/shm/no_leftover_segments.sh" --since "$out/mark" --domain "$SERVO_DDS_DOMAIN" || true

@@ -78,7 +78,7 @@ echo "left behind by the killed process:" $(ls -d $victim_files)
 
 # The leftover check sees them, by name (segments ripen 2 s after creation).
 sleep 2.2
-if bash "$here/no_leftover_segments.sh" --since "$scratch/mark" 2> "$scratch/leftover.txt"; then
+if bash "$here/no_leftover_segments.sh" --since "$scratch/mark" --domain "$domain" 2> "$scratch/leftover.txt"; then
   fail "no_leftover_segments.sh found nothing after a SIGKILL"
 fi
 for f in $victim_files; do
@@ -112,5 +112,5 @@ for p in "$survivor" "$cleaner"; do
   for _ in $(seq 1 50); do kill -0 "$p" 2>/dev/null || break; sleep 0.1; done
 done
 sleep 2.2
-bash "$here/no_leftover_segments.sh" --since "$scratch/mark" || fail "segments left after the test"
+bash "$here/no_leftover_segments.sh" --since "$scratch/mark" --domain "$domain" || fail "segments left after the test"
 echo "PASS"

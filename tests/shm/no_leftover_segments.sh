@@ -6,21 +6,27 @@
 # process maps. The same rule as servo::dds::clean_stale_shm_segments (and
 # `fastdds shm clean`), checked without removing anything. A test calls it at
 # its end, after its processes are gone:
-#   bash tests/shm/no_leftover_segments.sh [--since FILE] [--dir DIR]
+#   bash tests/shm/no_leftover_segments.sh [--since FILE] [--domain D] [--dir DIR]
 # --since FILE: only segments changed after FILE was (touch it when the test
-# starts: what other engineers' runs left before is not the test's). Files
-# younger than 2 s are skipped (their owner may not have locked them yet).
+# starts: what other engineers' runs left before is not the test's).
+# --domain D: only ports of DDS domain D (fastrtps_port<7400 + 250 D + 0..249>),
+# so that other tests' ports changed meanwhile are not counted; data segments
+# carry no domain and are still all counted. Files younger than 2 s are
+# skipped (their owner may not have locked them yet).
 set -euo pipefail
 dir=/dev/shm
 since=
+domain=
 while [ $# -gt 0 ]; do
   case $1 in
     --since) since=$2; shift 2 ;;
     --dir) dir=$2; shift 2 ;;
-    *) echo "usage: $0 [--since FILE] [--dir DIR]" >&2; exit 2 ;;
+    --domain) domain=$2; shift 2 ;;
+    *) echo "usage: $0 [--since FILE] [--domain D] [--dir DIR]" >&2; exit 2 ;;
   esac
 done
 [ -z "$since" ] || [ -e "$since" ] || { echo "$0: --since $since: no such file" >&2; exit 2; }
+[ -z "$domain" ] || [[ $domain =~ ^[0-9]+$ ]] || { echo "$0: --domain $domain: not a number" >&2; exit 2; }
 
 # Locked by someone alive: an exclusive flock on it fails. Opened read-only
 # without creating it (flock(1) FILE would create a missing one).
@@ -42,6 +48,9 @@ for f in "$dir"/fastrtps_*; do
     fastrtps_port*_el | fastrtps_port*_sl | fastrtps_*_el) continue ;;
   esac
   [[ $name =~ ^fastrtps_([0-9a-f]{16}|port[0-9]+)$ ]] || continue
+  if [ -n "$domain" ] && [[ $name =~ ^fastrtps_port([0-9]+)$ ]]; then
+    [ $(((BASH_REMATCH[1] - 7400) / 250)) = "$domain" ] && [ "${BASH_REMATCH[1]}" -ge 7400 ] || continue
+  fi
   [ -z "$since" ] || [ "$f" -nt "$since" ] || continue
   [ $((now - $(stat -c %Z "$f"))) -ge 2 ] || continue
   locks=0 held=0
@@ -61,4 +70,4 @@ if [ ${#leftovers[@]} -gt 0 ]; then
   printf '  %s\n' "${leftovers[@]}" >&2
   exit 1
 fi
-echo "no leftover Fast DDS segment in $dir${since:+ changed since $since}"
+echo "no leftover Fast DDS segment in $dir${since:+ changed since $since}${domain:+ (ports of domain $domain)}"
