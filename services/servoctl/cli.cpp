@@ -95,10 +95,12 @@ constexpr const char* kEchoText =
     "N samples (with --count) or none (without) arrived.";
 
 constexpr const char* kListText =
-    "Listens S seconds (default 1) to the services' heartbeats (servo::ServiceStatus on "
-    "servo/service/status, every 200 ms) and prints one row a service: name, pid, ready, cycle, "
-    "deadline misses, detail; then the services the system file expects that did not answer. "
-    "Exits 1 when no service answered.";
+    "Listens to the services' heartbeats (servo::ServiceStatus on servo/service/status, every "
+    "200 ms) until every service the system file names has answered (then 0.25 s more for the "
+    "others), at least S seconds with --timeout, and prints one row a service: name, pid, ready, "
+    "cycle, deadline misses, detail. A service not heard is waited for up to "
+    "--discovery-timeout (default 8 s here), 5 s more if its DDS participant is discovered; "
+    "those still silent are named last. Exits 1 when no service answered.";
 
 constexpr const char* kHelpText = "Prints the tool's usage, or COMMAND's.";
 
@@ -146,13 +148,19 @@ class CommandLine {
     app_.add_option_function<double>(
             "--timeout", [this](double s) { invocation.timeout_s = s; },
             "how long each bounded wait lasts once the peers are discovered (defaults: status "
-            "2 s, commands 3 s, list 1 s, echo unbounded)")
+            "2 s, commands 3 s, echo unbounded; list: the least it listens, default until every "
+            "service is heard)")
         ->type_name("S")
         ->check(refuse_unless(is_seconds, "a positive number of seconds"));
-    app_.add_option("--discovery-timeout", invocation.discovery_timeout_s,
-                    "how long DDS discovery of the supervisor (status, commands) or of the "
-                    "system's services (list) may take first (default 5 s: a peer can take up "
-                    "to ~3 s, its next periodic announcement)")
+    app_.add_option_function<double>(
+            "--discovery-timeout",
+            [this](double s) {
+              invocation.discovery_timeout_s = s;
+              invocation.discovery_timeout_given = true;
+            },
+            "how long DDS discovery of the supervisor (status, commands) or of the system's "
+            "services (list) may take first (default 5 s, list 8 s: a peer can take up to ~3 s, "
+            "its next periodic announcement)")
         ->type_name("S")
         ->check(refuse_unless(is_seconds, "a positive number of seconds"));
     app_.add_flag("-h,--help", invocation.help, "usage, of the tool or of COMMAND");
