@@ -70,6 +70,8 @@ class Case:
         self.stop_periods = int(round(yaml_value(rig, "quick_stop_max_time_s") / 0.001))
         self.scratch = tempfile.mkdtemp(prefix=f"servo-fault-{victim}-{mode}.")
         self.csv = os.path.join(self.scratch, "probe.csv")
+        self.mark = os.path.join(self.scratch, "started")
+        open(self.mark, "w").close()
         self.procs = {}  # name -> Popen, only what this case started
 
     def start(self, name, argv):
@@ -168,20 +170,39 @@ def first(rows, predicate):
     return None
 
 
-def clean_shared_memory():
-    """Fast DDS's shared-memory ports of processes that died (the victims):
-    a port whose mutex a SIGKILLed process held makes the next user abort
-    (boost interprocess_exception), so the next case must not inherit it.
-    `fastdds shm clean` removes only what no live process holds."""
-    subprocess.run(["fastdds", "shm", "clean"], stdout=subprocess.DEVNULL,
-                   stderr=subprocess.DEVNULL, timeout=60, check=False)
+def check_shared_memory(case):
+    """No Fast DDS segment of this case left behind: the victim's are removed
+    by the next participant that starts (every process cleans stale ones),
+    here a probe; then nothing changed since the case began may remain."""
+    probe = subprocess.Popen([PROBE, case.system, os.path.join(case.scratch, "after.csv")],
+                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, cwd=SOURCE)
+    time.sleep(1.0)
+    probe.terminate()
+    probe.wait(timeout=20)
+    result = subprocess.run(
+        ["bash", os.path.join(SOURCE, "tests", "shm", "no_leftover_segments.sh"), "--since",
+         case.mark, "--domain", os.environ["SERVO_DDS_DOMAIN"]],
+        capture_output=True, text=True, timeout=60)
+    if result.returncode == 0:
+        print(result.stdout.strip())
+        return
+    # A port no process holds a lock on, with no lock file at all, cannot be
+    # told from a live one as root here (PID 1's maps are unreadable), so no
+    # cleaner removes it (tests/shm, README); anything else is a leak.
+    listing = (result.stdout + result.stderr).splitlines()
+    names = [line.split()[0] for line in listing if line.startswith("  fastrtps_")]
+    leaks = [n for n in names if not (n.startswith("fastrtps_port") and not any(
+        os.path.exists(f"/dev/shm/{n}{suffix}") for suffix in ("_el", "_sl")))]
+    if leaks or not names:
+        fail(f"shared memory left behind: {result.stdout.strip()} {result.stderr.strip()}")
+    print(f"no leftover data segment or locked port; {len(names)} lockless port(s) of the domain "
+          "left (not removable as root here)")
 
 
 def main():
     victim, mode = sys.argv[1], sys.argv[2]
     case = Case(victim, mode)
     N, T, Q = case.watchdog, case.command_timeout, case.stop_periods
-    clean_shared_memory()
     case.start_system()
     try:
         run(case, N, T, Q)
@@ -200,7 +221,8 @@ def main():
             except subprocess.TimeoutExpired:
                 p.kill()
                 p.wait()
-        clean_shared_memory()
+    check_shared_memory(case)
+    print("PASS")
 
 
 def run(case, N, T, Q):
@@ -345,7 +367,6 @@ def run(case, N, T, Q):
             f.write(json.dumps({"victim": victim, "mode": mode, "action": action_of(victim),
                                 "outcome": outcome, "periods": periods, "bound": bound,
                                 "max_speed_rad_s": round(top, 1)}) + "\n")
-    print("PASS")
 
 
 def action_of(victim):
