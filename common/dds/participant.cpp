@@ -12,7 +12,6 @@
 #include "dds/domain.h"
 #include "dds/errors.h"
 #include "dds/locality.h"
-#include "dds/shm_cleanup.h"
 
 namespace servo::dds {
 
@@ -98,8 +97,10 @@ Participant::Participant(const ParticipantOptions& options)
   }
   profile.qos.wire_protocol().participant_id = participant_id_;
 
-  // What killed processes left in /dev/shm goes before this process adds its own.
-  clean_stale_shm_segments_once();
+  // Stale shared memory is not cleaned here: done by every participant at
+  // its start, it broke the shared-memory transport of the peers starting
+  // beside it (a 6 s real-time run: 1297-3622 late commands with it, 1-3
+  // without; cause not found). servo-launch cleans before its children start.
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   participant_ =
       factory->create_participant(domain_id_, profile.qos, &discovery_, fdds::StatusMask::none());

@@ -10,6 +10,7 @@
 
 #include "bridge/experiment_trace.h"
 #include "dds/participant.h"
+#include "dds/shm_cleanup.h"
 #include "launch/child_process.h"
 #include "launch/run_collector.h"
 #include "runtime/realtime.h"
@@ -63,6 +64,9 @@ RunResult run_once(const service::SystemConfig& system, const experiment::Experi
   // control thread (watcher_priority), and this thread goes back to the
   // normal scheduler before it starts the services.
   service::prepare_dds_threads(system, service::CyclePath::kWatching);
+  // What killed processes of earlier runs left in /dev/shm, before any
+  // process of this run exists (no peer can be starting beside it).
+  dds::clean_stale_shm_segments_once();
   const dds::ParticipantOptions po = service::participant_options(system, "launch", "launch");
   dds::Participant participant(po);
   RunCollector collector(participant, system.controllers, e.cycles(), system.mode);

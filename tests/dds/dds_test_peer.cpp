@@ -8,6 +8,7 @@
 
 #include "dds/participant.h"
 #include "dds/reader.h"
+#include "dds/shm_cleanup.h"
 #include "dds/writer.h"
 #include "idl/RigStatePubSubTypes.h"
 #include "runtime/stop_signals.h"
@@ -27,6 +28,9 @@ int main(int argc, char** argv) {
     if (argc == 4) {
       options.profile_name = argv[3];
     }
+    // As servo-launch does before its children start (tests/shm).
+    if (const char* clean = std::getenv("SERVO_TEST_PEER_CLEAN_SHM"); clean && *clean == '1')
+      servo::dds::clean_stale_shm_segments_once();
     servo::dds::Participant participant(options);
     servo::dds::EndpointQos qos;
     qos.depth = 16;

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # A participant killed by SIGKILL leaves its Fast DDS segments in /dev/shm;
-# the next participant to start removes them (servo::dds::Participant cleans
-# stale segments once a process) and leaves a live participant's alone.
+# the next cleaner removes them (servo::dds::clean_stale_shm_segments_once,
+# which servo-launch runs before its children start; the peer runs it with
+# SERVO_TEST_PEER_CLEAN_SHM=1) and leaves a live participant's alone.
 # One DDS domain, $1 (230): the peers exchange no data, so none maps
 # another's files.
 set -euo pipefail
@@ -87,8 +88,8 @@ done
 grep -q "$(grep -o 'fastrtps_[0-9a-f]\{16\}' <<< "$survivor_files" | head -1)" "$scratch/leftover.txt" &&
   fail "no_leftover_segments.sh named the live survivor's segment"
 
-# A new participant cleans at its start.
-start cleaner "$domain"
+# A new process cleans before its participant starts.
+SERVO_TEST_PEER_CLEAN_SHM=1 start cleaner "$domain"
 cleaner=$pid
 wait_mapped "$cleaner"
 grep -Eq "removed [0-9]+ stale Fast DDS segment" "$scratch/cleaner.log" ||
