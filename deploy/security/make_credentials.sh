@@ -47,7 +47,7 @@ subscribes[observer]="servo/rig/state"
 publishes[controller]="servo/controller/*/output servo/service/status"
 subscribes[controller]="servo/rig/state servo/reference servo/observer/estimate servo/supervisor/status"
 publishes[supervisor]="servo/reference servo/rig/command servo/supervisor/status servo/service/status"
-subscribes[supervisor]="servo/rig/state servo/operator/command servo/controller/*/output"
+subscribes[supervisor]="servo/rig/state servo/operator/command servo/controller/*/output servo/observer/estimate"
 publishes[recorder]="servo/service/status"
 subscribes[recorder]="$all_topics"
 # servoctl: commands, and reads everything (status, watch, echo of any topic).

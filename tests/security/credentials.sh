@@ -28,7 +28,7 @@ expected = {
     "rig": ({state, heartbeat}, {command, heartbeat}),
     "observer": ({estimate, heartbeat}, {state}),
     "controller": ({outputs, heartbeat}, {state, reference, estimate, status}),
-    "supervisor": ({reference, command, status, heartbeat}, {state, operator, outputs}),
+    "supervisor": ({reference, command, status, heartbeat}, {state, operator, outputs, estimate}),
     "recorder": ({heartbeat}, everything),
     "operator": ({operator}, everything),
     "monitor": (set(), everything),
