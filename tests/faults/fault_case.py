@@ -175,7 +175,8 @@ def check_shared_memory(case):
     by the next participant that starts (every process cleans stale ones),
     here a probe; then nothing changed since the case began may remain."""
     probe = subprocess.Popen([PROBE, case.system, os.path.join(case.scratch, "after.csv")],
-                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, cwd=SOURCE)
+                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, cwd=SOURCE,
+                             env=dict(os.environ, FAULT_PROBE_CLEAN_SHM="1"))
     time.sleep(1.0)
     probe.terminate()
     probe.wait(timeout=20)

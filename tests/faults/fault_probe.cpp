@@ -12,6 +12,7 @@
 //   O,wall_ns,cycle,controller_id
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <memory>
 #include <string>
@@ -19,6 +20,7 @@
 
 #include "dds/participant.h"
 #include "dds/reader.h"
+#include "dds/shm_cleanup.h"
 #include "dds/topics.h"
 #include "idl/ControllerOutput.h"
 #include "idl/DisturbanceEstimate.h"
@@ -66,6 +68,10 @@ int main(int argc, char** argv) {
     std::perror(argv[2]);
     return 1;
   }
+  // The matrix's last probe removes what the victims left, as servo-launch
+  // does before a run (no peer of the case is alive then).
+  if (const char* clean = std::getenv("FAULT_PROBE_CLEAN_SHM"); clean && *clean == '1')
+    dds::clean_stale_shm_segments_once();
   dds::Participant participant(service::participant_options(system, "recorder", "fault_probe"));
   const dds::EndpointQos qos = service::bus_qos(system.mode, 64);
   dds::Reader<RigState> rig(participant, dds::topics::kRigState, qos);
