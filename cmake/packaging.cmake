@@ -45,7 +45,7 @@ install(FILES ${SERVO_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 # Units of the programs this tree builds (servo-node and servo-can-bridge
 # join when their targets exist).
-set(servo_units servo.target servo-rig-sim.service servo-observer.service
+set(servo_units servo.target servo-processes.target servo-rig-sim.service servo-observer.service
     servo-controller@.service servo-supervisor.service servo-recorder.service)
 foreach(program servo-node servo-can-bridge)
   if(TARGET ${program})

@@ -24,11 +24,13 @@ foreach(check verify start runs_until_stopped kill_controller watchdog trace upg
                        LABELS systemd RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
 endforeach()
 set_tests_properties(systemd.trace PROPERTIES FIXTURES_REQUIRED "servo_deb;mcap_node")
-# Written against issue 10's behaviour that the services do not have yet (a
-# deployed system runs until stopped: the rig keeps its clock after an
-# experiment, the supervisor goes back to IDLE and waits for the operator;
-# the controllers rejoin after a restart). They fail today for that reason,
-# so ctest lists them as "Not Run (Disabled)" until it lands (drop the
-# DISABLED property below to run them).
-set_tests_properties(systemd.start systemd.runs_until_stopped systemd.kill_controller
-                     systemd.watchdog PROPERTIES DISABLED TRUE)
+# Not run yet (ctest lists them as "Not Run (Disabled)"; drop the DISABLED
+# property below to run them):
+# - runs_until_stopped: issue 10's deployed system that runs until it is
+#   stopped (the node keeps its clock after an experiment, the supervisor
+#   goes back to IDLE and waits for the operator) is not built yet.
+# - kill_controller, watchdog: they need one process per service
+#   (servo-processes.target), whose 1 ms real time does not hold on this
+#   machine (README "Deployment": every measured run ended in FAULT).
+set_tests_properties(systemd.runs_until_stopped systemd.kill_controller systemd.watchdog
+                     PROPERTIES DISABLED TRUE)

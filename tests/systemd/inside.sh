@@ -13,9 +13,17 @@ mode=${1:?mode}
 deb=${2:?deb}
 node_dir=${3:-}
 here=$(cd "$(dirname "$0")" && pwd)
-system_file=/etc/servo/system/sim_realtime.yaml
-units=(servo-rig-sim servo-observer servo-controller@dsftsc_feso servo-controller@pid
-  servo-supervisor servo-recorder)
+# The deployed default: servo.target (servo-node and the recorder). The checks
+# of one process per service switch to servo-processes.target (use_processes).
+target=servo.target
+system_file=/etc/servo/system/sim_node_realtime.yaml
+units=(servo-node servo-recorder)
+use_processes() {
+  target=servo-processes.target
+  system_file=/etc/servo/system/sim_realtime.yaml
+  units=(servo-rig-sim servo-observer servo-controller@dsftsc_feso servo-controller@pid
+    servo-supervisor servo-recorder)
+}
 # WatchdogSec= of the units (deploy/systemd).
 watchdog_s=10
 t_start=$(date +%s.%N)
@@ -55,11 +63,11 @@ use_long_sine() {
     /etc/servo/servo.env
 }
 
-# Starts servo.target and waits (at most $1 s) until every unit is active.
+# Starts $target and waits (at most $1 s) until every unit is active.
 start_system() {
   local limit=${1:-20} t0
   t0=$(now)
-  systemctl start --no-block servo.target
+  systemctl start --no-block "$target"
   local inactive=()
   while awk -v e="$(since "$t0")" -v l="$limit" 'BEGIN {exit !(e <= l)}'; do
     inactive=()
@@ -71,7 +79,7 @@ start_system() {
       elapsed=$(since "$t0")
       awk -v e="$elapsed" -v l="$limit" 'BEGIN {exit !(e <= l)}' ||
         fail "every unit active only $elapsed s after the start (limit $limit s)"
-      log "every unit active $elapsed s after systemctl start servo.target"
+      log "every unit active $elapsed s after systemctl start $target"
       return 0
     fi
     sleep 0.2
@@ -79,11 +87,11 @@ start_system() {
   fail "not active ${limit} s after the start: ${inactive[*]}"
 }
 
-# systemctl stop servo.target returns once the target is stopped; the units
+# systemctl stop $target returns once the target is stopped; the units
 # it takes down (PartOf=) stop after it: waits for them, at most 70 s (the
 # recorder's TimeoutStopSec=60 and a margin).
 stop_system() {
-  systemctl stop servo.target
+  systemctl stop "$target"
   for _ in $(seq 1 350); do
     local running=()
     for u in "${units[@]}"; do
@@ -93,7 +101,7 @@ stop_system() {
     ((${#running[@]} == 0)) && return 0
     sleep 0.2
   done
-  fail "still running 70 s after systemctl stop servo.target: ${running[*]}"
+  fail "still running 70 s after systemctl stop $target: ${running[*]}"
 }
 
 # One `servoctl status --watch` for the whole test (a servoctl a poll would
@@ -186,7 +194,8 @@ check_verify() {
   install_package
   local security_units=()
   local out
-  out=$(cd /lib/systemd/system && systemd-analyze verify servo.target servo-rig-sim.service \
+  out=$(cd /lib/systemd/system && systemd-analyze verify servo.target servo-processes.target \
+    servo-rig-sim.service \
     servo-observer.service servo-controller@pid.service servo-supervisor.service \
     servo-recorder.service $(ls servo-node.service servo-can-bridge.service 2>/dev/null) 2>&1) ||
     fail "systemd-analyze verify failed: $out"
@@ -254,14 +263,14 @@ check_start() {
   log "cycle $c1 -> $c2 in ~1 s"
 
   local lines
-  lines=$(journalctl --no-pager -q -u servo-supervisor -p info -o cat | wc -l)
-  ((lines > 0)) || fail "journalctl -u servo-supervisor -p info shows nothing"
-  log "journalctl -u servo-supervisor -p info: $lines lines, e.g.:"
-  journalctl --no-pager -q -u servo-supervisor -p info -n 3
+  lines=$(journalctl --no-pager -q -u servo-node -p info -o cat | wc -l)
+  ((lines > 0)) || fail "journalctl -u servo-node -p info shows nothing"
+  log "journalctl -u servo-node -p info: $lines lines, e.g.:"
+  journalctl --no-pager -q -u servo-node -p info -n 3
   # spdlog's systemd sink: native journal protocol, the program's identifier.
   # Its own lines (not systemd's about it): the native protocol
   # (_TRANSPORT=journal) with SYSLOG_IDENTIFIER=the program, not stdout.
-  for u in servo-recorder servo-supervisor; do
+  for u in servo-recorder servo-node; do
     local json native streamed
     json=$(journalctl --no-pager -q -u "$u" -o json _SYSTEMD_UNIT="$u.service")
     native=$(grep '"_TRANSPORT":"journal"' <<<"$json" | grep -c "\"SYSLOG_IDENTIFIER\":\"$u\"" || true)
@@ -322,6 +331,7 @@ check_runs_until_stopped() {
 }
 
 check_kill_controller() {
+  use_processes
   install_package
   use_long_sine
   start_system 20
@@ -349,6 +359,7 @@ check_kill_controller() {
 }
 
 check_watchdog() {
+  use_processes
   install_package
   use_long_sine
   start_system 20
@@ -415,7 +426,7 @@ check_trace() {
   all=$(ls /var/lib/servo/traces/*.mcap)
   [[ $(wc -l <<<"$all") == 2 ]] || fail "expected two traces after the restart, found: $all"
   stop_system
-  log "systemctl stop servo.target: every unit stopped"
+  log "systemctl stop $target: every unit stopped"
   # A recorder that closes its file renames run_<start>_000.mcap (its first
   # part) to run_<start>.mcap.
   all=$(ls /var/lib/servo/traces/*.mcap)
