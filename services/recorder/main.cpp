@@ -223,8 +223,8 @@ int run(int argc, char** argv) {
         const trace::TraceCounters c = recorder.counters();
         const std::string detail = "recorded " + std::to_string(bus.counters().recorded) +
                                    ", dropped " + std::to_string(c.droppedTotal());
+        // The heartbeat's STATUS= carries it ("recorder: ready, cycle N, detail").
         heartbeat.set_detail(detail);
-        runtime::notify_status(detail);
         runtime::notify_watchdog();
       }
     }
