@@ -11,6 +11,8 @@ namespace servo::dds {
 
 // The project's default participant profile, in config/dds/loopback_profile.xml.
 inline constexpr char kDefaultProfileName[] = "servo_loopback";
+// The operator's tools' profile (UDPv4 on loopback only; see the XML).
+inline constexpr char kToolProfileName[] = "servo_loopback_udp";
 
 // Where the participant profile file is looked for, first match wins:
 // $SERVO_DDS_PROFILE (used as given, even when missing), then the installed

@@ -78,7 +78,14 @@
 
     <!--
       UDPv4 only, every locator explicit: for hosts where shared memory is
-      unavailable, and as the benchmark's comparison.
+      unavailable, as the benchmark's comparison, and for the operator's
+      tools (servoctl, role operator: service::participant_options).
+      A tool runs as whichever user calls it (root, an admin), the services as
+      theirs (servo): Fast DDS 2.9 cannot open another user's segment
+      read-write, and a service handed a descriptor into one spins a core
+      retrying shm_open (seen under systemd: servo-node's shared-memory
+      listener at 100 % of a core at FIFO 70, its topics stalled until the
+      watchdog killed it).
     -->
     <participant profile_name="servo_loopback_udp">
       <domainId>0</domainId>
