@@ -76,6 +76,7 @@ const NodeCycleRecord& NodeCycle::step(const supervision::OperatorRequest& reque
   r.command = out.command;
   r.status = out.status;
   r.fault_entered = out.decision.fault_entered;
+  r.run_ended = out.decision.run_ended;
   r.operator_outcome = out.decision.operator_outcome;
   next_reference_ = out.next_reference;
   rig_.end_cycle(&r.command);

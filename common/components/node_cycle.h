@@ -26,6 +26,7 @@ struct NodeCycleRecord {
   DriveCommandSample command;
   SupervisorStatusSample status;
   bool fault_entered = false;
+  bool run_ended = false;
   supervision::OperatorOutcome operator_outcome = supervision::OperatorOutcome::kNone;
 };
 

@@ -12,9 +12,12 @@ SupervisorComponent::SupervisorComponent(const supervision::SupervisorConfig& co
 }
 
 ReferenceMessage SupervisorComponent::reference_at(std::uint64_t cycle) const {
-  // The time is cycle * period, the same arithmetic as the rig's clock.
+  // The time is cycle * period, the same arithmetic as the rig's clock; the
+  // profile runs on the run's time (the same from cycle 0, as auto starts).
   const double t = static_cast<double>(cycle) * period_;
-  return ReferenceMessage{cycle, t, reference_.at(t)};
+  const double run_t =
+      cycle >= run_origin_ ? static_cast<double>(cycle - run_origin_) * period_ : 0.0;
+  return ReferenceMessage{cycle, t, reference_.at(run_t)};
 }
 
 bool SupervisorComponent::reference_due(std::uint64_t cycle, ReferenceMessage& out) const {
@@ -59,6 +62,9 @@ void SupervisorComponent::step(const SupervisorCycleInputs& in, SupervisorCycleO
   out.command.current_command = d.current;
   out.command.enable = d.enable;
   out.command.current_mode = d.enable;
+  // A start decided now runs from k + 1: so does the experiment's time.
+  if (d.seed_controller >= 0 && d.status.state == supervision::SupervisorState::kArmed)
+    run_origin_ = k + 1;
   out.next_reference = reference_at(k + 1);
   next_reference_cycle_ = k + 1;
 

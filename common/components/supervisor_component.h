@@ -66,6 +66,9 @@ class SupervisorComponent {
   int driving_ = 0;
   int fallback_ = -1;
   std::uint64_t next_reference_cycle_ = ~std::uint64_t{0};
+  // The cycle the current run started at: the reference is a function of
+  // the run's time, so an operator's start begins the experiment at t = 0.
+  std::uint64_t run_origin_ = 0;
   runtime::LatencyStatistics latency_;
   runtime::LatencyStatistics::Summary timing_{};
   std::uint32_t deadline_misses_ = 0;

@@ -71,6 +71,7 @@ supervision::SupervisorConfig supervisor_core_config(const SystemConfig& system,
   c.fallback_controller = own.fallback;
   c.reject_current = own.reject_current;
   c.auto_run = own.auto_run;
+  if (system.run_until_stopped) c.run_cycles = static_cast<unsigned long long>(e.cycles());
   for (const auto& sw : e.switches)
     c.scripted_switches.push_back({static_cast<unsigned long long>(sw.cycle), sw.controller});
   // Those that compensate the FESO's estimate need the observer alive: its

@@ -4,9 +4,30 @@
 
 namespace servo::service {
 
+namespace {
+const char* action_name(servo::OperatorAction action) {
+  switch (action) {
+    case servo::OPERATOR_ARM:
+      return "arm";
+    case servo::OPERATOR_DISARM:
+      return "disarm";
+    case servo::OPERATOR_SWITCH_CONTROLLER:
+      return "switch";
+    case servo::OPERATOR_RESET_FAULT:
+      return "reset";
+    case servo::OPERATOR_LOAD_EXPERIMENT:
+      return "load_experiment";
+    case servo::OPERATOR_START:
+      return "start";
+  }
+  return "unknown";
+}
+}  // namespace
+
 void SupervisorLog::operator_command(const servo::OperatorCommand& op, unsigned long long cycle) {
-  spdlog::info("{}: operator {} {} at cycle {}", program_, static_cast<int>(op.action()),
-               op.controller_id().to_string(), cycle);
+  const std::string controller = op.controller_id().to_string();
+  spdlog::info("{}: operator {}{}{} at cycle {}", program_, action_name(op.action()),
+               controller.empty() ? "" : " ", controller, cycle);
   // Every service reads the experiment at start (the rig its plant, the
   // controllers their gains): one process cannot swap it alone.
   if (op.action() == OPERATOR_LOAD_EXPERIMENT)
@@ -26,6 +47,8 @@ void SupervisorLog::decision(const supervision::SupervisorDecision& d, unsigned 
   }
   if (d.fault_entered)
     spdlog::error("{}: FAULT at cycle {}: {}", program_, cycle, d.status.fault_reason);
+  if (d.run_ended)
+    spdlog::info("{}: run ended at cycle {}: IDLE, waiting for the operator", program_, cycle);
 }
 
 }  // namespace servo::service

@@ -26,6 +26,12 @@ SystemConfig load_system(const std::string& path) {
       root.choice("composition", {"processes", "single_process"}, "processes") == "single_process"
           ? SystemConfig::Composition::kSingleProcess
           : SystemConfig::Composition::kProcesses;
+  s.run_until_stopped = root.flag("run_until_stopped", false);
+  if (s.run_until_stopped && (s.mode != SystemConfig::Mode::kRealtime ||
+                              s.composition != SystemConfig::Composition::kSingleProcess))
+    root.fail("run_until_stopped",
+              "only servo-node in real time runs until it is stopped (composition: "
+              "single_process, mode: realtime); the per-process services end with the experiment");
   s.period = root.number_in("period_s", 1e-5, 1.0);
   s.rig_program = root.choice("rig_program", {"servo-rig-sim", "servo-can-bridge"}, s.rig_program);
   s.controllers = root.texts("controllers");

@@ -19,6 +19,11 @@ struct SystemConfig {
   std::string file;
   Mode mode = Mode::kLockstep;
   Composition composition = Composition::kProcesses;
+  // A deployed system (`run_until_stopped: true`; servo-node in real time
+  // only): the clock runs on after an experiment, whose run ends by itself
+  // (the supervisor back to IDLE, waiting for the operator), and the process
+  // stops only when asked to.
+  bool run_until_stopped = false;
   double period = 0.001;  // s, the bus cycle
   std::string rig_program = "servo-rig-sim";
   std::vector<std::string> controllers;  // one servo-controller process each

@@ -39,6 +39,11 @@ struct SupervisorConfig {
   std::vector<ScriptedSwitch> scripted_switches;  // non-decreasing cycles, at most 16
   // Lockstep experiments: RUNNING from cycle 0 without operator commands.
   bool auto_run = false;
+  // A run lasts this many cycles from the cycle it enters RUNNING, then the
+  // supervisor goes back to IDLE ("run ended") and waits for the operator;
+  // 0: a run has no end of its own (it ends with the process). A system that
+  // runs until it is stopped sets it to the experiment's length.
+  unsigned long long run_cycles = 0;
   // A step() out of sequence while ARMED or RUNNING is a FAULT. Off until
   // the service steps every cycle exactly once (today's real-time service
   // guesses cycles while the rig is silent and then jumps to the rig's).

@@ -56,7 +56,8 @@ SupervisorCore::SupervisorCore(const SupervisorConfig& config)
       watchdog_periods_(config.watchdog_periods),
       reject_current_(config.reject_current),
       reject_speed_(config.effective_reject_speed()),
-      limiter_(config.limits) {
+      limiter_(config.limits),
+      run_cycles_(config.run_cycles) {
   controller_count_ = static_cast<int>(config.controllers.size());
   for (int i = 0; i < controller_count_; ++i)
     ids_[static_cast<std::size_t>(i)] =
@@ -126,7 +127,16 @@ SupervisorDecision SupervisorCore::step(const SupervisorInputs& in) {
   }
   if (start_pending_) {
     start_pending_ = false;
-    if (state_ == SupervisorState::kArmed) enter_running();
+    if (state_ == SupervisorState::kArmed) {
+      enter_running();
+      run_start_ = in.cycle;
+    }
+  }
+  // The run's own end: back to IDLE, to wait for the operator.
+  if (state_ == SupervisorState::kRunning && run_cycles_ > 0 &&
+      in.cycle >= run_start_ + run_cycles_) {
+    state_ = SupervisorState::kIdle;
+    d.run_ended = true;
   }
   track_availability(in, d);
 

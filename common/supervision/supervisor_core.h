@@ -36,6 +36,9 @@ namespace servo::supervision {
 //   refused while the drive still reports it.
 // - auto_run puts the core in RUNNING at construction, once: it never
 //   restarts a faulted or reset system, which waits for arm and start.
+// - run_cycles > 0: a run ends by itself that many cycles after it entered
+//   RUNNING: IDLE at that cycle (current 0, drive disabled), decision
+//   run_ended; the operator arms and starts the next one.
 // - disarm: any state but FAULT -> IDLE at once. Illegal requests are refused
 //   and reported (decision, status: last_operator_outcome, operator_result);
 //   the state is unchanged.
@@ -198,7 +201,9 @@ class SupervisorCore {
   int rig_bad_periods_ = 0;
   bool rig_bad_rejected_ = false;
 
-  bool have_cycle_ = false;  // a step() has set the sequence
+  unsigned long long run_cycles_ = 0;
+  unsigned long long run_start_ = 0;  // the cycle the current run entered RUNNING
+  bool have_cycle_ = false;           // a step() has set the sequence
   unsigned long long previous_cycle_ = 0;
   std::array<int, kMaxControllers> unusable_periods_{};  // for availability
   int observer_stale_periods_ = 0;

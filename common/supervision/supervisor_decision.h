@@ -78,6 +78,7 @@ struct SupervisorDecision {
   unsigned long long seed_cycle = 0;
   double last_applied_current = 0.0;  // == current
   bool fault_entered = false;
+  bool run_ended = false;  // the run's run_cycles were done: RUNNING -> IDLE at this cycle
   OperatorOutcome operator_outcome = OperatorOutcome::kNone;
   // Changes of availability in this step, for the service to log: bit i for
   // controller i; the observer's on its own.

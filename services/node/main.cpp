@@ -113,6 +113,9 @@ class CycleEventLog {
     if (r.fault_entered)
       spdlog::error("{}: FAULT at cycle {}: {}", kProgram, r.rig.cycle,
                     r.status.snapshot.fault_reason);
+    if (r.run_ended)
+      spdlog::info("{}: run ended at cycle {}: IDLE, waiting for the operator", kProgram,
+                   r.rig.cycle);
     if (r.operator_outcome != servo::supervision::OperatorOutcome::kNone)
       spdlog::info("{}: operator request at cycle {}: {}", kProgram, r.rig.cycle,
                    servo::supervision::to_string(r.operator_outcome));
@@ -271,7 +274,7 @@ int run_node(int argc, char** argv) {
         if (done > deadline) ++misses;
         cycle.set_timing(static_cast<std::uint32_t>(misses), runtime::to_microseconds(done));
         if (!records.try_push(r)) dropped.fetch_add(1, std::memory_order_relaxed);
-        return static_cast<long>(cycle.next_cycle()) < cycles;
+        return system.run_until_stopped || static_cast<long>(cycle.next_cycle()) < cycles;
       });
       const auto s = latency.summary();
       spdlog::info(

@@ -238,6 +238,59 @@ TEST(SupervisorComponent, SendsTheReferenceAheadAndAnnouncesWhoDrives) {
   EXPECT_EQ(out.status.announced_controller.view(), "pid");
 }
 
+TEST(SupervisorComponent, AnOperatorStartBeginsTheExperimentAtItsTimeZero) {
+  const experiment::ExperimentConfig e = sine();
+  const service::SystemConfig system =
+      service::load_system(test::config_path("system/sim_node_lockstep.yaml"));
+  auto own = service::load_supervisor_service_config(system.supervisor_config);
+  own.auto_run = false;
+  supervision::SupervisorConfig core = service::supervisor_core_config(system, e, own, "pid");
+  core.run_cycles = 30;
+  SupervisorComponent supervisor(core, e.reference, e.base_period);
+  ControllerOutputSample o;
+  o.controller_id = supervision::ControllerId("dsftsc_feso");
+  ControllerOutputSample pid;
+  pid.controller_id = supervision::ControllerId("pid");
+  o.valid = pid.valid = true;
+  SupervisorCycleInputs in;
+  in.rig_present = true;
+  in.observer_present = true;
+  in.outputs[static_cast<std::size_t>(supervisor.core().controller_index("dsftsc_feso"))] = &o;
+  in.outputs[static_cast<std::size_t>(supervisor.core().controller_index("pid"))] = &pid;
+  SupervisorCycleOutputs out;
+  auto step = [&](std::uint64_t k, supervision::OperatorAction action) {
+    in.cycle = k;
+    o.cycle = pid.cycle = k;
+    in.observer_cycle = k;
+    in.request.action = action;
+    supervisor.step(in, out);
+  };
+  // IDLE until cycle 500: the reference follows the clock.
+  std::uint64_t k = 0;
+  for (; k < 500; ++k) step(k, supervision::OperatorAction::kNone);
+  EXPECT_DOUBLE_EQ(out.next_reference.value.position, e.reference.at(500 * 1e-3).position);
+  step(k++, supervision::OperatorAction::kArm);
+  step(k++, supervision::OperatorAction::kStart);  // decided at 501: RUNNING from 502
+  EXPECT_EQ(out.status.announced_state, supervision::SupervisorState::kRunning);
+  EXPECT_EQ(out.next_reference.cycle, 502u);
+  EXPECT_DOUBLE_EQ(out.next_reference.value.position, e.reference.at(0.0).position)
+      << "Reference(502) is the experiment's first";
+  EXPECT_DOUBLE_EQ(out.next_reference.time_s, 502 * 1e-3) << "stamped with the clock's time";
+  for (; k < 502 + 10; ++k) step(k, supervision::OperatorAction::kNone);
+  EXPECT_DOUBLE_EQ(out.next_reference.value.position, e.reference.at(10 * 1e-3).position);
+  // The run lasts run_cycles from its start, then the supervisor is IDLE.
+  for (; k < 502 + 30; ++k) {
+    step(k, supervision::OperatorAction::kNone);
+    ASSERT_EQ(out.status.snapshot.state, supervision::SupervisorState::kRunning)
+        << k << ": " << out.status.snapshot.fault_reason;
+  }
+  step(k, supervision::OperatorAction::kNone);
+  EXPECT_TRUE(out.decision.run_ended);
+  EXPECT_EQ(out.status.snapshot.state, supervision::SupervisorState::kIdle);
+  EXPECT_FALSE(out.command.enable);
+  EXPECT_EQ(out.command.current_command, 0.0);
+}
+
 TEST(SupervisorCycleSequence, StepsEveryCycleOnceAndLeavesLongJumpsToTheCore) {
   SupervisorCycleSequence seq(5);
   // The first sample sets the sequence.

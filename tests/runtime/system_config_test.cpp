@@ -75,6 +75,23 @@ TEST(SystemConfig, RefusesDdsThreadsAtOrAboveTheControlThread) {
   expect_refused("  fifo_priority: 80\n  dds_thread_priority: 80\n", "dds_thread_priority");
 }
 
+TEST(SystemConfig, RunUntilStoppedIsServoNodesInRealTimeOnly) {
+  const test_support::TempDir dir("servo-system-config");
+  const std::string path = realtime_system_with(dir, "  fifo_priority: 80\n");
+  std::ofstream(path, std::ios::app) << "run_until_stopped: true\n";
+  try {
+    load_system(path);
+    ADD_FAILURE() << "a per-process system that runs until stopped was accepted";
+  } catch (const config::ConfigError& e) {
+    EXPECT_EQ(e.file(), path);
+    EXPECT_EQ(e.key(), "run_until_stopped") << e.what();
+  }
+  const SystemConfig deployed = load_system(kSystems + "node_deployed.yaml");
+  EXPECT_TRUE(deployed.run_until_stopped);
+  EXPECT_EQ(deployed.composition, SystemConfig::Composition::kSingleProcess);
+  EXPECT_FALSE(load_system(kSystems + "sim_node_realtime.yaml").run_until_stopped);
+}
+
 TEST(SystemConfig, RefusesAnUnknownRealtimeKey) {
   expect_refused("  fifo_priority: 80\n  observer_prio: 60\n", "observer_prio");
 }

@@ -159,5 +159,51 @@ TEST(SupervisorStateMachine, CurrentIsZeroUnlessRunning) {
   }
 }
 
+TEST(SupervisorStateMachine, ARunEndsByItselfAfterRunCyclesAndTheNextOneNeedsTheOperator) {
+  SupervisorConfig c = test_config();
+  c.run_cycles = 50;
+  SupervisorCore core(c);
+  unsigned long long k = 0;
+  for (; k < 7; ++k) core.step(healthy(k));  // idle a while: the run counts from its start
+  k = arm_and_start(core, k);                // RUNNING from k
+  const unsigned long long run_start = k;
+  SupervisorDecision d;
+  for (; k < run_start + 50; ++k) {
+    d = core.step(healthy(k));
+    ASSERT_EQ(d.status.state, SupervisorState::kRunning) << "cycle " << k;
+    ASSERT_FALSE(d.run_ended);
+    ASSERT_EQ(d.current, 1.0);
+  }
+  d = core.step(healthy(k++));
+  EXPECT_TRUE(d.run_ended);
+  EXPECT_EQ(d.status.state, SupervisorState::kIdle);
+  EXPECT_EQ(d.current, 0.0);
+  EXPECT_FALSE(d.enable);
+  EXPECT_EQ(d.status.trips, 0u);
+  // It stays IDLE on its own ...
+  for (int i = 0; i < 100; ++i) {
+    d = core.step(healthy(k++));
+    ASSERT_EQ(d.status.state, SupervisorState::kIdle);
+    ASSERT_FALSE(d.run_ended);
+  }
+  // ... and the operator starts the next run, as long as the first.
+  k = arm_and_start(core, k);
+  const unsigned long long second_start = k;
+  while (core.state() == SupervisorState::kRunning || k == second_start)
+    d = core.step(healthy(k++));
+  EXPECT_TRUE(d.run_ended);
+  EXPECT_EQ(k - 1, second_start + 50);
+}
+
+TEST(SupervisorStateMachine, WithoutRunCyclesARunHasNoEndOfItsOwn) {
+  SupervisorCore core(test_config());
+  unsigned long long k = arm_and_start(core);
+  for (int i = 0; i < 20000; ++i) {
+    const SupervisorDecision d = core.step(healthy(k++));
+    ASSERT_EQ(d.status.state, SupervisorState::kRunning);
+    ASSERT_FALSE(d.run_ended);
+  }
+}
+
 }  // namespace
 }  // namespace servo::supervision

@@ -24,13 +24,8 @@ foreach(check verify start runs_until_stopped kill_controller watchdog trace upg
                        LABELS systemd RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
 endforeach()
 set_tests_properties(systemd.trace PROPERTIES FIXTURES_REQUIRED "servo_deb;mcap_node")
-# Not run yet (ctest lists them as "Not Run (Disabled)"; drop the DISABLED
-# property below to run them):
-# - runs_until_stopped: issue 10's deployed system that runs until it is
-#   stopped (the node keeps its clock after an experiment, the supervisor
-#   goes back to IDLE and waits for the operator) is not built yet.
-# - kill_controller, watchdog: they need one process per service
-#   (servo-processes.target), whose 1 ms real time does not hold on this
-#   machine (README "Deployment": every measured run ended in FAULT).
-set_tests_properties(systemd.runs_until_stopped systemd.kill_controller systemd.watchdog
-                     PROPERTIES DISABLED TRUE)
+# Not run yet (ctest lists it as "Not Run (Disabled)"; drop the DISABLED
+# property below to run it): kill_controller needs one process per service
+# (servo-processes.target), whose 1 ms real time does not hold on this
+# machine (README "Deployment": every measured run ended in FAULT).
+set_tests_properties(systemd.kill_controller PROPERTIES DISABLED TRUE)

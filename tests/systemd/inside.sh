@@ -16,7 +16,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 # The deployed default: servo.target (servo-node and the recorder). The checks
 # of one process per service switch to servo-processes.target (use_processes).
 target=servo.target
-system_file=/etc/servo/system/sim_node_realtime.yaml
+system_file=/etc/servo/system/node_deployed.yaml
 units=(servo-node servo-recorder)
 use_processes() {
   target=servo-processes.target
@@ -358,23 +358,25 @@ check_kill_controller() {
   status
 }
 
+# The hung service: servo-node in the deployed system (it hosts the rig and
+# the supervisor: back from its restart it waits for the operator).
 check_watchdog() {
-  use_processes
   install_package
+  local victim=${units[0]}
   use_long_sine
   start_system 20
   start_watch
   ensure_running
   local pid t0 fired=""
-  pid=$(main_pid servo-rig-sim)
+  pid=$(main_pid "$victim")
   t0=$(now)
   kill -STOP "$pid"
-  log "kill -STOP $pid (servo-rig-sim)"
+  log "kill -STOP $pid ($victim)"
   # When systemd logged the timeout (the journal's timestamp, not when this
   # loop, slowed by the load, saw it).
   for _ in $(seq 1 150); do
     local entry
-    entry=$(journalctl --no-pager -q -u servo-rig-sim -g 'Watchdog timeout' -o json -n 1 || true)
+    entry=$(journalctl --no-pager -q -u "$victim" -g 'Watchdog timeout' -o json -n 1 || true)
     if [[ $entry =~ \"__REALTIME_TIMESTAMP\":\"([0-9]+)\" ]]; then
       fired=$(awk -v ts="${BASH_REMATCH[1]}" -v a="$t0" 'BEGIN {printf "%.1f", ts / 1e6 - a}')
       break
@@ -384,10 +386,15 @@ check_watchdog() {
   [[ -n $fired ]] || fail "no watchdog timeout 30 s after kill -STOP"
   log "watchdog fired $fired s after the stop (WatchdogSec=$watchdog_s)"
   awk -v f="$fired" -v w="$watchdog_s" 'BEGIN {exit !(f <= w + 1)}' || fail "the watchdog took $fired s"
-  wait_restarts servo-rig-sim 1 30
-  log "servo-rig-sim restarted (NRestarts=$(restarts servo-rig-sim)) $(since "$t0") s after the stop"
-  wait_service_ready servo-rig-sim 20
+  wait_restarts "$victim" 1 30
+  log "$victim restarted (NRestarts=$(restarts "$victim")) $(since "$t0") s after the stop"
+  wait_service_ready "$victim" 20
   local state reason
+  if [[ $victim == servo-node ]]; then
+    # Its supervisor restarted with it: never back with authority by itself.
+    wait_field state 20 '^IDLE$'
+    log "the restarted node's supervisor waits for the operator: IDLE"
+  fi
   state=$(field state)
   reason=$(field 'fault reason')
   log "supervisor: $state, fault reason '$reason'"
@@ -398,7 +405,7 @@ check_watchdog() {
   esac
   # Only the hung service was restarted: the others waited for it.
   for u in "${units[@]}"; do
-    [[ $u == servo-rig-sim ]] && continue
+    [[ $u == "$victim" ]] && continue
     [[ $(restarts "$u") == 0 ]] || fail "$u was restarted too ($(restarts "$u")): its watchdog fired while it waited for the rig"
     [[ $(systemctl is-active "$u.service") == active ]] || fail "$u is not active"
   done
