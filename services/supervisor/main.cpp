@@ -102,6 +102,17 @@ int run_supervisor(int argc, char** argv) {
     constexpr unsigned long long kNoCycle = std::numeric_limits<unsigned long long>::max();
     std::vector<components::ControllerOutputSample> latest(outputs.size());
     for (auto& l : latest) l.cycle = kNoCycle;
+    // An output for a cycle not stepped yet (a controller polled while the
+    // supervisor was still on an earlier one): kept for its cycle. Dropped,
+    // a restarted controller that runs ahead never counted as present.
+    std::vector<components::ControllerOutputSample> ahead(outputs.size());
+    for (auto& a : ahead) a.cycle = kNoCycle;
+    auto take_output = [&](size_t i, const ControllerOutput& o, unsigned long long cycle) {
+      if (o.cycle() <= cycle)
+        latest[i] = bridge::to_sample(o);
+      else
+        ahead[i] = bridge::to_sample(o);
+    };
     components::SupervisorCycleOutputs out;
     const auto wait = lockstep ? duration_cast<steady_clock::duration>(process.lockstep_timeout())
                                : duration_cast<steady_clock::duration>(
@@ -144,17 +155,20 @@ int run_supervisor(int argc, char** argv) {
         // ever delays the command.
         const bool needed = lockstep || static_cast<int>(i) == supervisor.driving();
         const bool poll_only = !rig_present || silent[i] >= own.watchdog_periods || !needed;
+        if (ahead[i].cycle != kNoCycle && ahead[i].cycle <= cycle) {
+          latest[i] = ahead[i];
+          ahead[i].cycle = kNoCycle;
+        }
         while (latest[i].cycle != cycle) {
           const auto now = steady_clock::now();
           ControllerOutput o;
           if (now >= deadline || poll_only) {
-            while (outputs[i]->take(o))
-              if (o.cycle() <= cycle) latest[i] = bridge::to_sample(o);
+            while (outputs[i]->take(o)) take_output(i, o, cycle);
             break;
           }
           if (outputs[i]->wait_take(
                   o, std::min<steady_clock::duration>(deadline - now, milliseconds(20)))) {
-            if (o.cycle() <= cycle) latest[i] = bridge::to_sample(o);
+            take_output(i, o, cycle);
             if (o.cycle() >= cycle) break;
           }
         }

@@ -173,7 +173,11 @@ def first(rows, predicate):
 def check_shared_memory(case):
     """No Fast DDS segment of this case left behind: the victim's are removed
     by the next participant that starts (every process cleans stale ones),
-    here a probe; then nothing changed since the case began may remain."""
+    here a probe; then nothing changed since the case began may remain.
+    Every process of the case has stopped: first the victims' files ripen
+    (the cleaner, like the check, leaves files younger than 2 s alone; a
+    probe right after the stop left them, and the check 1 s later named them)."""
+    time.sleep(2.5)
     probe = subprocess.Popen([PROBE, case.system, os.path.join(case.scratch, "after.csv")],
                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, cwd=SOURCE,
                              env=dict(os.environ, FAULT_PROBE_CLEAN_SHM="1"))

@@ -3,11 +3,15 @@
 # the next cleaner removes them (servo::dds::clean_stale_shm_segments_once,
 # which servo-launch runs before its children start; the peer runs it with
 # SERVO_TEST_PEER_CLEAN_SHM=1) and leaves a live participant's alone.
-# One DDS domain, $1 (230): the peers exchange no data, so none maps
-# another's files.
+# The victim and the cleaner in DDS domain $1 (230), the survivor in $2
+# (232): two live peers of one domain discover each other and may map each
+# other's segment (then the victim's stays held by the survivor after the
+# kill: the leftover check found nothing in 4 of 8 runs). The cleaner works
+# across domains, so the survivor's files still show it leaves live ones.
 set -euo pipefail
 : "${SERVO_TEST_PEER:?}" "${SERVO_TEST_PROFILE:?}"
-domain=${1:?usage: $0 DOMAIN}
+domain=${1:?usage: $0 DOMAIN SURVIVOR_DOMAIN}
+survivor_domain=${2:?usage: $0 DOMAIN SURVIVOR_DOMAIN}
 here=$(cd "$(dirname "$0")" && pwd)
 scratch=$(mktemp -d /tmp/shm-test.XXXXXX)
 started=()
@@ -60,7 +64,7 @@ start victim "$domain"
 victim=$pid
 wait_mapped "$victim"
 victim_files=$(shm_of "$victim")
-start survivor "$domain"
+start survivor "$survivor_domain"
 survivor=$pid
 wait_mapped "$survivor"
 survivor_files=$(shm_of "$survivor")
