@@ -1,11 +1,12 @@
-# servo-node in real time (12 s sine, dsftsc_feso with the pid fallback) and
+# servo-node in real time (a 30 s sine, room for servoctl's discoveries;
+# dsftsc_feso with the pid fallback) and
 # the tools around it: servo-recorder records every topic (Foxglove's
 # readers open the file), servoctl status, switch and echo work, and a
 # subscriber that stalls for 2 s (SIGSTOP) costs the cycle nothing: no
 # deadline miss across the stall.
 source "$(dirname "$0")/common.sh"
 system=config/system/sim_node_realtime.yaml
-experiment="$configs/sine_12s.yaml"
+experiment="$configs/sine_30s.yaml"
 ctl() { timeout 60 "$SERVO_BIN/servoctl" --system "$system" --discovery-timeout 15 "$@"; }
 field() { sed -n "s/^  $2  *//p" "$1"; }
 
@@ -39,19 +40,19 @@ stalled=$!
 started+=($stalled)
 for _ in $(seq 1 100); do [ -s "$scratch/stalled.out" ] && break; sleep 0.1; done
 [ -s "$scratch/stalled.out" ] || fail "the subscriber never received"
-ctl status > "$scratch/before"
+ctl status > "$scratch/before" || fail "status before the stall"
 kill -STOP "$stalled"
 sleep 2
 kill -CONT "$stalled"
 sleep 0.5
-ctl status > "$scratch/after"
+ctl status > "$scratch/after" || fail "status after the stall"
 before=$(field "$scratch/before" 'deadline misses')
 after=$(field "$scratch/after" 'deadline misses')
 echo "deadline misses: $before before the stall, $after after it"
 [ "$after" = "$before" ] || fail "the stalled subscriber cost $((after - before)) deadline misses"
 kill -TERM "$stalled"
 
-wait_exit "$node_pid" 40 || fail "the node did not finish the experiment"
+wait_exit "$node_pid" 60 || fail "the node did not finish the experiment"
 wait "$node_pid" || fail "servo-node exited non-zero"
 grep "deadline misses in" "$scratch/node.log"
 kill -TERM "$recorder"

@@ -20,9 +20,6 @@ endfunction()
 
 add_servoctl_test(command_line command_line.sh 160 60)
 add_servoctl_test(operates_a_lockstep_system operate_lockstep.sh 161 120)
-# Disabled at the end of a stop: after `servoctl switch pid` the run now trips
-# the hard overspeed (349.5 > 345.6 rad/s) in CI; not yet understood.
-set_tests_properties(servoctl.operates_a_lockstep_system PROPERTIES DISABLED TRUE)
 add_servoctl_test(resets_a_fault fault_reset.sh 162 120)
 # `servoctl list` 20 times with every service up (issue 13): DDS domain 231.
 add_servoctl_test(list_sees_every_service_every_time list_every_time.sh 231 90)

@@ -3,9 +3,9 @@
 # typo for x_d = (pi/3) sin(pi t / 2 + 1) rad: amplitude 60 degrees, period
 # 4 s, phase 1 rad. The rig starts at rest at x_d(0); the first second is the
 # start-up onto a moving reference and is not scored.
-name: sine_12s_node
+name: sine_30s_node
 kind: closed_loop
-duration_s: 12
+duration_s: 30
 base_period_s: 0.001
 rig: ../../../config/rig/test_rig.yaml
 nominal_rig: ../../../config/rig/test_rig.yaml
