@@ -56,6 +56,7 @@ const NodeCycleRecord& NodeCycle::step(const supervision::OperatorRequest& reque
   s.cycle = k;
   s.rig_present = true;
   s.motor_speed = r.rig.measured.motor_speed;
+  s.load_position = r.rig.measured.load_position;
   s.rig_deadline_misses = deadline_misses_;
   s.command_latency_us = command_latency_us_;
   for (std::size_t i = 0; i < controllers_.size(); ++i) {

@@ -17,7 +17,9 @@ ReferenceMessage SupervisorComponent::reference_at(std::uint64_t cycle) const {
   const double t = static_cast<double>(cycle) * period_;
   const double run_t =
       cycle >= run_origin_ ? static_cast<double>(cycle - run_origin_) * period_ : 0.0;
-  return ReferenceMessage{cycle, t, reference_.at(run_t)};
+  ReferenceSample value = reference_.at(run_t);
+  value.position += run_position_offset_;
+  return ReferenceMessage{cycle, t, value};
 }
 
 bool SupervisorComponent::reference_due(std::uint64_t cycle, ReferenceMessage& out) const {
@@ -63,8 +65,11 @@ void SupervisorComponent::step(const SupervisorCycleInputs& in, SupervisorCycleO
   out.command.enable = d.enable;
   out.command.current_mode = d.enable;
   // A start decided now runs from k + 1: so does the experiment's time.
-  if (d.seed_controller >= 0 && d.status.state == supervision::SupervisorState::kArmed)
+  // And it starts where the load is.
+  if (d.seed_controller >= 0 && d.status.state == supervision::SupervisorState::kArmed) {
     run_origin_ = k + 1;
+    run_position_offset_ = in.rig_present ? in.load_position - reference_.at(0.0).position : 0.0;
+  }
   out.next_reference = reference_at(k + 1);
   next_reference_cycle_ = k + 1;
 

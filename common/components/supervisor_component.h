@@ -12,8 +12,9 @@ namespace servo::components {
 // What the supervisor has for cycle k.
 struct SupervisorCycleInputs {
   std::uint64_t cycle = 0;
-  bool rig_present = false;  // RigState(k) arrived
-  double motor_speed = 0.0;  // rad/s, of RigState(k) (ignored when absent)
+  bool rig_present = false;    // RigState(k) arrived
+  double motor_speed = 0.0;    // rad/s, of RigState(k) (ignored when absent)
+  double load_position = 0.0;  // rad, of RigState(k): where an operator's run starts
   std::uint32_t rig_deadline_misses = 0;
   double command_latency_us = 0.0;  // RigState's release-to-command latency, 0: none
   // The newest output of each controller (indexed like the system's list),
@@ -69,6 +70,10 @@ class SupervisorComponent {
   // The cycle the current run started at: the reference is a function of
   // the run's time, so an operator's start begins the experiment at t = 0.
   std::uint64_t run_origin_ = 0;
+  // The run's reference is shifted to start where the load is (x_d(0) at the
+  // load's position when the start was decided): a run started after an
+  // earlier one does not step the position by the distance the load moved.
+  double run_position_offset_ = 0.0;
   runtime::LatencyStatistics latency_;
   runtime::LatencyStatistics::Summary timing_{};
   std::uint32_t deadline_misses_ = 0;

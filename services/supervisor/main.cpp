@@ -145,6 +145,7 @@ int run_supervisor(int argc, char** argv) {
       in.cycle = cycle;
       in.rig_present = rig_present;
       in.motor_speed = state.motor_speed();
+      in.load_position = state.load_position();
       in.rig_deadline_misses = state.deadline_misses();
       in.command_latency_us = state.command_latency_us();
       // Every controller's output for this cycle, until the deadline.

@@ -238,7 +238,7 @@ TEST(SupervisorComponent, SendsTheReferenceAheadAndAnnouncesWhoDrives) {
   EXPECT_EQ(out.status.announced_controller.view(), "pid");
 }
 
-TEST(SupervisorComponent, AnOperatorStartBeginsTheExperimentAtItsTimeZero) {
+TEST(SupervisorComponent, AnOperatorStartBeginsTheExperimentAtItsTimeZeroWhereTheLoadIs) {
   const experiment::ExperimentConfig e = sine();
   const service::SystemConfig system =
       service::load_system(test::config_path("system/sim_node_lockstep.yaml"));
@@ -270,14 +270,19 @@ TEST(SupervisorComponent, AnOperatorStartBeginsTheExperimentAtItsTimeZero) {
   for (; k < 500; ++k) step(k, supervision::OperatorAction::kNone);
   EXPECT_DOUBLE_EQ(out.next_reference.value.position, e.reference.at(500 * 1e-3).position);
   step(k++, supervision::OperatorAction::kArm);
+  // The load rests 0.25 rad past the experiment's start position (an earlier
+  // run left it there): the run starts from it, not with a step.
+  const double offset = 0.25;
+  in.load_position = e.reference.at(0.0).position + offset;
   step(k++, supervision::OperatorAction::kStart);  // decided at 501: RUNNING from 502
   EXPECT_EQ(out.status.announced_state, supervision::SupervisorState::kRunning);
   EXPECT_EQ(out.next_reference.cycle, 502u);
-  EXPECT_DOUBLE_EQ(out.next_reference.value.position, e.reference.at(0.0).position)
-      << "Reference(502) is the experiment's first";
+  EXPECT_DOUBLE_EQ(out.next_reference.value.position, in.load_position)
+      << "Reference(502) is the experiment's first, where the load is";
+  EXPECT_DOUBLE_EQ(out.next_reference.value.velocity, e.reference.at(0.0).velocity);
   EXPECT_DOUBLE_EQ(out.next_reference.time_s, 502 * 1e-3) << "stamped with the clock's time";
   for (; k < 502 + 10; ++k) step(k, supervision::OperatorAction::kNone);
-  EXPECT_DOUBLE_EQ(out.next_reference.value.position, e.reference.at(10 * 1e-3).position);
+  EXPECT_DOUBLE_EQ(out.next_reference.value.position, e.reference.at(10 * 1e-3).position + offset);
   // The run lasts run_cycles from its start, then the supervisor is IDLE.
   for (; k < 502 + 30; ++k) {
     step(k, supervision::OperatorAction::kNone);
