@@ -8,4 +8,7 @@ add_test(NAME shm.killed_participant_segments_are_cleaned
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/killed_participant.sh 230 232)
 set_tests_properties(shm.killed_participant_segments_are_cleaned PROPERTIES
   ENVIRONMENT "SERVO_TEST_PEER=$<TARGET_FILE:servo-dds-test-peer>;SERVO_TEST_PROFILE=${SERVO_CONFIG_DIR}/dds/loopback_profile.xml"
-  TIMEOUT 60 LABELS shm)
+  TIMEOUT 60 LABELS shm
+  # Alone: a test starting servo-launch beside it cleans the victim's stale
+  # files first (seen in CI: its port gone before the leftover check).
+  RUN_SERIAL TRUE)

@@ -52,7 +52,9 @@ for f in "$dir"/fastrtps_*; do
     [ $(((BASH_REMATCH[1] - 7400) / 250)) = "$domain" ] && [ "${BASH_REMATCH[1]}" -ge 7400 ] || continue
   fi
   [ -z "$since" ] || [ "$f" -nt "$since" ] || continue
-  [ $((now - $(stat -c %Z "$f"))) -ge 2 ] || continue
+  # Gone meanwhile (another process's cleaner): nothing left to report.
+  changed=$(stat -c %Z "$f" 2>/dev/null) || continue
+  [ $((now - changed)) -ge 2 ] || continue
   locks=0 held=0
   for l in "${f}_el" "${f}_sl"; do
     [ -e "$l" ] || continue
@@ -62,7 +64,7 @@ for f in "$dir"/fastrtps_*; do
   if [ $locks = 0 ]; then
     grep -qxF "$f" <<< "$mapped" && held=1
   fi
-  [ $held = 1 ] || leftovers+=("$name ($(stat -c %s "$f") bytes, changed $(stat -c %y "$f" | cut -d. -f1))")
+  [ $held = 1 ] || leftovers+=("$name ($(stat -c %s "$f" 2>/dev/null || echo ?) bytes, changed $(stat -c %y "$f" 2>/dev/null | cut -d. -f1))")
 done
 
 if [ ${#leftovers[@]} -gt 0 ]; then
