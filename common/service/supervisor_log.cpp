@@ -2,31 +2,13 @@
 
 #include <spdlog/spdlog.h>
 
-namespace servo::service {
+#include "bridge/enum_names.h"
 
-namespace {
-const char* action_name(servo::OperatorAction action) {
-  switch (action) {
-    case servo::OPERATOR_ARM:
-      return "arm";
-    case servo::OPERATOR_DISARM:
-      return "disarm";
-    case servo::OPERATOR_SWITCH_CONTROLLER:
-      return "switch";
-    case servo::OPERATOR_RESET_FAULT:
-      return "reset";
-    case servo::OPERATOR_LOAD_EXPERIMENT:
-      return "load_experiment";
-    case servo::OPERATOR_START:
-      return "start";
-  }
-  return "unknown";
-}
-}  // namespace
+namespace servo::service {
 
 void SupervisorLog::operator_command(const servo::OperatorCommand& op, unsigned long long cycle) {
   const std::string controller = op.controller_id().to_string();
-  spdlog::info("{}: operator {}{}{} at cycle {}", program_, action_name(op.action()),
+  spdlog::info("{}: operator {}{}{} at cycle {}", program_, bridge::name_of(op.action()),
                controller.empty() ? "" : " ", controller, cycle);
   // Every service reads the experiment at start (the rig its plant, the
   // controllers their gains): one process cannot swap it alone.
