@@ -10,7 +10,7 @@ packages=(
   libzstd-dev liblz4-dev libsystemd-dev
   libcli11-dev nlohmann-json3-dev
   gnuplot-nox nodejs npm clang-format
-  can-utils python3-can python3-yaml
+  can-utils python3-can python3-yaml rt-tests
   libssl-dev openssl cyclonedds-dev cyclonedds-tools tcpdump iproute2 fastdds-tools
   dpkg-dev systemd-container
 )

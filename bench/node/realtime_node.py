@@ -3,10 +3,13 @@ import argparse
 import json
 import os
 import re
+import shutil
 import subprocess
 import sys
 import tempfile
 import time
+
+import yaml
 
 LATENCY = re.compile(
     r"(\d+) deadline misses in (\d+) cycles, (\d+) loop overruns; release-to-command latency "
@@ -39,6 +42,59 @@ def rss_kib(pid):
     return 0
 
 
+def steal_ms():
+    """The hypervisor's steal time so far, all CPUs, in ms (/proc/stat, USER_HZ ticks)."""
+    with open("/proc/stat") as f:
+        ticks = int(f.readline().split()[8])
+    return ticks * 1000.0 / os.sysconf("SC_CLK_TCK")
+
+
+def fifo_priority(system):
+    with open(system) as f:
+        return int(yaml.safe_load(f)["realtime"]["fifo_priority"])
+
+
+def machine_floor(a, out, seconds, priority, period_us=1000):
+    """cyclictest: one thread at the control thread's priority, memory locked, woken every period on
+    absolute time and doing nothing else. Its wake-up latency bounds from below what any cycle on
+    this machine can achieve; a wake-up later than 0.9 of the period is a miss by the node's rule."""
+    if not shutil.which("cyclictest"):
+        raise SystemExit("cyclictest not found: install Debian's rt-tests (deploy/install-deps.sh)")
+    hist = f"{out}/cyclictest_hist.txt"
+    limit_us = 100000
+    stolen = steal_ms()
+    code, _ = run(["cyclictest", "-m", "-q", f"-p{priority}", f"-i{period_us}", "-t1", f"-D{seconds}",
+                   f"-h{limit_us}", f"--histfile={hist}"], f"{out}/cyclictest.log", os.environ,
+                  seconds + 60)
+    stolen = steal_ms() - stolen
+    if code:
+        raise SystemExit(f"cyclictest failed; see {out}/cyclictest.log")
+    counts, overflows, maximum = {}, 0, 0
+    for line in open(hist):
+        if line.startswith("# Histogram Overflows:"):
+            overflows = int(line.split(":")[1].split()[0])
+        elif line.startswith("# Max Latencies:"):
+            maximum = int(line.split(":")[1].split()[0])
+        elif not line.startswith("#") and line.strip():
+            us, n = line.split()[:2]
+            if int(n):
+                counts[int(us)] = int(n)
+    total = sum(counts.values()) + overflows
+
+    def percentile(q):
+        seen = 0
+        for us in sorted(counts):
+            seen += counts[us]
+            if seen >= q * total:
+                return us
+        return maximum
+
+    late = sum(n for us, n in counts.items() if us > 0.9 * period_us) + overflows
+    return (f"| machine floor (cyclictest, FIFO {priority}, {seconds} s) | {late} of {total} | "
+            f"{min(counts) if counts else 0} / {percentile(0.5)} / {percentile(0.99)} / "
+            f"{percentile(0.999)} / {maximum} | {stolen:.0f} |")
+
+
 def node_summary(log):
     text = open(log).read()
     m = LATENCY.search(text)
@@ -59,8 +115,10 @@ def compositions(a, env, out):
     for label, system in (("processes", "config/system/sim_realtime.yaml"),
                           ("servo-node", "config/system/sim_node_realtime.yaml")):
         d = f"{out}/{label}"
+        stolen = steal_ms()
         code, _ = run([f"{a.bin}/servo-launch", "--system", system, "--experiment", sine, "--out", d,
                        "--controllers", ids], f"{d}.log", env, 600)
+        stolen = steal_ms() - stolen
         if code:
             raise SystemExit(f"servo-launch {system} failed; see {d}.log")
         rt = json.load(open(f"{d}/metrics.json"))["controllers"]
@@ -72,11 +130,20 @@ def compositions(a, env, out):
                 f"| {label} | {cid} | {t['deadline_misses']} of {t['cycles']} | "
                 f"{t['latency_min_us']:.0f} / {t['latency_median_us']:.0f} / {t['latency_p99_us']:.0f} / "
                 f"{'%.0f' % p999 if p999 is not None else '-'} / {t['latency_max_us']:.0f} | "
-                f"{r:.5f} | {l:.5f} | {r / l:.3f} |")
+                f"{r:.5f} | {l:.5f} | {r / l:.3f} | {stolen:.0f} |")
     print("| composition | controller | deadline misses | latency min / median / p99 / p99.9 / max (us) "
-          "| RMSE real time (deg) | RMSE lockstep (deg) | ratio |")
-    print("|---|---|---|---|---|---|---|---|")
+          "| RMSE real time (deg) | RMSE lockstep (deg) | ratio | steal during the launch (ms) |")
+    print("|---|---|---|---|---|---|---|---|---|")
     print("\n".join(rows))
+    print_floor(machine_floor(a, out, a.floor_seconds or 10, fifo_priority("config/system/sim_node_realtime.yaml")))
+
+
+def print_floor(row):
+    print()
+    print("| machine floor | wake-ups later than 0.9 period | wake-up latency min / median / p99 / p99.9 / max (us) "
+          "| steal (ms) |")
+    print("|---|---|---|---|")
+    print(row)
 
 
 def recording(a, env, out):
@@ -118,6 +185,7 @@ def soak(a, env, out):
     cmd = [f"{a.bin}/servo-node", "--system", "config/system/sim_node_realtime.yaml", "--experiment",
            "bench/configs/sine_soak.yaml", "--id", "dsftsc_feso"]
     log = f"{out}/soak.log"
+    stolen = steal_ms()
     with open(log, "w") as f:
         p = subprocess.Popen(cmd, stdout=f, stderr=subprocess.STDOUT, env=env)
         time.sleep(5)
@@ -131,13 +199,15 @@ def soak(a, env, out):
             time.sleep(1)
         if p.wait() != 0:
             raise SystemExit(f"servo-node failed; see {log}")
+    stolen = steal_ms() - stolen
     m = node_summary(log)
     print("| run | deadline misses | loop overruns | latency min / median / p99 / p99.9 / max (us) "
-          "| RSS at 5 s / at the end (MiB) |")
-    print("|---|---|---|---|---|")
+          "| RSS at 5 s / at the end (MiB) | steal (ms) |")
+    print("|---|---|---|---|---|---|")
     print(f"| servo-node, sine 600 s | {m.group(1)} of {m.group(2)} | {m.group(3)} | "
           f"{float(m.group(4)):.0f} / {float(m.group(5)):.0f} / {float(m.group(6)):.0f} / "
-          f"{float(m.group(7)):.0f} / {float(m.group(8)):.0f} | {rss_start / 1024:.1f} / {last / 1024:.1f} |")
+          f"{float(m.group(7)):.0f} / {float(m.group(8)):.0f} | {rss_start / 1024:.1f} / {last / 1024:.1f} | {stolen:.0f} |")
+    print_floor(machine_floor(a, out, a.floor_seconds or 600, fifo_priority("config/system/sim_node_realtime.yaml")))
 
 
 def main():
@@ -145,6 +215,8 @@ def main():
     p.add_argument("--root", required=True)
     p.add_argument("--build", default=None)
     p.add_argument("--soak", action="store_true")
+    p.add_argument("--floor-seconds", type=int, default=None,
+                   help="length of the cyclictest run (default: as long as the node's run)")
     a = p.parse_args()
     a.bin = os.path.join(a.build or os.path.join(a.root, "build"), "bin")
     os.chdir(a.root)
