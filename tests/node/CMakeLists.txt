@@ -25,13 +25,4 @@ if(SERVO_NODE_EXECUTABLE AND SERVO_NPM_EXECUTABLE)
                        PROPERTIES FIXTURES_REQUIRED mcap_node)
   # Alone on the machine: its control thread runs SCHED_FIFO at 1 kHz.
   set_tests_properties(node.tools_work_in_real_time PROPERTIES RUN_SERIAL TRUE)
-  # Disabled: the node's own deadline misses make the stall check fail
-  # whether or not a subscriber stalls (30 s sine with the recorder and
-  # servoctl: 368 misses before the stall, 234 across it; servo-node alone
-  # on the sine: 204-1968 misses in 30 000 cycles at 21:13, 0-1 in 6 000 at
-  # 19:57 the same day: this machine's real time varies by the hour). Its
-  # earlier failures did not recur in 3 runs: the switch to pid tripped no
-  # hard overspeed; the run, 30 s now, no longer ends under servoctl's
-  # discoveries (3 s each).
-  set_tests_properties(node.tools_work_in_real_time PROPERTIES DISABLED TRUE)
 endif()

@@ -2,8 +2,13 @@
 # dsftsc_feso with the pid fallback) and
 # the tools around it: servo-recorder records every topic (Foxglove's
 # readers open the file), servoctl status, switch and echo work, and a
-# subscriber that stalls for 2 s (SIGSTOP) costs the cycle nothing: no
-# deadline miss across the stall.
+# subscriber that stalls for 2 s (SIGSTOP) costs the cycle nothing: the
+# cycle runs on through the stall at its rate, and its deadline misses
+# across the stall stay within what this VM's hypervisor alone causes. A
+# cycle that waited for the subscriber would miss every cycle of the 2 s;
+# the VM's steal time alone made 1-7 % of the cycles of such a window late
+# here (cyclictest at the same priority, doing nothing, misses too: see
+# bench/node/realtime_node.sh), so the bound is a quarter of them.
 source "$(dirname "$0")/common.sh"
 system=config/system/sim_node_realtime.yaml
 experiment="$configs/sine_30s.yaml"
@@ -48,8 +53,13 @@ sleep 0.5
 ctl status > "$scratch/after" || fail "status after the stall"
 before=$(field "$scratch/before" 'deadline misses')
 after=$(field "$scratch/after" 'deadline misses')
-echo "deadline misses: $before before the stall, $after after it"
-[ "$after" = "$before" ] || fail "the stalled subscriber cost $((after - before)) deadline misses"
+status_cycle() { sed -n 's/^supervisor status at cycle \([0-9]*\) .*/\1/p' "$1"; }
+cycles=$(($(status_cycle "$scratch/after") - $(status_cycle "$scratch/before")))
+echo "across the stall: $cycles cycles, deadline misses $before before it, $after after it"
+# The stall and the two status calls span at least 2.5 s of 1 ms cycles.
+[ "$cycles" -ge 2250 ] || fail "the cycle did not run on through the stall: $cycles cycles"
+[ $((4 * (after - before))) -lt "$cycles" ] ||
+  fail "the stalled subscriber cost $((after - before)) deadline misses in $cycles cycles"
 kill -TERM "$stalled"
 
 wait_exit "$node_pid" 60 || fail "the node did not finish the experiment"
