@@ -7,20 +7,44 @@
 #include <thread>
 
 #include "bridge/component_conversions.h"
+#include "components/simulated_rig.h"
 #include "config/config_node.h"
 #include "dds/reader.h"
 #include "dds/topics.h"
 #include "dds/writer.h"
+#include "experiment/closed_loop_run.h"
 #include "idl/DriveCommand.h"
 #include "idl/RigState.h"
 #include "runtime/monotonic_clock.h"
 #include "runtime/periodic_loop.h"
 #include "runtime/stop_signals.h"
 #include "service/bus_qos.h"
+#include "service/component_configs.h"
 #include "service/service_process.h"
 #include "service/service_roster.h"
 
 namespace servo::service {
+
+std::unique_ptr<components::Rig> make_simulated_rig(const RigServiceContext& context) {
+  const experiment::ExperimentConfig& e = context.experiment;
+  return std::make_unique<components::SimulatedRig>(
+      e.truth, e.disturbances, e.base_period, e.observer.b0, e.limits,
+      load_drive_side_config(context.config_file), experiment::initial_state(e));
+}
+
+std::unique_ptr<components::Rig> make_rig_or_report(const char* program, const RigFactory& make_rig,
+                                                    const RigServiceContext& context) {
+  try {
+    return make_rig(context);
+  } catch (const config::ConfigError&) {
+    throw;
+  } catch (const std::exception& ex) {
+    // A rig that cannot run here is not a configuration refusal: say so,
+    // before anything runs.
+    spdlog::error("{}: cannot run: {}", program, ex.what());
+    return nullptr;
+  }
+}
 
 int run_rig_service(int argc, char** argv, const char* program, const char* usage,
                     const RigFactory& make_rig) {
@@ -41,16 +65,8 @@ int run_rig_service(int argc, char** argv, const char* program, const char* usag
                                     "differs from the system's period_s in " + system.file);
         const RigServiceContext context{system, e, args,
                                         args.config.empty() ? system.rig_config : args.config};
-        try {
-          rig = make_rig(context);
-        } catch (const config::ConfigError&) {
-          throw;
-        } catch (const std::exception& ex) {
-          // A rig that cannot run here (no CAN interface, ...) is not a
-          // configuration refusal: say so, before anything runs.
-          spdlog::error("{}: cannot run: {}", program, ex.what());
-          refused = true;
-        }
+        rig = make_rig_or_report(program, make_rig, context);
+        refused = !rig;
       }))
     return 2;
   if (refused) return 1;

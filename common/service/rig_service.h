@@ -24,6 +24,18 @@ struct RigServiceContext {
 // participant exists.
 using RigFactory = std::function<std::unique_ptr<components::Rig>(const RigServiceContext&)>;
 
+// servo-rig-sim's rig: the plant of eq. 1-2 with the drive side of the
+// rig's config file.
+std::unique_ptr<components::Rig> make_simulated_rig(const RigServiceContext& context);
+
+// Builds the rig inside a program's configuration load: a ConfigError
+// propagates (load_configuration reports file, key and reason; exit 2); any
+// other failure is a rig that cannot run here (no CAN interface, ...),
+// logged as such, and gives nullptr (exit 1). Either comes before any DDS
+// participant exists.
+std::unique_ptr<components::Rig> make_rig_or_report(const char* program, const RigFactory& make_rig,
+                                                    const RigServiceContext& context);
+
 // The whole rig process: arguments, configuration, DDS endpoints (RigState
 // out, DriveCommand in), readiness, and the lockstep or real-time loop,
 // around whatever rig the factory builds. servo-rig-sim and servo-can-bridge

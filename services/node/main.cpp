@@ -11,8 +11,8 @@
 #include <thread>
 
 #include "bridge/component_conversions.h"
+#include "can_bridge_rig.h"
 #include "components/node_cycle.h"
-#include "components/simulated_rig.h"
 #include "config/config_node.h"
 #include "dds/reader.h"
 #include "dds/topics.h"
@@ -28,6 +28,7 @@
 #include "runtime/stop_signals.h"
 #include "service/bus_qos.h"
 #include "service/component_configs.h"
+#include "service/rig_service.h"
 #include "service/service_args.h"
 #include "service/service_process.h"
 #include "service/service_roster.h"
@@ -37,9 +38,11 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: servo-node --system SYSTEM.yaml --experiment EXPERIMENT.yaml --id START_ID\n"
-    "                  [--wait-for SERVICE] [--trace FILE.mcap]\n"
+    "                  [--wait-for SERVICE] [--trace FILE.mcap] [--bus SPEC]\n"
     "Every component of the system (the rig, the observer, each controller, the supervisor)\n"
-    "in one process, for a system file with `composition: single_process`. One thread runs\n"
+    "in one process, for a system file with `composition: single_process`. The rig is the\n"
+    "system file's rig_program: the simulated rig, or the CAN drive bridge (its bus from\n"
+    "--bus or its file; SYNC goes out at the cycle's release). One thread runs\n"
     "the cycle with no DDS on its path; every topic of the per-process services is still\n"
     "published, by a thread below it, and a subscriber that stalls loses samples (counted),\n"
     "never a cycle. Operator commands (servoctl) apply at a cycle boundary. --id names the\n"
@@ -56,7 +59,6 @@ struct OperatorMail {
 struct NodeConfiguration {
   servo::service::SystemConfig system;
   servo::experiment::ExperimentConfig experiment;
-  servo::components::DriveSideConfig drive;
   servo::service::ObserverServiceConfig observer;
   std::vector<servo::CascadeParameters> controllers;
   std::vector<servo::service::ControllerServiceConfig> controller_services;
@@ -72,9 +74,6 @@ NodeConfiguration load(const servo::service::ServiceArgs& args) {
     throw config::ConfigError(c.system.file, "composition",
                               "servo-node runs systems with composition: single_process (this "
                               "one starts a process a service: use servo-launch or the units)");
-  if (c.system.rig_program != "servo-rig-sim")
-    throw config::ConfigError(c.system.file, "rig_program",
-                              "servo-node hosts the simulated rig only so far");
   c.experiment = experiment::load_experiment(args.experiment);
   const experiment::ExperimentConfig& e = c.experiment;
   if (e.kind != experiment::ExperimentConfig::Kind::kClosedLoop)
@@ -82,7 +81,6 @@ NodeConfiguration load(const servo::service::ServiceArgs& args) {
   if (std::fabs(e.base_period - c.system.period) > 1e-12)
     throw config::ConfigError(args.experiment, "base_period_s",
                               "differs from the system's period_s in " + c.system.file);
-  c.drive = service::load_drive_side_config(c.system.rig_config);
   c.observer = service::load_observer_service_config(c.system.observer_config);
   for (const auto& id : c.system.controllers) {
     c.controllers.push_back(service::controller_parameters(e, id));
@@ -134,7 +132,22 @@ int run_node(int argc, char** argv) {
   using namespace std::chrono;
   const service::ServiceArgs args = service::parse_service_args(argc, argv, kUsage, true);
   NodeConfiguration c;
-  if (!service::load_configuration(kProgram, [&] { c = load(args); })) return 2;
+  // The rig before any participant: a refused drive file or a missing CAN
+  // interface stops the node before it runs, saying why.
+  std::unique_ptr<components::Rig> rig;
+  if (!service::load_configuration(kProgram, [&] {
+        c = load(args);
+        const service::RigFactory factory =
+            c.system.rig_program == "servo-can-bridge"
+                ? service::RigFactory(can_bridge::make_can_bridge_rig)
+                : service::RigFactory(service::make_simulated_rig);
+        rig =
+            service::make_rig_or_report(kProgram, factory,
+                                        {c.system, c.experiment, args,
+                                         args.config.empty() ? c.system.rig_config : args.config});
+      }))
+    return 2;
+  if (!rig) return 1;
   const service::SystemConfig& system = c.system;
   const experiment::ExperimentConfig& e = c.experiment;
   const bool lockstep = system.mode == service::SystemConfig::Mode::kLockstep;
@@ -169,13 +182,12 @@ int run_node(int argc, char** argv) {
       }
     }
 
-    components::SimulatedRig rig(e.truth, e.disturbances, e.base_period, e.observer.b0, e.limits,
-                                 c.drive, experiment::initial_state(e));
     std::vector<components::ControllerComponent> controllers;
     for (size_t i = 0; i < c.controllers.size(); ++i)
       controllers.emplace_back(c.controllers[i], e.base_period, c.controller_services[i].fault);
     components::NodeCycle cycle(
-        rig, components::ObserverComponent(e.observer, e.base_period, c.observer.gap_reset_periods),
+        *rig,
+        components::ObserverComponent(e.observer, e.base_period, c.observer.gap_reset_periods),
         std::move(controllers),
         components::SupervisorComponent(c.supervisor_core, e.reference, e.base_period),
         e.observer.compensation_delay_cycles);

@@ -1,9 +1,6 @@
 // servo-rig-sim: the simulated rig. Publishes RigState every cycle and
 // applies DriveCommand; the clock of the system in both time modes.
-#include "components/simulated_rig.h"
-#include "experiment/closed_loop_run.h"
 #include "runtime/logging.h"
-#include "service/component_configs.h"
 #include "service/rig_service.h"
 
 namespace {
@@ -22,11 +19,5 @@ constexpr const char* kUsage =
 int main(int argc, char** argv) {
   using namespace servo;
   runtime::configure_logging("servo-rig-sim");
-  return service::run_rig_service(
-      argc, argv, "servo-rig-sim", kUsage, [](const service::RigServiceContext& c) {
-        const experiment::ExperimentConfig& e = c.experiment;
-        return std::make_unique<components::SimulatedRig>(
-            e.truth, e.disturbances, e.base_period, e.observer.b0, e.limits,
-            service::load_drive_side_config(c.config_file), experiment::initial_state(e));
-      });
+  return service::run_rig_service(argc, argv, "servo-rig-sim", kUsage, service::make_simulated_rig);
 }
