@@ -78,6 +78,13 @@ class DriveStateMachine {
   State on_controlword(std::uint16_t controlword);
   // A fault: transition 13 then 14.
   void fault() { state_ = State::kFault; }
+  // A fault with a reaction to carry out first (transition 13): the drive
+  // decelerates under torque, then fault() ends it (14).
+  void begin_fault_reaction() { state_ = State::kFaultReactionActive; }
+  // The drive's own quick stop (transition 11 without the master's
+  // command) and its end, disabled (12).
+  void quick_stop() { state_ = State::kQuickStopActive; }
+  void switch_on_disabled() { state_ = State::kSwitchOnDisabled; }
   State state() const { return state_; }
   bool torque_enabled() const { return state_ == State::kOperationEnabled; }
 

@@ -89,6 +89,8 @@ DriveFile parse(const config::ConfigNode& root) {
   d.boot_timeout_ms = static_cast<int>(root.integer_in("boot_timeout_ms", 1, 60000, 2000));
   d.tpdo_timeout_us = static_cast<int>(root.integer_in("tpdo_timeout_us", 10, 10000000, 800));
   d.max_bus_load = root.number_in("max_bus_load", 0.01, 0.80, 0.80);
+  d.rpdo_deadline_ms = static_cast<int>(root.integer_in("rpdo_deadline_ms", 0, 65535, 10));
+  d.quick_stop_deceleration = root.positive("quick_stop_deceleration_rad_s2", 2000.0);
   d.rpdos = parse_pdos(root, "rpdo", false);
   d.tpdos = parse_pdos(root, "tpdo", true);
   const std::uint16_t target =

@@ -28,6 +28,13 @@ struct DriveFile {
   int tpdo_timeout_us = 800;
   std::vector<Pdo> rpdos, tpdos;
   double max_bus_load = 0.80;
+  // The drive's own safe stop when its master is lost: no RPDO for this
+  // long (0x1400:5, CiA 301 deadline monitoring; 0: off) is a fault whose
+  // reaction is a quick-stop ramp at this motor deceleration (0x6085), then
+  // the drive disables and stays in FAULT until a fault reset. Real time
+  // only: lockstep pauses whenever a service is slow, and writes 0.
+  int rpdo_deadline_ms = 10;
+  double quick_stop_deceleration = 2000.0;  // rad/s² of the motor
 
   // Current command (A) to the target torque, per mille of rated torque.
   double per_mille_per_ampere() const { return 1000.0 / rated_current; }

@@ -17,6 +17,7 @@ constexpr std::uint16_t kTpdoCommunication = 0x1800;
 constexpr std::uint16_t kTpdoMapping = 0x1A00;
 
 // CiA 402 drive objects.
+constexpr std::uint16_t kAbortConnectionOption = 0x6007;  // i16: reaction to a lost master
 constexpr std::uint16_t kErrorCode = 0x603F;
 constexpr std::uint16_t kControlword = 0x6040;
 constexpr std::uint16_t kStatusword = 0x6041;
@@ -31,6 +32,8 @@ constexpr std::uint16_t kMotorRatedCurrent = 0x6075;              // mA
 constexpr std::uint16_t kMotorRatedTorque = 0x6076;               // mN·m
 constexpr std::uint16_t kTorqueActualValue = 0x6077;              // per mille of rated torque
 constexpr std::uint16_t kCurrentActualValue = 0x6078;             // per mille of rated current
+constexpr std::uint16_t kFaultReactionOption = 0x605E;            // i16: 0 coast, 2 quick-stop ramp
+constexpr std::uint16_t kQuickStopDeceleration = 0x6085;          // u32: motor increments/s²
 constexpr std::uint16_t kAdditionalPositionActualValue = 0x60E4;  // sub 1: the load encoder
 constexpr std::uint16_t kAdditionalVelocityActualValue = 0x60E5;
 constexpr std::uint16_t kTargetVelocity = 0x60FF;

@@ -65,9 +65,10 @@ void SimulatedDrive::build_dictionary() {
   od_.add(od::kIdentity, 4, 4, 1, false);
   for (int i = 0; i < 4; ++i) {
     const auto k = static_cast<std::uint16_t>(i);
-    od_.add(od::kRpdoCommunication + k, 0, 1, 2, false);
+    od_.add(od::kRpdoCommunication + k, 0, 1, 5, false);
     od_.add(od::kRpdoCommunication + k, 1, 4, cob::kRpdo[i] + node, true);
     od_.add(od::kRpdoCommunication + k, 2, 1, 0xFF, true);
+    od_.add(od::kRpdoCommunication + k, 5, 2, 0, true);  // deadline (ms), 0: off
     od_.add(od::kTpdoCommunication + k, 0, 1, 2, false);
     od_.add(od::kTpdoCommunication + k, 1, 4, cob::kTpdo[i] + node, true);
     od_.add(od::kTpdoCommunication + k, 2, 1, 0xFF, true);
@@ -88,6 +89,20 @@ void SimulatedDrive::build_dictionary() {
     }
   }
   od_.add(od::kErrorCode, 0, 2, 0, false);
+  od_.add(od::kAbortConnectionOption, 0, 2, 1, true);
+  od_.set_check(od::kAbortConnectionOption, 0, [](const std::vector<std::uint8_t>& v) {
+    const std::int32_t o = v.size() < 2 ? -1 : as_signed(from_le(v), 16);
+    return o >= 0 && o <= 3 ? 0u : sdo_abort::kInvalidValue;
+  });
+  od_.add(od::kFaultReactionOption, 0, 2, 2, true);
+  od_.set_check(od::kFaultReactionOption, 0, [](const std::vector<std::uint8_t>& v) {
+    const std::int32_t o = v.size() < 2 ? -1 : as_signed(from_le(v), 16);
+    return o == 0 || o == 2 ? 0u : sdo_abort::kInvalidValue;  // coast, or the quick-stop ramp
+  });
+  od_.add(od::kQuickStopDeceleration, 0, 4,
+          static_cast<std::uint32_t>(
+              std::llround(d.quick_stop_deceleration / kTwoPi * d.motor_counts_per_rev)),
+          true);
   od_.add(od::kControlword, 0, 2, 0, true);
   od_.add(od::kStatusword, 0, 2, cia402::statusword_bits(machine_.state()), false);
   od_.add(od::kModesOfOperation, 0, 1, 0, true);
@@ -156,6 +171,9 @@ void SimulatedDrive::emit(const can::Frame& f, std::vector<can::Frame>& out) {
 
 void SimulatedDrive::power_on(std::vector<can::Frame>& out) {
   powered_ = true;
+  own_clock_ = false;
+  reaction_ = Reaction::kNone;
+  rpdo_seen_ = false;
   machine_.reset();
   nmt_ = NmtState::kPreOperational;
   emit(make_heartbeat(s_.drive.node_id, NmtState::kBootUp), out);
@@ -189,6 +207,7 @@ void SimulatedDrive::on_frame(const can::Frame& f, double now, std::vector<can::
         }
         pending_rpdo_.assign(rpdos_.size(), std::nullopt);
         first_sync_ = true;
+        rpdo_seen_ = false;
         break;
       }
       case NmtCommand::kStop:
@@ -230,6 +249,8 @@ void SimulatedDrive::on_frame(const can::Frame& f, double now, std::vector<can::
       emit(make_emcy(e), out);
       return;
     }
+    rpdo_seen_ = true;
+    last_rpdo_ = now;
     if (rpdos_[i].transmission_type <= 240)
       pending_rpdo_[i] = f;  // synchronous: actuated at the next SYNC
     else
@@ -269,6 +290,21 @@ void SimulatedDrive::on_sync(std::vector<can::Frame>& out) {
       apply_rpdo(static_cast<int>(i), *pending_rpdo_[i]);
       pending_rpdo_[i].reset();
     }
+  if (own_clock_) {
+    // The plant is on the drive's own clock since the master was lost: a
+    // SYNC only samples. The reaction ignores the master; once it has ended,
+    // a master that sends again (an RPDO since) gets the drive back, still
+    // in FAULT or disabled, to be reset and enabled.
+    if (reaction_ != Reaction::kNone || !rpdo_seen_ || last_rpdo_ <= reaction_end_) {
+      sample_into_dictionary(applied_current_);
+      od_.set(od::kStatusword, 0,
+              cia402::statusword_bits(machine_.state()) | cia402::status::kRemote);
+      send_tpdos(out);
+      return;
+    }
+    own_clock_ = false;
+    first_sync_ = true;
+  }
   const cia402::State before = machine_.state();
   machine_.on_controlword(static_cast<std::uint16_t>(od_.get(od::kControlword, 0)));
   if (before == cia402::State::kFault && machine_.state() != cia402::State::kFault) {
@@ -306,6 +342,7 @@ void SimulatedDrive::on_sync(std::vector<can::Frame>& out) {
   if (!machine_.torque_enabled()) current = 0.0;
   if (!first_sync_) plant_.apply(current);
   first_sync_ = false;
+  applied_current_ = current;
   sample_into_dictionary(current);
   std::uint16_t sw = cia402::statusword_bits(machine_.state()) | cia402::status::kRemote;
   if (limited && machine_.torque_enabled()) sw |= cia402::status::kInternalLimitActive;
@@ -337,8 +374,105 @@ void SimulatedDrive::send_tpdos(std::vector<can::Frame>& out) {
   }
 }
 
+double SimulatedDrive::rpdo_deadline() const {
+  double deadline = 0.0;  // the shortest armed deadline of the mapped RPDOs
+  for (const auto& p : rpdos_) {
+    const double ms = od_.get(static_cast<std::uint16_t>(od::kRpdoCommunication + p.number - 1), 5);
+    if (ms > 0.0 && (deadline == 0.0 || ms * 1e-3 < deadline)) deadline = ms * 1e-3;
+  }
+  return deadline;
+}
+
+void SimulatedDrive::watch_master(double now, std::vector<can::Frame>& out) {
+  if (own_clock_ || nmt_ != NmtState::kOperational || !rpdo_seen_ || !machine_.torque_enabled())
+    return;
+  const double deadline = rpdo_deadline();
+  if (deadline <= 0.0 || now - last_rpdo_ <= deadline) return;
+  const auto option =
+      static_cast<std::int16_t>(as_signed(od_.get(od::kAbortConnectionOption, 0), 16));
+  loss_ = MasterLossRecord();
+  loss_.lost = true;
+  loss_.lost_at_s = now;
+  loss_.option = option;
+  loss_.deadline_s = deadline;
+  loss_.speed_at_loss = plant_.state().motor_speed;
+  od_.set(od::kErrorCode, 0, 0x8250);
+  od_.set(od::kErrorRegister, 0, error_register::kCommunication);
+  Emergency e;
+  e.node = s_.drive.node_id;
+  e.error_code = 0x8250;  // RPDO timeout
+  e.error_register = error_register::kCommunication;
+  emit(make_emcy(e), out);
+  if (option == 0) return;  // no action: the last target stays applied
+  own_clock_ = true;
+  own_clock_time_ = now;
+  ramp_speed_ = loss_.speed_at_loss;
+  reaction_is_fault_ = option == 1;
+  const bool ramp = option == 3 || (option == 1 && od_.get(od::kFaultReactionOption, 0) == 2);
+  reaction_ = ramp ? Reaction::kRamp : Reaction::kCoast;
+  if (option == 1)
+    machine_.begin_fault_reaction();
+  else if (option == 3)
+    machine_.quick_stop();
+  if (!ramp) end_reaction(false);
+}
+
+double SimulatedDrive::reaction_current() {
+  if (reaction_ != Reaction::kRamp) return 0.0;
+  const double decel =
+      od_.get(od::kQuickStopDeceleration, 0) * kTwoPi / s_.drive.motor_counts_per_rev;
+  const double step = decel * s_.period;
+  ramp_speed_ =
+      ramp_speed_ > 0.0 ? std::max(0.0, ramp_speed_ - step) : std::min(0.0, ramp_speed_ + step);
+  const double max_current = od_.get(od::kMaxTorque, 0) / 1000.0 * s_.drive.rated_current;
+  return std::clamp(s_.velocity_gain * (ramp_speed_ - plant_.state().motor_speed), -max_current,
+                    max_current);
+}
+
+void SimulatedDrive::end_reaction(bool at_standstill) {
+  reaction_ = Reaction::kNone;
+  reaction_end_ = own_clock_time_;
+  loss_.disabled = true;
+  loss_.stood_still = at_standstill;
+  if (reaction_is_fault_)
+    machine_.fault();
+  else
+    machine_.switch_on_disabled();
+}
+
+void SimulatedDrive::run_own_clock(double now) {
+  // Whole periods since the last step; a drive process stalled for longer
+  // than a second catches up only that second.
+  if (now - own_clock_time_ > 1.0) own_clock_time_ = now - 1.0;
+  constexpr double kStandstill = 2.0;  // rad/s of the motor
+  while (own_clock_time_ + s_.period <= now) {
+    own_clock_time_ += s_.period;
+    const double current = reaction_current();
+    plant_.apply(current);
+    applied_current_ = current;
+    const double v = plant_.state().motor_speed;
+    loss_.max_abs_motor_speed = std::max(loss_.max_abs_motor_speed, std::fabs(v));
+    loss_.max_abs_current = std::max(loss_.max_abs_current, std::fabs(current));
+    if (reaction_ != Reaction::kRamp) continue;
+    ++loss_.periods_to_disabled;
+    const double decel =
+        od_.get(od::kQuickStopDeceleration, 0) * kTwoPi / s_.drive.motor_counts_per_rev;
+    // The ramp's own time, then half a second to settle: the reaction ends
+    // at standstill, or at that bound whatever the speed.
+    const double bound = std::fabs(loss_.speed_at_loss) / std::max(decel, 1e-9) + 0.5;
+    if (ramp_speed_ == 0.0 && std::fabs(v) < kStandstill)
+      end_reaction(true);
+    else if (loss_.periods_to_disabled * s_.period >= bound)
+      end_reaction(false);
+  }
+  sample_into_dictionary(applied_current_);
+}
+
 void SimulatedDrive::tick(double now, std::vector<can::Frame>& out) {
-  if (!powered_ || heartbeat_stopped_) return;
+  if (!powered_) return;
+  watch_master(now, out);
+  if (own_clock_) run_own_clock(now);
+  if (heartbeat_stopped_) return;
   const double period = od_.get(od::kProducerHeartbeatTime, 0) / 1000.0;
   if (period <= 0.0 || now - last_heartbeat_ < period) return;
   // Keep the producer's rhythm; after a long gap start again from now.
@@ -347,9 +481,17 @@ void SimulatedDrive::tick(double now, std::vector<can::Frame>& out) {
 }
 
 double SimulatedDrive::next_tick(double now) const {
+  double wait = 0.1;
+  if (!powered_) return wait;
   const double period = od_.get(od::kProducerHeartbeatTime, 0) / 1000.0;
-  if (!powered_ || heartbeat_stopped_ || period <= 0.0) return 0.1;
-  return std::max(0.0, last_heartbeat_ + period - now);
+  if (!heartbeat_stopped_ && period > 0.0) wait = std::min(wait, last_heartbeat_ + period - now);
+  if (own_clock_) {
+    wait = std::min(wait, own_clock_time_ + s_.period - now);
+  } else if (nmt_ == NmtState::kOperational && rpdo_seen_ && machine_.torque_enabled()) {
+    const double deadline = rpdo_deadline();
+    if (deadline > 0.0) wait = std::min(wait, last_rpdo_ + deadline - now);
+  }
+  return std::max(0.0, wait);
 }
 
 }  // namespace servo::canopen

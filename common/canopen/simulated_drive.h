@@ -22,6 +22,21 @@ struct DriveFaults {
   std::uint32_t sdo_abort_code = 0x08000022;     // ... with this code
 };
 
+// What the drive did when its master was lost (the RPDO deadline passed):
+// the drive's own safe stop, on its own clock, with no SYNC or RPDO.
+struct MasterLossRecord {
+  bool lost = false;                 // the deadline passed with torque enabled
+  double lost_at_s = 0.0;            // drive time
+  std::int16_t option = 0;           // 0x6007 then in force
+  double deadline_s = 0.0;           // 0x1400:5 then in force
+  double speed_at_loss = 0.0;        // rad/s of the motor
+  bool disabled = false;             // the reaction ended: no more torque
+  long periods_to_disabled = 0;      // own-clock periods from the loss to it
+  bool stood_still = false;          // it ended at standstill, not on the time bound
+  double max_abs_motor_speed = 0.0;  // rad/s, from the loss on
+  double max_abs_current = 0.0;      // A, from the loss on
+};
+
 // A manufacturer object the simulated drive keeps: how many targets it
 // limited to 0x6072 (readable over SDO).
 constexpr std::uint16_t kLimitedTargetsObject = 0x2001;
@@ -35,6 +50,13 @@ constexpr std::uint16_t kLimitedTargetsObject = 0x2001;
 // the plant one period with that target (not on the first SYNC after NMT
 // start: cycle 0 is sampled without advancing), samples the plant quantized
 // to the encoders' counts and per mille, and sends its synchronous TPDOs.
+//
+// Its master lost: with torque enabled and no RPDO for the deadline of
+// 0x1400:5 (CiA 301 deadline monitoring), it sends EMCY 0x8250 and reacts
+// as 0x6007 says (0 nothing; 1 fault, with 0x605E's reaction, 0 coast or 2
+// the quick-stop ramp, then FAULT; 2 disable voltage; 3 quick stop, then
+// switch on disabled). From then on the plant runs on the drive's own
+// clock (tick()), SYNC or not, until a fault reset hands it back to SYNC.
 class SimulatedDrive {
  public:
   struct Setup {
@@ -64,6 +86,7 @@ class SimulatedDrive {
   std::uint64_t limited_targets() const { return limited_; }
   const RigSimulator& plant() const { return plant_; }
   const ObjectDictionary& dictionary() const { return od_; }
+  const MasterLossRecord& master_loss() const { return loss_; }
 
  private:
   void build_dictionary();
@@ -76,6 +99,11 @@ class SimulatedDrive {
   void emit(const can::Frame& f, std::vector<can::Frame>& out);
   Pdo pdo_from_dictionary(bool transmit, int number) const;
   std::uint32_t check_mapping(std::uint16_t mapping_index, const std::vector<std::uint8_t>& count);
+  double rpdo_deadline() const;
+  void watch_master(double now, std::vector<can::Frame>& out);
+  void run_own_clock(double now);
+  double reaction_current();
+  void end_reaction(bool at_standstill);
 
   Setup s_;
   ObjectDictionary od_;
@@ -93,6 +121,17 @@ class SimulatedDrive {
   std::vector<Pdo> rpdos_, tpdos_;  // as mapped at NMT start
   std::vector<std::optional<can::Frame>> pending_rpdo_;
   double applied_current_ = 0.0;
+  // The master's RPDOs, watched for their deadline.
+  bool rpdo_seen_ = false;
+  double last_rpdo_ = 0.0;
+  // The reaction to a lost master, on the drive's own clock.
+  enum class Reaction { kNone, kRamp, kCoast } reaction_ = Reaction::kNone;
+  bool own_clock_ = false;
+  bool reaction_is_fault_ = false;
+  double own_clock_time_ = 0.0;
+  double ramp_speed_ = 0.0;  // the ramp's speed reference, rad/s of the motor
+  double reaction_end_ = 0.0;
+  MasterLossRecord loss_;
 };
 
 }  // namespace servo::canopen

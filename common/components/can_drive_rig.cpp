@@ -137,10 +137,22 @@ void CanDriveRig::start_drive() {
                "max torque");
   sdo_download(od::kProducerHeartbeatTime, 0,
                static_cast<std::uint32_t>(o_.drive.heartbeat_producer_ms), 2, "heartbeat time");
+  // The drive's own safe stop when this master is lost: a fault (0x6007 = 1)
+  // whose reaction is the quick-stop ramp (0x605E = 2) at 0x6085.
+  sdo_download(od::kAbortConnectionOption, 0, 1, 2, "abort connection option");
+  sdo_download(od::kFaultReactionOption, 0, 2, 2, "fault reaction option");
+  const double decel_counts =
+      o_.drive.quick_stop_deceleration / kTwoPi * o_.drive.motor_counts_per_rev;
+  sdo_download(od::kQuickStopDeceleration, 0,
+               static_cast<std::uint32_t>(std::min(std::llround(decel_counts), 0xFFFFFFFFLL)), 4,
+               "quick stop deceleration");
   for (const auto* list : {&o_.drive.rpdos, &o_.drive.tpdos})
     for (const auto& pdo : *list)
       for (const auto& w : pdo_configuration(pdo, node))
         sdo_download(w.index, w.subindex, w.value, w.bytes, w.purpose);
+  for (const auto& pdo : o_.drive.rpdos)
+    sdo_download(static_cast<std::uint16_t>(od::kRpdoCommunication + pdo.number - 1), 5,
+                 static_cast<std::uint32_t>(o_.rpdo_deadline_ms), 2, "RPDO deadline (event timer)");
   bus_->send(make_nmt(NmtCommand::kStart, node));
   heartbeat_.start(now());
 }

@@ -26,14 +26,18 @@ struct CanDriveRigOptions {
   std::chrono::nanoseconds tpdo_timeout{std::chrono::microseconds(800)};
   // The heartbeat consumer time; 0 takes the drive file's heartbeat_consumer_ms.
   double heartbeat_consumer_s = 0.0;
+  // The drive's RPDO deadline (0x1400:5): the drive file's in real time, 0
+  // (off) in lockstep, whose master pauses whenever the machine is slow.
+  int rpdo_deadline_ms = 0;
 };
 
 // The rig as a CiA 402 drive on a CAN bus (servo-can-bridge's rig).
 //
 // The constructor refuses a PDO map above the bus-load budget
 // (config::ConfigError), then starts the drive: NMT reset node, wait for the
-// boot-up, SDO configuration (mode, max torque, heartbeat, every PDO's
-// communication and mapping records), NMT start. An SDO abort or timeout
+// boot-up, SDO configuration (mode, max torque, heartbeat, the reaction to
+// a lost master: RPDO deadline, quick-stop ramp; every PDO's communication
+// and mapping records), NMT start. An SDO abort or timeout
 // throws canopen::SdoError naming the object and the code; no boot-up
 // throws std::runtime_error.
 //

@@ -22,6 +22,13 @@ boot_timeout_ms: 2000
 # Real time: how long after SYNC the bridge waits for the TPDOs. At 1 Mbit/s
 # SYNC + the three TPDOs take at most 0.43 ms of wire time.
 tpdo_timeout_us: 800
+# The drive's own safe stop when its master is lost (servo-node or the
+# bridge killed or frozen): no RPDO for rpdo_deadline_ms (0x1400:5) is a
+# fault (EMCY 0x8250) whose reaction is a quick-stop ramp at this motor
+# deceleration (0x6085, 0x605E = 2), then disable; latched until a fault
+# reset. Lockstep turns the deadline off (the master pauses when it is slow).
+rpdo_deadline_ms: 10
+quick_stop_deceleration_rad_s2: 2000
 # Default map: 4 frames a cycle beside SYNC, every one synchronous (type 1).
 rpdo:
   - number: 1

@@ -186,6 +186,8 @@ std::unique_ptr<components::Rig> make_can_bridge_rig(const service::RigServiceCo
       context.system.mode == service::SystemConfig::Mode::kLockstep
           ? std::chrono::nanoseconds(std::chrono::milliseconds(c.lockstep_tpdo_timeout_ms))
           : std::chrono::nanoseconds(std::chrono::microseconds(c.drive.tpdo_timeout_us));
+  o.rpdo_deadline_ms =
+      context.system.mode == service::SystemConfig::Mode::kLockstep ? 0 : c.drive.rpdo_deadline_ms;
   // Lockstep pauses whenever a service is slow; the drive's heartbeat runs on
   // the wall clock, so a loaded machine would read a pause as a lost drive.
   if (context.system.mode == service::SystemConfig::Mode::kLockstep)

@@ -50,6 +50,7 @@ std::string run_simulated_drive(can::Bus& bus, canopen::SimulatedDrive& drive,
   drive.power_on(out);
   for (const auto& f : out) bus.send(f);
   double last_frame = seconds();
+  bool reported_loss = false, reported_end = false;
   can::Frame f;
   while (!stop.load()) {
     out.clear();
@@ -65,6 +66,12 @@ std::string run_simulated_drive(can::Bus& bus, canopen::SimulatedDrive& drive,
     }
     drive.tick(seconds(), out);
     for (const auto& g : out) bus.send(g);
+    const canopen::MasterLossRecord& loss = drive.master_loss();
+    if (options.on_master_loss && (loss.lost != reported_loss || loss.disabled != reported_end)) {
+      reported_loss = loss.lost;
+      reported_end = loss.disabled;
+      options.on_master_loss(loss);
+    }
   }
   return "stopped";
 }

@@ -1,5 +1,6 @@
 #pragma once
 #include <atomic>
+#include <functional>
 #include <string>
 
 #include "can/bus.h"
@@ -16,6 +17,8 @@ struct DriveSimLoopOptions {
   // Ends the loop after this long without any frame once the drive has
   // been started (an orphaned simulator must not run forever).
   double idle_exit_s = 30.0;
+  // Told when the drive loses its master and when its reaction ends.
+  std::function<void(const canopen::MasterLossRecord&)> on_master_loss;
 };
 
 // Powers the drive on and serves the bus until `stop`: answers every frame

@@ -108,8 +108,29 @@ int main(int argc, char** argv) {
     spdlog::info("servo-can-drive-sim: node {} on {} ({} counts/rev motor, {} load)",
                  setup.drive.node_id, bus->interface_name(), setup.drive.motor_counts_per_rev,
                  setup.drive.load_counts_per_rev);
+    loop.on_master_loss = [&](const canopen::MasterLossRecord& r) {
+      if (!r.lost) return;
+      if (!r.disabled) {
+        spdlog::warn(
+            "servo-can-drive-sim: master lost at SYNC {}: no RPDO for {:.0f} ms; EMCY 0x8250; "
+            "0x6007 = {}: quick-stop ramp from {:.1f} rad/s",
+            drive.syncs(), 1e3 * r.deadline_s, r.option, r.speed_at_loss);
+        return;
+      }
+      spdlog::warn(
+          "servo-can-drive-sim: master-loss reaction ended after {} periods ({}): torque off, "
+          "state {}; since the loss max |motor speed| {:.1f} rad/s, max |current| {:.2f} A",
+          r.periods_to_disabled, r.stood_still ? "at standstill" : "on its time bound",
+          canopen::cia402::to_string(drive.drive_state()), r.max_abs_motor_speed,
+          r.max_abs_current);
+    };
     const std::string why =
         can_drive_sim::run_simulated_drive(*bus, drive, runtime::stop_flag(), loop);
+    if (drive.master_loss().lost)
+      spdlog::info(
+          "servo-can-drive-sim: since the master was lost: max |motor speed| {:.1f} rad/s, max "
+          "|current| {:.2f} A",
+          drive.master_loss().max_abs_motor_speed, drive.master_loss().max_abs_current);
     spdlog::info("servo-can-drive-sim: {} after {} SYNCs; {} targets limited to 0x6072; state {}",
                  why, drive.syncs(), drive.limited_targets(),
                  canopen::cia402::to_string(drive.drive_state()));

@@ -46,14 +46,19 @@ struct Bench {
     thread = std::thread([this] { can_drive_sim::run_simulated_drive(*drive_bus, *drive, stop); });
   }
   ~Bench() {
-    stop = true;
-    thread.join();
+    stop_drive();
     can::VirtualBus::remove(name);
+  }
+  // Ends the drive's loop: its record may be read from then on.
+  void stop_drive() {
+    stop = true;
+    if (thread.joinable()) thread.join();
   }
   std::unique_ptr<CanDriveRig> make_rig(const std::string& log = "",
                                         std::uint32_t bitrate = 1000000,
                                         double bridge_current_limit = 0.0,
-                                        double heartbeat_consumer_s = 2.0) {
+                                        double heartbeat_consumer_s = 2.0,
+                                        int rpdo_deadline_ms = 0) {
     std::unique_ptr<can::Bus> bus =
         std::make_unique<can::VirtualBus>(can::VirtualBusOptions{name, bitrate});
     if (!log.empty())
@@ -70,6 +75,7 @@ struct Bench {
     o.tpdo_timeout = milliseconds(1000);
     o.heartbeat_consumer_s = heartbeat_consumer_s;
     o.drive.sdo_timeout_ms = 2000;
+    o.rpdo_deadline_ms = rpdo_deadline_ms;
     return std::make_unique<CanDriveRig>(std::move(bus), o);
   }
 
@@ -225,6 +231,66 @@ TEST(CanDriveRig, EmcyOvercurrentFaultsNamingTheCodeAndResetsOnlyOnEnable) {
   EXPECT_EQ(rig->cia402_state(), canopen::cia402::State::kOperationEnabled);
   ASSERT_TRUE(rig->drive_state(st));
   EXPECT_FALSE(st.fault) << st.reason;
+}
+
+// The master (the bridge, or servo-node hosting it) dies or freezes: the
+// drive sees no RPDO for its deadline and stops by itself, on its own clock:
+// EMCY 0x8250, the quick-stop ramp, then torque off and FAULT, latched until
+// the master comes back and resets it on a rising enable.
+TEST(CanDriveRig, ALostMasterIsAQuickStopByTheDriveThenALatchedFault) {
+  Bench bench("master");
+  auto rig = bench.make_rig("", 1000000, 0.0, 2.0, 10);
+  int k = 0;
+  for (; k < 300; ++k) {
+    rig->begin_cycle();
+    DriveCommandSample c = command(static_cast<std::uint64_t>(k), 3.0);
+    rig->end_cycle(&c);
+  }
+  const double speed_before = rig->begin_cycle().measured.motor_speed;
+  ASSERT_GT(std::fabs(speed_before), 10.0) << "the motor should be turning when the master goes";
+  // The master is gone for 1.5 s: no SYNC, no RPDO.
+  std::this_thread::sleep_for(milliseconds(1500));
+  // It comes back: the drive reports the fault it latched, and gives no torque.
+  DriveStatusSample st;
+  for (int i = 0; i < 20; ++i, ++k) {
+    rig->begin_cycle();
+    DriveCommandSample c = command(static_cast<std::uint64_t>(k), 3.0);
+    rig->end_cycle(&c);
+  }
+  ASSERT_TRUE(rig->drive_state(st));
+  EXPECT_TRUE(st.fault);
+  EXPECT_EQ(st.error_code, 0x8250);
+  EXPECT_NE(st.reason.find("RPDO timeout"), std::string::npos) << st.reason;
+  EXPECT_EQ(rig->cia402_state(), canopen::cia402::State::kFault);
+  // Reset only on a rising enable, then operation enabled again.
+  for (int i = 0; i < 5; ++i, ++k) {
+    rig->begin_cycle();
+    DriveCommandSample c = command(static_cast<std::uint64_t>(k), 0.0, false);
+    rig->end_cycle(&c);
+  }
+  for (int i = 0; i < 15; ++i, ++k) {
+    rig->begin_cycle();
+    DriveCommandSample c = command(static_cast<std::uint64_t>(k), 0.5);
+    rig->end_cycle(&c);
+  }
+  EXPECT_EQ(rig->cia402_state(), canopen::cia402::State::kOperationEnabled);
+  rig.reset();
+  bench.stop_drive();
+  const canopen::MasterLossRecord& r = bench.drive->master_loss();
+  ASSERT_TRUE(r.lost);
+  EXPECT_EQ(r.option, 1);  // the bridge asked for a fault with the quick-stop ramp
+  EXPECT_DOUBLE_EQ(r.deadline_s, 0.010);
+  EXPECT_TRUE(r.disabled);
+  EXPECT_TRUE(r.stood_still) << "speed at the loss " << r.speed_at_loss;
+  // The bound comes from the drive file: the ramp's time at its deceleration
+  // and the settling half second the drive allows itself.
+  const double period = bench.experiment.base_period;
+  const double ramp_s = std::fabs(r.speed_at_loss) / bench.drive_file.quick_stop_deceleration;
+  EXPECT_LE(r.periods_to_disabled, std::lround((ramp_s + 0.5) / period) + 1);
+  const double max_current =
+      bench.drive_file.max_torque_per_mille / 1000.0 * bench.drive_file.rated_current;
+  EXPECT_LE(r.max_abs_current, max_current + 1e-9);
+  EXPECT_LE(r.max_abs_motor_speed, 1.1 * bench.experiment.limits.speed_limit);
 }
 
 TEST(CanDriveRig, LostHeartbeatTripsWithinConsumerTimePlusACycle) {
