@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
+#include <limits>
 
 namespace servo::service {
 
@@ -30,6 +31,19 @@ bool take_cycle(Reader& reader, Sample& out, std::uint64_t cycle,
       if (s.cycle() > cycle) return false;
     }
   }
+}
+
+// A lockstep input of `cycle`: waited for until `deadline`, or, once `lost`
+// (it did not come within a whole wait), only polled until it comes back, so
+// a dead publisher costs one wait, not one a cycle. True when `out` holds
+// the sample of `cycle`; `lost` is what the next cycle starts from.
+template <class Reader, class Sample>
+bool take_lockstep_input(Reader& reader, Sample& out, std::uint64_t cycle,
+                         std::chrono::steady_clock::time_point deadline, bool& lost) {
+  const bool fresh =
+      take_cycle(reader, out, cycle, lost ? std::chrono::steady_clock::now() : deadline);
+  lost = !fresh;
+  return fresh;
 }
 
 }  // namespace servo::service

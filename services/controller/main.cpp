@@ -99,13 +99,19 @@ int run_controller(int argc, char** argv) {
     bool reference_lost = false;
     bool estimate_lost = false;
     bool status_lost = false;
-    auto note_input = [&](bool fresh, bool& lost, const char* what, unsigned long long cycle) {
-      if (!lockstep || fresh == !lost) return;
-      lost = !fresh;
-      if (lost)
+    steady_clock::time_point deadline{};
+    // Each input of the cycle: lockstep's policy (take_lockstep_input; its
+    // loss and return logged), or real time's bounded wait every cycle.
+    auto take_input = [&](auto& reader, auto& sample, unsigned long long cycle, const char* what,
+                          bool& lost) {
+      if (!lockstep) return service::take_cycle(reader, sample, cycle, deadline);
+      const bool was_lost = lost;
+      const bool fresh = service::take_lockstep_input(reader, sample, cycle, deadline, lost);
+      if (lost && !was_lost)
         spdlog::warn("{}: {} of cycle {} missing; polled until it comes back", name, what, cycle);
-      else
+      else if (!lost && was_lost)
         spdlog::info("{}: {} back at cycle {}", name, what, cycle);
+      return fresh;
     };
     while (!runtime::stop_requested()) {
       if (!state_reader.wait_take(state, milliseconds(50))) {
@@ -113,11 +119,8 @@ int run_controller(int argc, char** argv) {
         continue;
       }
       const unsigned long long k = state.cycle();
-      const auto now = steady_clock::now();
-      const auto deadline = now + wait;
-      note_input(
-          service::take_cycle(reference_reader, reference, k, reference_lost ? now : deadline),
-          reference_lost, "Reference", k);
+      deadline = steady_clock::now() + wait;
+      take_input(reference_reader, reference, k, "Reference", reference_lost);
       if (reference.cycle() == kNoCycle && !lockstep) {
         // No setpoint yet (the first cycle of a real-time run): a controller
         // without one has nothing to compute, so it waits longer, once.
@@ -133,17 +136,9 @@ int run_controller(int argc, char** argv) {
       // Lockstep: an input that did not come within the wait is lost, and
       // only polled until it comes back, so a dead observer or supervisor
       // costs one wait, not one a cycle; the supervisor judges what is stale.
-      if (k > 0) {
-        const bool fresh =
-            service::take_cycle(estimate_reader, estimate, k - 1, estimate_lost ? now : deadline);
-        note_input(fresh, estimate_lost, "DisturbanceEstimate", k - 1);
-      }
+      if (k > 0) take_input(estimate_reader, estimate, k - 1, "DisturbanceEstimate", estimate_lost);
       // The supervisor's word after the previous cycle says who is active now.
-      if (k > 0) {
-        const bool fresh =
-            service::take_cycle(status_reader, status, k - 1, status_lost ? now : deadline);
-        note_input(fresh, status_lost, "SupervisorStatus", k - 1);
-      }
+      if (k > 0) take_input(status_reader, status, k - 1, "SupervisorStatus", status_lost);
       components::ControllerCycleInputs in;
       in.rig = bridge::from_idl(state);
       reference_sample = bridge::to_sample(reference);

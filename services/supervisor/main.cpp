@@ -24,6 +24,7 @@
 #include "runtime/stop_signals.h"
 #include "service/bus_qos.h"
 #include "service/component_configs.h"
+#include "service/output_wait.h"
 #include "service/service_args.h"
 #include "service/service_process.h"
 #include "service/supervisor_log.h"
@@ -99,20 +100,7 @@ int run_supervisor(int argc, char** argv) {
     DisturbanceEstimate estimate;
     bool have_estimate = false;
     std::string drive_reason;
-    constexpr unsigned long long kNoCycle = std::numeric_limits<unsigned long long>::max();
-    std::vector<components::ControllerOutputSample> latest(outputs.size());
-    for (auto& l : latest) l.cycle = kNoCycle;
-    // An output for a cycle not stepped yet (a controller polled while the
-    // supervisor was still on an earlier one): kept for its cycle. Dropped,
-    // a restarted controller that runs ahead never counted as present.
-    std::vector<components::ControllerOutputSample> ahead(outputs.size());
-    for (auto& a : ahead) a.cycle = kNoCycle;
-    auto take_output = [&](size_t i, const ControllerOutput& o, unsigned long long cycle) {
-      if (o.cycle() <= cycle)
-        latest[i] = bridge::to_sample(o);
-      else
-        ahead[i] = bridge::to_sample(o);
-    };
+    std::vector<service::OutputSlot> slots(outputs.size());
     components::SupervisorCycleOutputs out;
     const auto wait = lockstep ? duration_cast<steady_clock::duration>(process.lockstep_timeout())
                                : duration_cast<steady_clock::duration>(
@@ -130,10 +118,6 @@ int run_supervisor(int argc, char** argv) {
     auto silent_since = steady_clock::now();
     components::SupervisorCycleSequence sequence(
         static_cast<std::uint64_t>(core_config.watchdog_periods));
-    // Lockstep waits for every controller each cycle; one that has been
-    // silent for the watchdog's N periods is only polled after that, so a
-    // dead process costs the run N timeouts, not one a cycle.
-    std::vector<int> silent(outputs.size(), 0);
     const auto last_cycle = static_cast<unsigned long long>(e.cycles());
 
     // Steps cycle k: with RigState(k) when `rig_present`, else as missing
@@ -153,29 +137,13 @@ int run_supervisor(int argc, char** argv) {
       for (size_t i = 0; i < outputs.size(); ++i) {
         // Real time waits for the driving controller only: the others
         // (shadows, the fallback) are taken as they come, so none of them
-        // ever delays the command.
+        // ever delays the command. Lockstep waits for every controller
+        // (collect_output: one silent for the watchdog's N periods is only
+        // polled, so a dead process costs the run N timeouts, not one a cycle).
         const bool needed = lockstep || static_cast<int>(i) == supervisor.driving();
-        const bool poll_only = !rig_present || silent[i] >= own.watchdog_periods || !needed;
-        if (ahead[i].cycle != kNoCycle && ahead[i].cycle <= cycle) {
-          latest[i] = ahead[i];
-          ahead[i].cycle = kNoCycle;
-        }
-        while (latest[i].cycle != cycle) {
-          const auto now = steady_clock::now();
-          ControllerOutput o;
-          if (now >= deadline || poll_only) {
-            while (outputs[i]->take(o)) take_output(i, o, cycle);
-            break;
-          }
-          if (outputs[i]->wait_take(
-                  o, std::min<steady_clock::duration>(deadline - now, milliseconds(20)))) {
-            take_output(i, o, cycle);
-            if (o.cycle() >= cycle) break;
-          }
-        }
-        const bool present = latest[i].cycle == cycle;
-        silent[i] = present ? 0 : silent[i] + 1;
-        in.outputs[i] = latest[i].cycle == kNoCycle ? nullptr : &latest[i];
+        service::collect_output(*outputs[i], slots[i], cycle, deadline, rig_present && needed,
+                                own.watchdog_periods);
+        in.outputs[i] = slots[i].has_latest() ? &slots[i].latest : nullptr;
       }
       // The newest estimate: the core judges its freshness.
       DisturbanceEstimate newest;

@@ -1,0 +1,69 @@
+#pragma once
+#include <algorithm>
+#include <chrono>
+#include <cstdint>
+#include <limits>
+
+#include "bridge/component_conversions.h"
+#include "components/cycle_samples.h"
+#include "idl/ControllerOutput.h"
+
+namespace servo::service {
+
+// One controller's outputs as the supervisor holds them.
+struct OutputSlot {
+  static constexpr std::uint64_t kNoCycle = std::numeric_limits<std::uint64_t>::max();
+  // The newest output of a cycle stepped already or being stepped.
+  components::ControllerOutputSample latest;
+  // An output for a cycle not stepped yet (a controller polled while the
+  // supervisor was still on an earlier one): kept for its cycle. Dropped, a
+  // restarted controller that runs ahead never counted as present.
+  components::ControllerOutputSample ahead;
+  // Cycles in a row stepped without this controller's output.
+  int silent = 0;
+  OutputSlot() {
+    latest.cycle = kNoCycle;
+    ahead.cycle = kNoCycle;
+  }
+  bool has_latest() const { return latest.cycle != kNoCycle; }
+};
+
+// Takes `reader`'s outputs (servo::ControllerOutput) into `slot` for the
+// supervisor's step of `cycle`: waits until `deadline` when `wanted`, and
+// only polls a controller silent for `silent_limit` cycles, so that a dead
+// process costs the run that many waits, not one a cycle. True when the
+// output of `cycle` is present.
+template <class Reader>
+bool collect_output(Reader& reader, OutputSlot& slot, std::uint64_t cycle,
+                    std::chrono::steady_clock::time_point deadline, bool wanted, int silent_limit) {
+  using std::chrono::steady_clock;
+  const bool poll_only = !wanted || slot.silent >= silent_limit;
+  if (slot.ahead.cycle != OutputSlot::kNoCycle && slot.ahead.cycle <= cycle) {
+    slot.latest = slot.ahead;
+    slot.ahead.cycle = OutputSlot::kNoCycle;
+  }
+  auto keep = [&](const servo::ControllerOutput& o) {
+    if (o.cycle() <= cycle)
+      slot.latest = bridge::to_sample(o);
+    else
+      slot.ahead = bridge::to_sample(o);
+  };
+  while (slot.latest.cycle != cycle) {
+    const auto now = steady_clock::now();
+    servo::ControllerOutput o;
+    if (now >= deadline || poll_only) {
+      while (reader.take(o)) keep(o);
+      break;
+    }
+    if (reader.wait_take(
+            o, std::min<steady_clock::duration>(deadline - now, std::chrono::milliseconds(20)))) {
+      keep(o);
+      if (o.cycle() >= cycle) break;
+    }
+  }
+  const bool present = slot.latest.cycle == cycle;
+  slot.silent = present ? 0 : slot.silent + 1;
+  return present;
+}
+
+}  // namespace servo::service
