@@ -31,13 +31,17 @@ struct OutputSlot {
 // Takes `reader`'s outputs (servo::ControllerOutput) into `slot` for the
 // supervisor's step of `cycle`: waits until `deadline` when `wanted`, and
 // only polls a controller silent for `silent_limit` cycles, so that a dead
-// process costs the run that many waits, not one a cycle. True when the
-// output of `cycle` is present.
+// process costs the run that many waits, not one a cycle. A silent
+// controller that is heard again (any output arrived: restarted, or back
+// from a stall) is waited for again at once: polled only, a restarted
+// fallback whose every output came an instant after the poll was never
+// taken back (faults.fallback.lockstep). True when the output of `cycle` is
+// present.
 template <class Reader>
 bool collect_output(Reader& reader, OutputSlot& slot, std::uint64_t cycle,
                     std::chrono::steady_clock::time_point deadline, bool wanted, int silent_limit) {
   using std::chrono::steady_clock;
-  const bool poll_only = !wanted || slot.silent >= silent_limit;
+  bool poll_only = !wanted || slot.silent >= silent_limit;
   if (slot.ahead.cycle != OutputSlot::kNoCycle && slot.ahead.cycle <= cycle) {
     slot.latest = slot.ahead;
     slot.ahead.cycle = OutputSlot::kNoCycle;
@@ -52,7 +56,17 @@ bool collect_output(Reader& reader, OutputSlot& slot, std::uint64_t cycle,
     const auto now = steady_clock::now();
     servo::ControllerOutput o;
     if (now >= deadline || poll_only) {
-      while (reader.take(o)) keep(o);
+      bool heard = false;
+      while (reader.take(o)) {
+        keep(o);
+        heard = true;
+      }
+      const bool comes_later =
+          slot.latest.cycle != cycle && slot.ahead.cycle == OutputSlot::kNoCycle;
+      if (poll_only && wanted && heard && now < deadline && comes_later) {
+        poll_only = false;  // alive: its output of this cycle is on its way
+        continue;
+      }
       break;
     }
     if (reader.wait_take(
