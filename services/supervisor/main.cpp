@@ -24,6 +24,7 @@
 #include "runtime/stop_signals.h"
 #include "service/bus_qos.h"
 #include "service/component_configs.h"
+#include "service/cycle_wait.h"
 #include "service/output_wait.h"
 #include "service/service_args.h"
 #include "service/service_process.h"
@@ -97,8 +98,10 @@ int run_supervisor(int argc, char** argv) {
     components::ReferenceMessage reference;
     OperatorCommand op;
     std::string op_controller;
+    constexpr unsigned long long kNoEstimate = std::numeric_limits<unsigned long long>::max();
     DisturbanceEstimate estimate;
-    bool have_estimate = false;
+    estimate.cycle(kNoEstimate);
+    bool observer_lost = false;
     std::string drive_reason;
     std::vector<service::OutputSlot> slots(outputs.size());
     components::SupervisorCycleOutputs out;
@@ -141,16 +144,38 @@ int run_supervisor(int argc, char** argv) {
         // (collect_output: one silent for the watchdog's N periods is only
         // polled, so a dead process costs the run N timeouts, not one a cycle).
         const bool needed = lockstep || static_cast<int>(i) == supervisor.driving();
-        service::collect_output(*outputs[i], slots[i], cycle, deadline, rig_present && needed,
-                                own.watchdog_periods);
+        const int silent_before = slots[i].silent;
+        const bool present = service::collect_output(*outputs[i], slots[i], cycle, deadline,
+                                                     rig_present && needed, own.watchdog_periods);
         in.outputs[i] = slots[i].has_latest() ? &slots[i].latest : nullptr;
+        // Lockstep: what the core does without it (hold, then the watchdog)
+        // is declared here, never silent.
+        if (lockstep && rig_present && !present && silent_before == 0)
+          spdlog::warn("{}: no output of {} for cycle {} within {} s", kProgram,
+                       system.controllers[i], cycle, system.lockstep_timeout);
+        else if (lockstep && present && silent_before > 0)
+          spdlog::info("{}: output of {} back at cycle {}", kProgram, system.controllers[i], cycle);
       }
-      // The newest estimate: the core judges its freshness.
+      // Lockstep: the estimate of k - 1, which every controller of k waited
+      // for, is waited for here too (the newest that happened to arrive made
+      // the observer stale, then lost, by delivery timing: a switch to the
+      // fallback in a run that has none in process). Then the newest: the
+      // core judges its freshness (of k or k - 1).
+      if (lockstep && rig_present && cycle > 0) {
+        const bool was_lost = observer_lost;
+        service::take_lockstep_input(estimate_reader, estimate, cycle - 1,
+                                     steady_clock::now() + wait, observer_lost);
+        if (observer_lost && !was_lost)
+          spdlog::warn(
+              "{}: no DisturbanceEstimate of cycle {} within {} s; polled until it comes "
+              "back",
+              kProgram, cycle - 1, system.lockstep_timeout);
+        else if (!observer_lost && was_lost)
+          spdlog::info("{}: DisturbanceEstimate back at cycle {}", kProgram, cycle);
+      }
       DisturbanceEstimate newest;
-      while (estimate_reader.take(newest)) {
-        estimate = newest;
-        have_estimate = true;
-      }
+      while (estimate_reader.take(newest)) estimate = newest;
+      const bool have_estimate = estimate.cycle() != kNoEstimate;
       in.observer_present = have_estimate;
       in.observer_cycle = have_estimate ? estimate.cycle() : 0;
       // The drive's own latch, as the rig reports it.
