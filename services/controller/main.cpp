@@ -121,11 +121,16 @@ int run_controller(int argc, char** argv) {
       const unsigned long long k = state.cycle();
       deadline = steady_clock::now() + wait;
       take_input(reference_reader, reference, k, "Reference", reference_lost);
-      if (reference.cycle() == kNoCycle && !lockstep) {
+      if (reference.cycle() == kNoCycle) {
         // No setpoint yet (the first cycle of a real-time run): a controller
         // without one has nothing to compute, so it waits longer, once.
-        service::take_cycle(reference_reader, reference, k,
-                            steady_clock::now() + process.lockstep_timeout());
+        if (!lockstep)
+          service::take_cycle(reference_reader, reference, k,
+                              steady_clock::now() + process.lockstep_timeout());
+        // Lockstep too (a restarted controller whose first Reference went out
+        // before its reader matched): computed anyway, it extrapolated the
+        // placeholder of cycle 2^64 - 1 to cycle k, an absurd setpoint fed
+        // into its integrators.
         if (reference.cycle() == kNoCycle) {
           spdlog::warn("{}: no Reference by cycle {}; no output for it", name, k);
           continue;

@@ -56,15 +56,26 @@ int run_observer(int argc, char** argv) {
 
     components::ObserverComponent observer(e.observer, e.base_period, own.gap_reset_periods);
     RigState state;
+    const bool lockstep = system.mode == service::SystemConfig::Mode::kLockstep;
+    unsigned long long previous = 0;
+    bool have_previous = false;
     while (!runtime::stop_requested()) {
       if (!state_reader.wait_take(state, milliseconds(50))) {
         process.heartbeat().note_waiting();  // alive, waiting for the rig
         continue;
       }
       const unsigned long resets = observer.resets();
+      const bool gap = have_previous && state.cycle() != previous + 1;
       const components::EstimateSample estimate = observer.step(bridge::from_idl(state));
       if (observer.resets() != resets && observer.last_gap() > 0)
         spdlog::warn("{}: {} cycles missing, observer reset", kProgram, observer.last_gap());
+      else if (lockstep && gap)
+        // Lockstep delivers every RigState: a gap here is a lost sample
+        // (a keep-last history overwritten), integrated over, never silent.
+        spdlog::warn("{}: RigState of cycle {} after {}; integrated over the gap", kProgram,
+                     state.cycle(), previous);
+      previous = state.cycle();
+      have_previous = true;
       estimate_writer.write(bridge::to_idl(estimate));
       process.heartbeat().set_cycle(state.cycle());
     }
