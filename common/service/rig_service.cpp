@@ -73,8 +73,12 @@ int run_rig_service(int argc, char** argv, const char* program, const char* usag
 
   return run_guarded(program, [&]() -> int {
     ServiceProcess process(system, "rig", "rig");
-    dds::Writer<RigState> state_writer(process.participant(), dds::topics::kRigState,
-                                       bus_qos(system.mode));
+    dds::EndpointQos state_qos = bus_qos(system.mode);
+    // Lockstep: heartbeats often enough that the readers' acknowledgements
+    // the end of the run waits for (below) come in a fraction of a second.
+    if (system.mode == SystemConfig::Mode::kLockstep)
+      state_qos.heartbeat_period = std::chrono::milliseconds(50);
+    dds::Writer<RigState> state_writer(process.participant(), dds::topics::kRigState, state_qos);
     dds::Reader<DriveCommand> command_reader(process.participant(), dds::topics::kDriveCommand,
                                              bus_qos(system.mode));
     ServiceRoster roster(process.participant());
@@ -213,6 +217,18 @@ int run_rig_service(int argc, char** argv, const char* program, const char* usag
       });
       spdlog::info("{}: {} late commands, {} loop overruns", program, misses,
                    loop.deadline_misses());
+    }
+    if (lockstep && !runtime::stop_requested()) {
+      // Every sample of the run reaches every reader before this writer goes:
+      // at exit it took the last cycles a loaded watcher had not received
+      // yet with it (servo-launch's collector lost its last 13 cycles).
+      const auto t = process.lockstep_timeout();
+      const eprosima::fastrtps::Duration_t d(static_cast<int32_t>(t.count() / 1000000000),
+                                             static_cast<uint32_t>(t.count() % 1000000000));
+      if (state_writer.native().wait_for_acknowledgments(d) !=
+          eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK)
+        spdlog::warn("{}: RigState not acknowledged by every reader within {} s of the last cycle",
+                     program, system.lockstep_timeout);
     }
     heartbeat.set_detail("done");
     heartbeat.publish_now();

@@ -152,8 +152,16 @@ RunResult run_once(const service::SystemConfig& system, const experiment::Experi
       return fail(d->label() + " (pid " + std::to_string(d->pid()) + ") " + d->describe_end() +
                   " during the run, at cycle " + std::to_string(collector.complete_cycles()));
     if (!rig.running()) {
-      std::this_thread::sleep_for(milliseconds(200));
-      collector.poll();
+      // The rest of the samples is on its way (lockstep delivers every one):
+      // on a loaded machine a fixed 200 ms was not enough for the last cycles.
+      const auto grace = steady_clock::now() +
+                         (realtime ? duration_cast<steady_clock::duration>(milliseconds(200))
+                                   : duration_cast<steady_clock::duration>(
+                                         duration<double>(std::max(0.2, system.lockstep_timeout))));
+      do {
+        std::this_thread::sleep_for(milliseconds(20));
+        collector.poll();
+      } while (collector.complete_cycles() < e.cycles() && steady_clock::now() < grace);
       if (collector.complete_cycles() >= e.cycles()) break;
       // Real-time delivery is best effort: a run the rig finished cleanly
       // is scored on the cycles that arrived, the others counted.
