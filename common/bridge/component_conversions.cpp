@@ -15,7 +15,9 @@ servo::RigState to_idl(const RigSample& sample, const components::DriveSideStatu
   m.deadline_misses(deadline_misses);
   m.command_latency_us(command_latency_us);
   m.safe_stop_latched(drive.safe_stop_latched);
-  m.drive_fault_reason(drive.fault_reason ? drive.fault_reason : "");
+  m.drive_fault_reason(drive.fault_reason);
+  m.drive_fault(drive.drive_fault);
+  m.drive_error_code(drive.drive_error_code);
   return m;
 }
 

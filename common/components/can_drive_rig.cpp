@@ -335,6 +335,11 @@ DriveSideStatus CanDriveRig::drive_status() const {
   s.rejected_commands = rejected_ + static_cast<std::uint32_t>(limiter_.counters().rejected);
   s.safe_stop_latched = safe_stop_;
   s.truth_valid = false;
+  // The drive's fault trips the supervisor (its cause named); it clears
+  // with the fault reset the next rising enable sends.
+  s.drive_fault = faulted_;
+  s.drive_error_code = faulted_ ? error_code_ : 0;
+  if (faulted_) s.set_reason(reason_.c_str());
   return s;
 }
 

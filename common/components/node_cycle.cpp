@@ -69,7 +69,9 @@ const NodeCycleRecord& NodeCycle::step(const supervision::OperatorRequest& reque
   s.observer_cycle = r.estimate.cycle;
   s.drive.present = true;
   s.drive.safe_stop_latched = r.drive.safe_stop_latched;
-  s.drive.reason = r.drive.fault_reason ? r.drive.fault_reason : "";
+  s.drive.fault = r.drive.drive_fault;
+  s.drive.error_code = r.drive.drive_error_code;
+  s.drive.reason = r.drive.fault_reason;
   s.request = request;
 
   SupervisorCycleOutputs out;

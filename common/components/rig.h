@@ -1,5 +1,6 @@
 #pragma once
 #include <cstdint>
+#include <cstdio>
 
 #include "components/drive_status.h"
 #include "control/rig_simulator.h"
@@ -17,12 +18,16 @@ struct DriveCommandSample {
 };
 
 // What the drive side reports beside the plant sample (RigState's extra
-// fields): counters of what it refused, and its own latched safe stop.
+// fields): counters of what it refused, its own latched safe stop, and a
+// real drive's fault. Fixed size: copied whole into servo-node's records.
 struct DriveSideStatus {
   std::uint32_t rejected_commands = 0;  // non-finite or implausible commands, never applied
   bool safe_stop_latched = false;       // the drive stopped by itself (commands lost)
   bool truth_valid = false;             // the sample carries simulation truth
-  const char* fault_reason = "";        // why it stopped; the rig owns the text
+  bool drive_fault = false;             // the drive is in fault (EMCY, statusword, heartbeat)
+  std::uint16_t drive_error_code = 0;   // its error code (CiA 402 0x603F), 0 if none
+  char fault_reason[64] = {};           // why it stopped or faulted; empty otherwise
+  void set_reason(const char* why) { std::snprintf(fault_reason, sizeof fault_reason, "%s", why); }
 };
 
 // The rig, seen from the cycle: the simulated rig and the CAN drive bridge

@@ -60,7 +60,7 @@ DriveSideStatus SimulatedRig::drive_status() const {
   s.rejected_commands = rejected_ + static_cast<std::uint32_t>(limiter_.counters().rejected);
   s.truth_valid = true;
   s.safe_stop_latched = quick_stop_.latched();
-  s.fault_reason = quick_stop_.reason();
+  s.set_reason(quick_stop_.reason());
   return s;
 }
 

@@ -154,7 +154,7 @@ int run_rig_service(int argc, char** argv, const char* program, const char* usag
       stop_latched = d.safe_stop_latched;
       if (stop_latched)
         spdlog::error("{}: drive safe stop latched at cycle {}: {}", program, cycle,
-                      d.fault_reason ? d.fault_reason : "");
+                      d.fault_reason);
       else
         spdlog::info("{}: drive safe stop released at cycle {}", program, cycle);
     };

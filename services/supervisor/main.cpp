@@ -182,6 +182,8 @@ int run_supervisor(int argc, char** argv) {
       in.drive.present = rig_present;
       if (rig_present) {
         in.drive.safe_stop_latched = state.safe_stop_latched();
+        in.drive.fault = state.drive_fault();
+        in.drive.error_code = state.drive_error_code();
         drive_reason = state.drive_fault_reason().to_string();
         in.drive.reason = drive_reason;
       }

@@ -207,6 +207,11 @@ TEST(CanDriveRig, EmcyOvercurrentFaultsNamingTheCodeAndResetsOnlyOnEnable) {
   EXPECT_EQ(st.error_code, 0x2310);
   EXPECT_NE(st.reason.find("0x2310"), std::string::npos) << st.reason;
   EXPECT_EQ(rig->cia402_state(), canopen::cia402::State::kFault);
+  // What reaches the supervisor (RigState): the fault, its code, its cause.
+  const DriveSideStatus side = rig->drive_status();
+  EXPECT_TRUE(side.drive_fault);
+  EXPECT_EQ(side.drive_error_code, 0x2310);
+  EXPECT_NE(std::string(side.fault_reason).find("0x2310"), std::string::npos) << side.fault_reason;
   // Still enabled by the supervisor: no reset by itself.
   for (; k < 50; ++k) {
     rig->begin_cycle();
@@ -231,6 +236,7 @@ TEST(CanDriveRig, EmcyOvercurrentFaultsNamingTheCodeAndResetsOnlyOnEnable) {
   EXPECT_EQ(rig->cia402_state(), canopen::cia402::State::kOperationEnabled);
   ASSERT_TRUE(rig->drive_state(st));
   EXPECT_FALSE(st.fault) << st.reason;
+  EXPECT_FALSE(rig->drive_status().drive_fault);
 }
 
 // The master (the bridge, or servo-node hosting it) dies or freezes: the
