@@ -162,6 +162,9 @@ std::unique_ptr<components::Rig> make_can_bridge_rig(const service::RigServiceCo
         "--drive",       c.drive.file,
         "--experiment",  context.args.experiment,
         "--idle-exit-s", "5"};
+    // The bridge removes its private bus when it ends; killed, it cannot:
+    // the drive, which outlives it, does.
+    if (private_bus) args.push_back("--remove-bus-at-exit");
     if (context.system.mode == service::SystemConfig::Mode::kRealtime &&
         context.system.realtime.fifo_priority > 0) {
       args.push_back("--fifo-priority");

@@ -5,4 +5,4 @@ target_link_libraries(servo_can_drive_sim_loop PUBLIC servo_canopen PRIVATE serv
 
 add_executable(servo-can-drive-sim main.cpp)
 target_link_libraries(servo-can-drive-sim PRIVATE servo_can_drive_sim_loop servo_experiment
-                      servo_runtime spdlog::spdlog servo_warnings)
+                      servo_runtime spdlog::spdlog CLI11::CLI11 servo_warnings)

@@ -5,9 +5,11 @@
 #include <cstring>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "can/candump_log.h"
 #include "can/open_bus.h"
+#include "can/virtual_bus.h"
 #include "canopen/drive_file.h"
 #include "canopen/simulated_drive.h"
 #include "config/config_node.h"
@@ -16,67 +18,73 @@
 #include "experiment/experiment_config.h"
 #include "runtime/realtime.h"
 #include "runtime/stop_signals.h"
+#include "service/command_line.h"
 
 namespace {
 
-constexpr const char* kUsage =
-    "usage: servo-can-drive-sim --bus vbus:NAME[@BITRATE] --drive DRIVE.yaml --experiment "
-    "EXP.yaml\n"
-    "                           [--inject FAULT]... [--candump-log FILE] [--idle-exit-s S]\n"
-    "                           [--fifo-priority P]\n"
+constexpr const char* kDescription =
     "A simulated CiA 402 drive (NMT, SDO, PDO, SYNC, heartbeat, EMCY) around the plant of\n"
     "the experiment's rig file. On each SYNC it applies the last RPDO, advances one period,\n"
     "samples (encoders quantized to the drive file's counts, current and torque to per mille)\n"
-    "and sends its TPDOs. FAULT: overcurrent@N (EMCY 0x2310 at SYNC N), heartbeat-stop@N,\n"
-    "silence@N, sdo-abort@0xINDEX[:0xCODE] (every SDO access to INDEX aborts).\n"
-    "--fifo-priority P: serve the bus on SCHED_FIFO P (a drive is hardware: in real time it\n"
-    "must not wait behind the machine's other load).\n";
+    "and sends its TPDOs. Without RPDOs for the deadline the master set (0x1400:5) it stops\n"
+    "by itself: EMCY 0x8250, the quick-stop ramp, FAULT. FAULT to inject: overcurrent@N\n"
+    "(EMCY 0x2310 at SYNC N), heartbeat-stop@N, silence@N, sdo-abort@0xINDEX[:0xCODE]\n"
+    "(every SDO access to INDEX aborts).";
+
+struct Arguments {
+  std::string bus, drive, experiment, candump_log;
+  std::vector<std::string> inject;
+  double idle_exit_s = 30.0;
+  int fifo_priority = 0;
+  bool remove_bus_at_exit = false;
+};
+
+Arguments parse(int argc, char** argv) {
+  Arguments a;
+  CLI::App app{kDescription, "servo-can-drive-sim"};
+  app.add_option("--bus", a.bus, "the virtual bus")->type_name("vbus:NAME[@BITRATE]")->required();
+  app.add_option("--drive", a.drive, "the drive file")->type_name("DRIVE.yaml")->required();
+  app.add_option("--experiment", a.experiment, "the experiment (its rig is the plant)")
+      ->type_name("EXP.yaml")
+      ->required();
+  app.add_option("--inject", a.inject, "a fault to show (repeatable)")->type_name("FAULT");
+  app.add_option("--candump-log", a.candump_log, "every frame in candump -L format")
+      ->type_name("FILE");
+  app.add_option("--idle-exit-s", a.idle_exit_s,
+                 "exit after this long without any frame once started (an orphan must end)")
+      ->type_name("S")
+      ->check(servo::service::kPositiveNumber);
+  app.add_option("--fifo-priority", a.fifo_priority,
+                 "serve the bus on SCHED_FIFO P (a drive is hardware: in real time it must not "
+                 "wait behind the machine's other load)")
+      ->type_name("P")
+      ->check(CLI::Range(0, 99));
+  app.add_flag("--remove-bus-at-exit", a.remove_bus_at_exit,
+               "remove the virtual bus when this drive ends (a bridge's private bus, whose "
+               "bridge may have been killed)");
+  servo::service::parse_or_exit(app, argc, argv);
+  return a;
+}
 
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace servo;
-  std::string bus_text, drive_path, experiment_path, log_path;
+  const Arguments args = parse(argc, argv);
   canopen::DriveFaults faults;
   can_drive_sim::DriveSimLoopOptions loop;
-  int fifo_priority = 0;
+  loop.idle_exit_s = args.idle_exit_s;
   try {
-    for (int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
-      auto value = [&]() -> std::string {
-        if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
-        return argv[++i];
-      };
-      if (a == "--help" || a == "-h") {
-        std::fputs(kUsage, stdout);
-        return 0;
-      } else if (a == "--bus") {
-        bus_text = value();
-      } else if (a == "--drive") {
-        drive_path = value();
-      } else if (a == "--experiment") {
-        experiment_path = value();
-      } else if (a == "--inject") {
-        can_drive_sim::parse_injection(value(), faults);
-      } else if (a == "--candump-log") {
-        log_path = value();
-      } else if (a == "--fifo-priority") {
-        fifo_priority = std::stoi(value());
-        if (fifo_priority < 0 || fifo_priority > 99)
-          throw std::invalid_argument("--fifo-priority is 0..99");
-      } else if (a == "--idle-exit-s") {
-        loop.idle_exit_s = std::stod(value());
-      } else {
-        throw std::invalid_argument("unknown argument " + a);
-      }
-    }
-    if (bus_text.empty() || drive_path.empty() || experiment_path.empty())
-      throw std::invalid_argument("--bus, --drive and --experiment are required");
+    for (const auto& spec : args.inject) can_drive_sim::parse_injection(spec, faults);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "servo-can-drive-sim: %s\n%s", e.what(), kUsage);
+    std::fprintf(stderr, "servo-can-drive-sim: %s\n", e.what());
     return 2;
   }
-
+  const std::string& bus_text = args.bus;
+  const std::string& drive_path = args.drive;
+  const std::string& experiment_path = args.experiment;
+  const std::string& log_path = args.candump_log;
+  const int fifo_priority = args.fifo_priority;
   canopen::SimulatedDrive::Setup setup;
   can::BusSpec spec;
   try {
@@ -136,7 +144,11 @@ int main(int argc, char** argv) {
                  canopen::cia402::to_string(drive.drive_state()));
   } catch (const std::exception& e) {
     spdlog::error("servo-can-drive-sim: {}", e.what());
+    if (args.remove_bus_at_exit && spec.kind == can::BusSpec::Kind::kVirtual)
+      can::VirtualBus::remove(spec.name);
     return 1;
   }
+  if (args.remove_bus_at_exit && spec.kind == can::BusSpec::Kind::kVirtual)
+    can::VirtualBus::remove(spec.name);
   return 0;
 }
