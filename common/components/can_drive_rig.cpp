@@ -254,6 +254,10 @@ RigSample CanDriveRig::begin_cycle() {
          (error_code_
               ? ", last EMCY " + hex(error_code_, 4) + " (" + emcy_code_name(error_code_) + ")"
               : std::string()));
+  // What came while this thread was not running (descheduled, or the whole
+  // process frozen) is read before the heartbeat is judged: a master that
+  // stalled must not take its own silence for the drive's.
+  while (bus_->receive(f, std::chrono::nanoseconds(0))) dispatch(f, now());
   const double t = now();
   heartbeat_silence_ = t - heartbeat_.last_heartbeat();
   heartbeat_lost_ = heartbeat_.lost(t);

@@ -27,7 +27,10 @@ tpdo_timeout_us: 800
 # fault (EMCY 0x8250) whose reaction is a quick-stop ramp at this motor
 # deceleration (0x6085, 0x605E = 2), then disable; latched until a fault
 # reset. Lockstep turns the deadline off (the master pauses when it is slow).
-rpdo_deadline_ms: 10
+# 50 ms, as the bridge's heartbeat consumer time: this VM stalls a real-time
+# thread for up to ~10 ms (bench/node/realtime_node.sh, cyclictest); a real
+# drive on a real-time kernel can take 5-10 ms.
+rpdo_deadline_ms: 50
 quick_stop_deceleration_rad_s2: 2000
 # Default map: 4 frames a cycle beside SYNC, every one synchronous (type 1).
 rpdo:

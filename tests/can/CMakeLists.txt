@@ -22,4 +22,7 @@ if(TARGET servo-can-bridge)
   add_can_process_test(sdo_abort_stops_startup sdo_abort_at_startup.sh 211 120)
   add_can_process_test(lockstep_sine_matches_sim_and_log_reads_back lockstep_sine.sh 212 1500)
   add_can_process_test(node_lockstep_equals_processes node_lockstep.sh 213 900)
+  add_can_process_test(node_lost_is_the_drives_safe_stop node_master_lost.sh 214 300)
+  # Real time: alone on the machine.
+  set_tests_properties(can.node_lost_is_the_drives_safe_stop PROPERTIES RUN_SERIAL TRUE)
 endif()

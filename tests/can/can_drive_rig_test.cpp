@@ -245,7 +245,8 @@ TEST(CanDriveRig, EmcyOvercurrentFaultsNamingTheCodeAndResetsOnlyOnEnable) {
 // the master comes back and resets it on a rising enable.
 TEST(CanDriveRig, ALostMasterIsAQuickStopByTheDriveThenALatchedFault) {
   Bench bench("master");
-  auto rig = bench.make_rig("", 1000000, 0.0, 2.0, 10);
+  // A deadline a loaded machine does not reach by descheduling the test.
+  auto rig = bench.make_rig("", 1000000, 0.0, 2.0, 100);
   int k = 0;
   for (; k < 300; ++k) {
     rig->begin_cycle();
@@ -285,7 +286,7 @@ TEST(CanDriveRig, ALostMasterIsAQuickStopByTheDriveThenALatchedFault) {
   const canopen::MasterLossRecord& r = bench.drive->master_loss();
   ASSERT_TRUE(r.lost);
   EXPECT_EQ(r.option, 1);  // the bridge asked for a fault with the quick-stop ramp
-  EXPECT_DOUBLE_EQ(r.deadline_s, 0.010);
+  EXPECT_DOUBLE_EQ(r.deadline_s, 0.100);
   EXPECT_TRUE(r.disabled);
   EXPECT_TRUE(r.stood_still) << "speed at the loss " << r.speed_at_loss;
   // The bound comes from the drive file: the ramp's time at its deceleration
