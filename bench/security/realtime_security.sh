@@ -1,12 +1,16 @@
 #!/usr/bin/env bash
 # Real time at 1 kHz with DDS Security off, SIGN and ENCRYPT, in one run: the
-# 10 s sine experiment on sim_realtime (dsftsc_feso and pid) three times,
-# once each, and one table of deadline misses, release-to-command latency
-# and RMSE. Fresh credentials from deploy/security/make_credentials.sh.
-#   bash bench/security/realtime_security.sh [BUILD_DIR]
+# 10 s sine experiment (dsftsc_feso and pid) three times, once each, and one
+# table of deadline misses, release-to-command latency and RMSE. Fresh
+# credentials from deploy/security/make_credentials.sh. SYSTEM is
+# sim_node_realtime (servo-node, the deployed composition: security costs
+# the topics, not the cycle) unless told, e.g. sim_realtime (a process a
+# service: every hop of the cycle is authenticated and encrypted).
+#   bash bench/security/realtime_security.sh [BUILD_DIR] [SYSTEM]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 bin=${1:-$root/build}/bin
+system_name=${2:-sim_node_realtime}
 out=$(mktemp -d /tmp/servo-rt-security.XXXXXX)
 trap 'rm -rf "$out"' EXIT
 export SERVO_DDS_DOMAIN=${SERVO_DDS_DOMAIN:-191}
@@ -15,15 +19,16 @@ cd "$root"
 base=$root/config/system
 for mode in off sign encrypt; do
   system="$out/system_$mode.yaml"
-  sed -E "s#: (\.\./[^ ]*)#: $base/\1#" config/system/sim_realtime.yaml > "$system"
+  sed -E "s#: (\.\./[^ ]*)#: $base/\1#" "config/system/$system_name.yaml" > "$system"
   [ $mode = off ] || printf 'security:\n  directory: %s\n  protection: %s\n' "$out/cred" $mode >> "$system"
   "$bin/servo-launch" --system "$system" --experiment config/experiments/sine.yaml \
     --out "$out/$mode" --controllers dsftsc_feso,pid > "$out/$mode.log" 2>&1 || {
     tail -20 "$out/$mode.log"; exit 1; }
 done
-python3 - "$out" <<'PY'
+python3 - "$out" "$system_name" <<'PY'
 import json, sys
-out = sys.argv[1]
+out, system = sys.argv[1], sys.argv[2]
+print(f"system: {system}")
 print("| security | controller | deadline misses | latency min / median / p99 / max (us) | RMSE (deg) |")
 print("|---|---|---|---|---|")
 for mode in ("off", "sign", "encrypt"):
