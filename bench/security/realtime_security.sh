@@ -21,9 +21,10 @@ for mode in off sign encrypt; do
   system="$out/system_$mode.yaml"
   sed -E "s#: (\.\./[^ ]*)#: $base/\1#" "config/system/$system_name.yaml" > "$system"
   [ $mode = off ] || printf 'security:\n  directory: %s\n  protection: %s\n' "$out/cred" $mode >> "$system"
-  "$bin/servo-launch" --system "$system" --experiment config/experiments/sine.yaml \
+  # Bounded: a run that hangs is reported, not waited for.
+  timeout 300 "$bin/servo-launch" --system "$system" --experiment config/experiments/sine.yaml \
     --out "$out/$mode" --controllers dsftsc_feso,pid > "$out/$mode.log" 2>&1 || {
-    tail -20 "$out/$mode.log"; exit 1; }
+    echo "$mode: servo-launch failed or did not end within 300 s"; tail -20 "$out/$mode.log"; exit 1; }
 done
 python3 - "$out" "$system_name" <<'PY'
 import json, sys
