@@ -15,22 +15,12 @@ timeout 600 "$SERVO_BIN/servo-launch" --system "$scratch/processes.yaml" \
   --experiment "$experiment" --out "$scratch/processes" --controllers "$controllers"
 timeout 600 "$SERVO_BIN/servo-launch" --system "$scratch/node.yaml" \
   --experiment "$experiment" --out "$scratch/node" --controllers "$controllers"
-python3 - "$scratch" "$controllers" <<'PY'
-import csv, json, sys
-root, ids = sys.argv[1], sys.argv[2].split(",")
-a = json.load(open(f"{root}/processes/metrics.json"))["controllers"]
-b = json.load(open(f"{root}/node/metrics.json"))["controllers"]
-for cid in ids:
-    x = list(csv.DictReader(open(f"{root}/processes/{cid}.csv")))
-    y = list(csv.DictReader(open(f"{root}/node/{cid}.csv")))
-    assert len(x) == len(y) == 3000, (cid, len(x), len(y))
-    worst = max(abs(float(p["load_position"]) - float(q["load_position"])) for p, q in zip(x, y))
-    assert worst <= 1e-12, f"{cid}: load position differs by {worst} rad"
-    assert a[cid]["fault_time_s"] == -1, (cid, a[cid])
-    for m, v in a[cid].items():
-        assert abs(v - b[cid][m]) <= 1e-12 * max(1.0, abs(v)), f"{cid} {m}: {v} vs {b[cid][m]}"
-    print(f"{cid}: {len(x)} samples, max |diff| {worst:.3g} rad, rmse {a[cid]['rmse_deg']:.6g} deg both")
-PY
+python3 "$SERVO_SOURCE/tests/support/compare_runs.py" "$scratch/processes" "$scratch/node"
+python3 -c "
+import json, sys
+m = json.load(open('$scratch/node/metrics.json'))['controllers']
+assert sorted(m) == sorted('$controllers'.split(',')), sorted(m)
+assert all(c['fault_time_s'] == -1 for c in m.values()), m"
 cycles=$(/usr/bin/python3 -c "
 import yaml; e = yaml.safe_load(open('$experiment'))
 print(round(e['duration_s'] / e['base_period_s']))")

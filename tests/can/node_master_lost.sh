@@ -12,18 +12,11 @@
 # deceleration plus the drive's half second, motor speed never above 110 %
 # of the limit, current within the drive's maximum.
 source "$(dirname "$0")/common.sh"
+source "$SERVO_SOURCE/tests/support/wait_exit.sh"
 fail() {
   echo "FAIL: $*" >&2
   grep -E "servo-node: |servo-can-drive-sim: |servo-can-bridge: " "$scratch/node.log" | tail -n 40 >&2
   exit 1
-}
-# wait_exit PID SECONDS: bounded wait for a process this test started.
-wait_exit() {
-  for _ in $(seq 1 $(($2 * 10))); do
-    kill -0 "$1" 2>/dev/null || return 0
-    sleep 0.1
-  done
-  return 1
 }
 experiment="$SERVO_SOURCE/tests/node/configs/sine_30s.yaml"
 can_system_from can_node_sim_realtime node "simulated_drive: {inject: []}"

@@ -27,11 +27,4 @@ fail() {
 }
 check_trace() { node "$checks/check_trace.mjs" "$@"; }
 check_stream() { node "$checks/check_stream.mjs" "$@"; }
-# wait_exit PID SECONDS: bounded wait for a process this script started.
-wait_exit() {
-  for _ in $(seq 1 $(($2 * 10))); do
-    kill -0 "$1" 2>/dev/null || return 0
-    sleep 0.1
-  done
-  return 1
-}
+source "$SERVO_SOURCE/tests/support/wait_exit.sh"

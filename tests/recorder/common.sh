@@ -12,12 +12,4 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 check_trace() { node "$checks/check_trace.mjs" "$@"; }
 check_stream() { node "$checks/check_stream.mjs" "$@"; }
 
-# wait_exit PID SECONDS: bounded wait for a process this script started to end.
-wait_exit() {
-  local pid="$1" limit="$2"
-  for _ in $(seq 1 $((limit * 10))); do
-    kill -0 "$pid" 2>/dev/null || return 0
-    sleep 0.1
-  done
-  return 1
-}
+source "$SERVO_SOURCE/tests/support/wait_exit.sh"

@@ -54,8 +54,8 @@ add_security_test(intruder_is_not_matched intruder.sh 202 900)
 # load slows the handshakes it waits for.
 add_security_test(two_hosts_over_veth two_hosts.sh 204 1500)
 set_tests_properties(security.two_hosts_over_veth PROPERTIES RUN_SERIAL TRUE)
-# Not registered yet, because it does not pass reliably (see the README):
-# lockstep.sh (domain 203): on loopback (shared memory and UDP) under
-#   ENCRYPT, of three runs one passed, one differed from servo-experiment from
-#   cycle 512 on (4e-7 rad) and one lost the last 13 cycles at servo-launch's
-#   collector.
+# Lockstep with ENCRYPT on loopback (shared memory and UDP) equals
+# servo-experiment: registered once the lockstep waits became exact (3 of 3
+# runs passed, 42-62 s, one beside another test, max |diff| 0 rad; before,
+# 1 of 3).
+add_security_test(lockstep_with_encrypt_reproduces_in_process lockstep.sh 203 900)

@@ -12,5 +12,5 @@ timeout 700 "$SERVO_BIN/servo-launch" --system "$scratch/system.yaml" \
   { tail -n 30 "$scratch/launch.log"; fail "servo-launch failed"; }
 grep -q "DDS Security with $scratch/cred/governance_encrypt.p7s" "$scratch/dds"/*.log "$scratch/launch.log" 2>/dev/null ||
   grep -rq "DDS Security with" "$scratch/dds" "$scratch/launch.log" || fail "no participant reported DDS Security"
-python3 "$(dirname "$0")/compare_runs.py" "$scratch/inproc" "$scratch/dds"
+python3 "$SERVO_SOURCE/tests/support/compare_runs.py" "$scratch/inproc" "$scratch/dds"
 echo "PASS"
