@@ -190,23 +190,28 @@ def soak(a, env, out):
         p = subprocess.Popen(cmd, stdout=f, stderr=subprocess.STDOUT, env=env)
         time.sleep(5)
         rss_start = rss_kib(p.pid)
-        last = rss_start
+        # One sample a second; the end's is taken 5 s before the last one, so
+        # that the process's own exit (memory unlocked, threads gone) is not
+        # read as the run's.
+        samples = [rss_start]
         while p.poll() is None:
             try:
-                last = rss_kib(p.pid)
+                samples.append(rss_kib(p.pid))
             except OSError:
                 break
             time.sleep(1)
+        last = samples[-6] if len(samples) > 6 else samples[0]
+        peak = max(samples)
         if p.wait() != 0:
             raise SystemExit(f"servo-node failed; see {log}")
     stolen = steal_ms() - stolen
     m = node_summary(log)
     print("| run | deadline misses | loop overruns | latency min / median / p99 / p99.9 / max (us) "
-          "| RSS at 5 s / at the end (MiB) | steal (ms) |")
+          "| RSS at 5 s / 5 s before the end / peak (MiB) | steal (ms) |")
     print("|---|---|---|---|---|---|")
     print(f"| servo-node, sine 600 s | {m.group(1)} of {m.group(2)} | {m.group(3)} | "
           f"{float(m.group(4)):.0f} / {float(m.group(5)):.0f} / {float(m.group(6)):.0f} / "
-          f"{float(m.group(7)):.0f} / {float(m.group(8)):.0f} | {rss_start / 1024:.1f} / {last / 1024:.1f} | {stolen:.0f} |")
+          f"{float(m.group(7)):.0f} / {float(m.group(8)):.0f} | {rss_start / 1024:.1f} / {last / 1024:.1f} / {peak / 1024:.1f} | {stolen:.0f} |")
     print_floor(machine_floor(a, out, a.floor_seconds or 600, fifo_priority("config/system/sim_node_realtime.yaml")))
 
 
