@@ -59,6 +59,10 @@ for _ in $(seq 1 60); do
     grep -Eq "^$s +[0-9]+ +yes " "$scratch/list" || ready=0
   done
   awk '$1 == "rig" && $4 > 0 { found = 1 } END { exit !found }' "$scratch/list" || ready=0
+  # The supervisor past cycle 0 too: in lockstep it waits for the estimate of
+  # k - 1, so it steps on only once every secure reader matched (under
+  # ENCRYPT the handshakes took longer than servoctl's status wait once).
+  awk '$1 == "supervisor" && $4 > 0 { found = 1 } END { exit !found }' "$scratch/list" || ready=0
   [ $ready = 1 ] && break
   sleep 1
 done
@@ -76,7 +80,7 @@ done
 [ "$(value "$scratch/fastdds_secure.out" intruder_rounds)" -ge 10 ] || fail "the Fast DDS intruder barely ran"
 [ "$(value "$scratch/cyclone_secure.out" cyclone_rounds)" -ge 10 ] || fail "the Cyclone intruder barely ran"
 
-ctl status > "$scratch/status" || fail "servoctl status (operator identity) failed"
+ctl --timeout 20 status > "$scratch/status" || fail "servoctl status (operator identity) failed"
 cat "$scratch/status"
 grep -Eq "^  state +IDLE$" "$scratch/status" || fail "the system left IDLE"
 grep -q "servo-supervisor: operator" "$scratch/supervisor.log" && fail "the supervisor received an operator command"
