@@ -8,6 +8,12 @@ namespace servo::dds {
 
 namespace fdds = eprosima::fastdds::dds;
 
+eprosima::fastrtps::Duration_t to_dds_duration(std::chrono::nanoseconds d) {
+  const auto ns = d.count();
+  return eprosima::fastrtps::Duration_t(static_cast<int32_t>(ns / 1'000'000'000),
+                                        static_cast<uint32_t>(ns % 1'000'000'000));
+}
+
 namespace {
 
 template <class EntityQos>
@@ -19,10 +25,7 @@ void apply_common(const EndpointQos& qos, EntityQos& out) {
   out.reliability().kind = qos.reliability == Reliability::kReliable
                                ? fdds::RELIABLE_RELIABILITY_QOS
                                : fdds::BEST_EFFORT_RELIABILITY_QOS;
-  const auto blocking_ns = qos.max_blocking_time.count();
-  out.reliability().max_blocking_time =
-      eprosima::fastrtps::Duration_t(static_cast<int32_t>(blocking_ns / 1'000'000'000),
-                                     static_cast<uint32_t>(blocking_ns % 1'000'000'000));
+  out.reliability().max_blocking_time = to_dds_duration(qos.max_blocking_time);
   out.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
   out.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
   out.history().depth = qos.depth;
@@ -45,11 +48,8 @@ fdds::DataWriterQos make_writer_qos(const EndpointQos& qos) {
   fdds::DataWriterQos out;
   apply_common(qos, out);
   out.publish_mode().kind = fdds::SYNCHRONOUS_PUBLISH_MODE;
-  if (qos.heartbeat_period.count() > 0) {
-    const auto ns = qos.heartbeat_period.count();
-    out.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(
-        static_cast<int32_t>(ns / 1'000'000'000), static_cast<uint32_t>(ns % 1'000'000'000));
-  }
+  if (qos.heartbeat_period.count() > 0)
+    out.reliable_writer_qos().times.heartbeatPeriod = to_dds_duration(qos.heartbeat_period);
   return out;
 }
 

@@ -29,6 +29,9 @@ struct EndpointQos {
   std::chrono::nanoseconds heartbeat_period{0};
 };
 
+// A std::chrono duration as Fast DDS takes it.
+eprosima::fastrtps::Duration_t to_dds_duration(std::chrono::nanoseconds d);
+
 // Volatile, keep-last, resource limits sized to depth, preallocated memory.
 eprosima::fastdds::dds::DataWriterQos make_writer_qos(const EndpointQos& qos);
 eprosima::fastdds::dds::DataReaderQos make_reader_qos(const EndpointQos& qos);

@@ -42,6 +42,11 @@ bool WriterEndpoint::wait_for_matched(int32_t count, std::chrono::nanoseconds ti
   return matched_changed_.wait_for(lock, timeout, [&] { return matched_ >= count; });
 }
 
+bool WriterEndpoint::wait_acknowledged(std::chrono::nanoseconds timeout) {
+  return writer_->wait_for_acknowledgments(to_dds_duration(timeout)) ==
+         eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
+}
+
 void WriterEndpoint::on_publication_matched(fdds::DataWriter* /*writer*/,
                                             const fdds::PublicationMatchedStatus& info) {
   {

@@ -32,6 +32,9 @@ class WriterEndpoint : private eprosima::fastdds::dds::DataWriterListener {
   // drops what arrives before it has: when the first sample matters, wait for
   // a reply (a handshake), not only for this.
   bool wait_for_matched(int32_t count, std::chrono::nanoseconds timeout) const;
+  // True once every matched reliable reader acknowledged every sample
+  // written, false at timeout.
+  bool wait_acknowledged(std::chrono::nanoseconds timeout);
   eprosima::fastdds::dds::DataWriter& native() { return *writer_; }
 
  private:
@@ -61,6 +64,9 @@ class Writer {
   int32_t matched_readers() const { return endpoint_.matched_readers(); }
   bool wait_for_matched(int32_t count, std::chrono::nanoseconds timeout) const {
     return endpoint_.wait_for_matched(count, timeout);
+  }
+  bool wait_acknowledged(std::chrono::nanoseconds timeout) {
+    return endpoint_.wait_acknowledged(timeout);
   }
   eprosima::fastdds::dds::DataWriter& native() { return endpoint_.native(); }
 

@@ -222,11 +222,7 @@ int run_rig_service(int argc, char** argv, const char* program, const char* usag
       // Every sample of the run reaches every reader before this writer goes:
       // at exit it took the last cycles a loaded watcher had not received
       // yet with it (servo-launch's collector lost its last 13 cycles).
-      const auto t = process.lockstep_timeout();
-      const eprosima::fastrtps::Duration_t d(static_cast<int32_t>(t.count() / 1000000000),
-                                             static_cast<uint32_t>(t.count() % 1000000000));
-      if (state_writer.native().wait_for_acknowledgments(d) !=
-          eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK)
+      if (!state_writer.wait_acknowledged(process.lockstep_timeout()))
         spdlog::warn("{}: RigState not acknowledged by every reader within {} s of the last cycle",
                      program, system.lockstep_timeout);
     }

@@ -48,15 +48,12 @@ void NodePublisher::publish(const components::NodeCycleRecord& r) {
 }
 
 bool NodePublisher::wait_acknowledged(std::chrono::nanoseconds timeout) {
-  const eprosima::fastrtps::Duration_t d(static_cast<int32_t>(timeout.count() / 1000000000),
-                                         static_cast<uint32_t>(timeout.count() % 1000000000));
-  bool ok = rig_state_.native().wait_for_acknowledgments(d) == ReturnCode_t::RETCODE_OK;
-  ok = estimate_.native().wait_for_acknowledgments(d) == ReturnCode_t::RETCODE_OK && ok;
-  ok = reference_.native().wait_for_acknowledgments(d) == ReturnCode_t::RETCODE_OK && ok;
-  for (auto& o : outputs_)
-    ok = o->native().wait_for_acknowledgments(d) == ReturnCode_t::RETCODE_OK && ok;
-  ok = command_.native().wait_for_acknowledgments(d) == ReturnCode_t::RETCODE_OK && ok;
-  ok = status_.native().wait_for_acknowledgments(d) == ReturnCode_t::RETCODE_OK && ok;
+  bool ok = rig_state_.wait_acknowledged(timeout);
+  ok = estimate_.wait_acknowledged(timeout) && ok;
+  ok = reference_.wait_acknowledged(timeout) && ok;
+  for (auto& o : outputs_) ok = o->wait_acknowledged(timeout) && ok;
+  ok = command_.wait_acknowledged(timeout) && ok;
+  ok = status_.wait_acknowledged(timeout) && ok;
   return ok;
 }
 
