@@ -172,7 +172,7 @@ void SimulatedDrive::emit(const can::Frame& f, std::vector<can::Frame>& out) {
 void SimulatedDrive::power_on(std::vector<can::Frame>& out) {
   powered_ = true;
   own_clock_ = false;
-  reaction_ = Reaction::kNone;
+  ramping_ = false;
   rpdo_seen_ = false;
   machine_.reset();
   nmt_ = NmtState::kPreOperational;
@@ -268,6 +268,11 @@ void SimulatedDrive::apply_rpdo(int i, const can::Frame& f) {
 
 void SimulatedDrive::fault(std::uint16_t code, std::uint8_t reg, std::vector<can::Frame>& out) {
   machine_.fault();
+  report_error(code, reg, out);
+}
+
+void SimulatedDrive::report_error(std::uint16_t code, std::uint8_t reg,
+                                  std::vector<can::Frame>& out) {
   od_.set(od::kErrorCode, 0, code);
   od_.set(od::kErrorRegister, 0, reg);
   Emergency e;
@@ -295,7 +300,7 @@ void SimulatedDrive::on_sync(std::vector<can::Frame>& out) {
     // SYNC only samples. The reaction ignores the master; once it has ended,
     // a master that sends again (an RPDO since) gets the drive back, still
     // in FAULT or disabled, to be reset and enabled.
-    if (reaction_ != Reaction::kNone || !rpdo_seen_ || last_rpdo_ <= reaction_end_) {
+    if (ramping_ || !rpdo_seen_ || last_rpdo_ <= reaction_end_) {
       sample_into_dictionary(applied_current_);
       od_.set(od::kStatusword, 0,
               cia402::statusword_bits(machine_.state()) | cia402::status::kRemote);
@@ -319,7 +324,7 @@ void SimulatedDrive::on_sync(std::vector<can::Frame>& out) {
   const auto mode = static_cast<std::int8_t>(od_.get(od::kModesOfOperation, 0));
   od_.set(od::kModesOfOperationDisplay, 0,
           static_cast<std::uint32_t>(static_cast<std::uint8_t>(mode)));
-  const double max_current = od_.get(od::kMaxTorque, 0) / 1000.0 * d.rated_current;
+  const double max_current = max_current_a();
   bool limited = false;
   double current = 0.0;
   if (mode == cia402::mode::kCyclicSynchronousTorque) {
@@ -396,41 +401,41 @@ void SimulatedDrive::watch_master(double now, std::vector<can::Frame>& out) {
   loss_.option = option;
   loss_.deadline_s = deadline;
   loss_.speed_at_loss = plant_.state().motor_speed;
-  od_.set(od::kErrorCode, 0, 0x8250);
-  od_.set(od::kErrorRegister, 0, error_register::kCommunication);
-  Emergency e;
-  e.node = s_.drive.node_id;
-  e.error_code = 0x8250;  // RPDO timeout
-  e.error_register = error_register::kCommunication;
-  emit(make_emcy(e), out);
+  report_error(0x8250, error_register::kCommunication, out);  // RPDO timeout
   if (option == 0) return;  // no action: the last target stays applied
   own_clock_ = true;
   own_clock_time_ = now;
   ramp_speed_ = loss_.speed_at_loss;
   reaction_is_fault_ = option == 1;
-  const bool ramp = option == 3 || (option == 1 && od_.get(od::kFaultReactionOption, 0) == 2);
-  reaction_ = ramp ? Reaction::kRamp : Reaction::kCoast;
   if (option == 1)
     machine_.begin_fault_reaction();
   else if (option == 3)
     machine_.quick_stop();
-  if (!ramp) end_reaction(false);
+  // The quick-stop ramp, or (disable voltage, a coasting fault) torque off now.
+  ramping_ = option == 3 || (option == 1 && od_.get(od::kFaultReactionOption, 0) == 2);
+  if (!ramping_) end_reaction(false);
+}
+
+double SimulatedDrive::max_current_a() const {
+  return od_.get(od::kMaxTorque, 0) / 1000.0 * s_.drive.rated_current;
+}
+
+double SimulatedDrive::quick_stop_deceleration() const {
+  return od_.get(od::kQuickStopDeceleration, 0) * kTwoPi / s_.drive.motor_counts_per_rev;
 }
 
 double SimulatedDrive::reaction_current() {
-  if (reaction_ != Reaction::kRamp) return 0.0;
-  const double decel =
-      od_.get(od::kQuickStopDeceleration, 0) * kTwoPi / s_.drive.motor_counts_per_rev;
-  const double step = decel * s_.period;
+  if (!ramping_) return 0.0;
+  const double step = quick_stop_deceleration() * s_.period;
   ramp_speed_ =
       ramp_speed_ > 0.0 ? std::max(0.0, ramp_speed_ - step) : std::min(0.0, ramp_speed_ + step);
-  const double max_current = od_.get(od::kMaxTorque, 0) / 1000.0 * s_.drive.rated_current;
+  const double max_current = max_current_a();
   return std::clamp(s_.velocity_gain * (ramp_speed_ - plant_.state().motor_speed), -max_current,
                     max_current);
 }
 
 void SimulatedDrive::end_reaction(bool at_standstill) {
-  reaction_ = Reaction::kNone;
+  ramping_ = false;
   reaction_end_ = own_clock_time_;
   loss_.disabled = true;
   loss_.stood_still = at_standstill;
@@ -453,13 +458,12 @@ void SimulatedDrive::run_own_clock(double now) {
     const double v = plant_.state().motor_speed;
     loss_.max_abs_motor_speed = std::max(loss_.max_abs_motor_speed, std::fabs(v));
     loss_.max_abs_current = std::max(loss_.max_abs_current, std::fabs(current));
-    if (reaction_ != Reaction::kRamp) continue;
+    if (!ramping_) continue;
     ++loss_.periods_to_disabled;
-    const double decel =
-        od_.get(od::kQuickStopDeceleration, 0) * kTwoPi / s_.drive.motor_counts_per_rev;
     // The ramp's own time, then half a second to settle: the reaction ends
     // at standstill, or at that bound whatever the speed.
-    const double bound = std::fabs(loss_.speed_at_loss) / std::max(decel, 1e-9) + 0.5;
+    const double bound =
+        std::fabs(loss_.speed_at_loss) / std::max(quick_stop_deceleration(), 1e-9) + 0.5;
     if (ramp_speed_ == 0.0 && std::fabs(v) < kStandstill)
       end_reaction(true);
     else if (loss_.periods_to_disabled * s_.period >= bound)

@@ -96,6 +96,10 @@ class SimulatedDrive {
   void sample_into_dictionary(double applied_current);
   void send_tpdos(std::vector<can::Frame>& out);
   void fault(std::uint16_t code, std::uint8_t reg, std::vector<can::Frame>& out);
+  // 0x603F and 0x1001 set, and the EMCY sent.
+  void report_error(std::uint16_t code, std::uint8_t reg, std::vector<can::Frame>& out);
+  double max_current_a() const;            // 0x6072 of the rated current
+  double quick_stop_deceleration() const;  // 0x6085, rad/s² of the motor
   void emit(const can::Frame& f, std::vector<can::Frame>& out);
   Pdo pdo_from_dictionary(bool transmit, int number) const;
   std::uint32_t check_mapping(std::uint16_t mapping_index, const std::vector<std::uint8_t>& count);
@@ -125,8 +129,8 @@ class SimulatedDrive {
   bool rpdo_seen_ = false;
   double last_rpdo_ = 0.0;
   // The reaction to a lost master, on the drive's own clock.
-  enum class Reaction { kNone, kRamp, kCoast } reaction_ = Reaction::kNone;
   bool own_clock_ = false;
+  bool ramping_ = false;  // on the quick-stop ramp; the reaction ends with it
   bool reaction_is_fault_ = false;
   double own_clock_time_ = 0.0;
   double ramp_speed_ = 0.0;  // the ramp's speed reference, rad/s of the motor
