@@ -80,17 +80,12 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "servo-can-drive-sim: %s\n", e.what());
     return 2;
   }
-  const std::string& bus_text = args.bus;
-  const std::string& drive_path = args.drive;
-  const std::string& experiment_path = args.experiment;
-  const std::string& log_path = args.candump_log;
-  const int fifo_priority = args.fifo_priority;
   canopen::SimulatedDrive::Setup setup;
   can::BusSpec spec;
   try {
-    spec = can::parse_bus_spec(bus_text);
-    setup.drive = canopen::load_drive_file(drive_path);
-    const experiment::ExperimentConfig e = experiment::load_experiment(experiment_path);
+    spec = can::parse_bus_spec(args.bus);
+    setup.drive = canopen::load_drive_file(args.drive);
+    const experiment::ExperimentConfig e = experiment::load_experiment(args.experiment);
     setup.truth = e.truth;
     setup.disturbances = e.disturbances;
     setup.period = e.base_period;
@@ -102,15 +97,16 @@ int main(int argc, char** argv) {
     return 2;
   }
   runtime::install_stop_signal_handlers();
+  int exit_code = 0;
   try {
     std::unique_ptr<can::Bus> bus = can::open_bus(spec, setup.drive.bitrate);
-    if (!log_path.empty())
+    if (!args.candump_log.empty())
       bus = std::make_unique<can::LoggingBus>(std::move(bus),
-                                              std::make_shared<can::CandumpLog>(log_path));
+                                              std::make_shared<can::CandumpLog>(args.candump_log));
     canopen::SimulatedDrive drive(setup);
-    if (fifo_priority > 0) {
+    if (args.fifo_priority > 0) {
       runtime::RealtimeOptions rt;
-      rt.fifo_priority = fifo_priority;
+      rt.fifo_priority = args.fifo_priority;
       spdlog::info("servo-can-drive-sim: {}", runtime::make_current_thread_realtime(rt).describe());
     }
     spdlog::info("servo-can-drive-sim: node {} on {} ({} counts/rev motor, {} load)",
@@ -144,11 +140,9 @@ int main(int argc, char** argv) {
                  canopen::cia402::to_string(drive.drive_state()));
   } catch (const std::exception& e) {
     spdlog::error("servo-can-drive-sim: {}", e.what());
-    if (args.remove_bus_at_exit && spec.kind == can::BusSpec::Kind::kVirtual)
-      can::VirtualBus::remove(spec.name);
-    return 1;
+    exit_code = 1;
   }
   if (args.remove_bus_at_exit && spec.kind == can::BusSpec::Kind::kVirtual)
     can::VirtualBus::remove(spec.name);
-  return 0;
+  return exit_code;
 }
