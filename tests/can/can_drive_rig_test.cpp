@@ -97,6 +97,15 @@ DriveCommandSample command(std::uint64_t k, double current, bool enable = true) 
   return c;
 }
 
+// n cycles from cycle k (advanced past them), each commanding `current`.
+void run_cycles(CanDriveRig& rig, int& k, int n, double current, bool enable = true) {
+  for (const int end = k + n; k < end; ++k) {
+    rig.begin_cycle();
+    DriveCommandSample c = command(static_cast<std::uint64_t>(k), current, enable);
+    rig.end_cycle(&c);
+  }
+}
+
 TEST(CanDriveRig, PlantTracksACurrentCommandThroughTheBus) {
   test_support::TempDir dir("can-rig");
   const std::string log = dir.file("bridge.log");
@@ -179,11 +188,8 @@ TEST(CanDriveRig, TargetAboveTheDrivesMaximumIsLimitedAndCounted) {
   auto rig = bench.make_rig("", 1000000, 30.0);
   // 25 A is 3750 per mille, above 0x6072 = 3000; the bridge's own limit is
   // raised so that the drive is the one limiting.
-  for (int k = 0; k < 20; ++k) {
-    rig->begin_cycle();
-    DriveCommandSample c = command(static_cast<std::uint64_t>(k), 25.0);
-    rig->end_cycle(&c);
-  }
+  int k = 0;
+  run_cycles(*rig, k, 20, 25.0);
   const RigSample s = rig->begin_cycle();
   EXPECT_NEAR(s.measured_current, 20.0, 0.01);
   rig.reset();
@@ -197,11 +203,7 @@ TEST(CanDriveRig, EmcyOvercurrentFaultsNamingTheCodeAndResetsOnlyOnEnable) {
   auto rig = bench.make_rig();
   DriveStatusSample st;
   int k = 0;
-  for (; k < 40; ++k) {
-    rig->begin_cycle();
-    DriveCommandSample c = command(static_cast<std::uint64_t>(k), 1.0);
-    rig->end_cycle(&c);
-  }
+  run_cycles(*rig, k, 40, 1.0);
   ASSERT_TRUE(rig->drive_state(st));
   EXPECT_TRUE(st.fault);
   EXPECT_EQ(st.error_code, 0x2310);
@@ -220,11 +222,7 @@ TEST(CanDriveRig, EmcyOvercurrentFaultsNamingTheCodeAndResetsOnlyOnEnable) {
     EXPECT_NE(rig->last_controlword(), 0x80);
   }
   // Supervisor stops (enable false), then starts again: fault reset, re-enable.
-  for (; k < 55; ++k) {
-    rig->begin_cycle();
-    DriveCommandSample c = command(static_cast<std::uint64_t>(k), 0.0, false);
-    rig->end_cycle(&c);
-  }
+  run_cycles(*rig, k, 5, 0.0, false);
   bool reset_sent = false;
   for (; k < 70; ++k) {
     rig->begin_cycle();
@@ -248,38 +246,22 @@ TEST(CanDriveRig, ALostMasterIsAQuickStopByTheDriveThenALatchedFault) {
   // A deadline a loaded machine does not reach by descheduling the test.
   auto rig = bench.make_rig("", 1000000, 0.0, 2.0, 100);
   int k = 0;
-  for (; k < 300; ++k) {
-    rig->begin_cycle();
-    DriveCommandSample c = command(static_cast<std::uint64_t>(k), 3.0);
-    rig->end_cycle(&c);
-  }
+  run_cycles(*rig, k, 300, 3.0);
   const double speed_before = rig->begin_cycle().measured.motor_speed;
   ASSERT_GT(std::fabs(speed_before), 10.0) << "the motor should be turning when the master goes";
   // The master is gone for 1.5 s: no SYNC, no RPDO.
   std::this_thread::sleep_for(milliseconds(1500));
   // It comes back: the drive reports the fault it latched, and gives no torque.
   DriveStatusSample st;
-  for (int i = 0; i < 20; ++i, ++k) {
-    rig->begin_cycle();
-    DriveCommandSample c = command(static_cast<std::uint64_t>(k), 3.0);
-    rig->end_cycle(&c);
-  }
+  run_cycles(*rig, k, 20, 3.0);
   ASSERT_TRUE(rig->drive_state(st));
   EXPECT_TRUE(st.fault);
   EXPECT_EQ(st.error_code, 0x8250);
   EXPECT_NE(st.reason.find("RPDO timeout"), std::string::npos) << st.reason;
   EXPECT_EQ(rig->cia402_state(), canopen::cia402::State::kFault);
   // Reset only on a rising enable, then operation enabled again.
-  for (int i = 0; i < 5; ++i, ++k) {
-    rig->begin_cycle();
-    DriveCommandSample c = command(static_cast<std::uint64_t>(k), 0.0, false);
-    rig->end_cycle(&c);
-  }
-  for (int i = 0; i < 15; ++i, ++k) {
-    rig->begin_cycle();
-    DriveCommandSample c = command(static_cast<std::uint64_t>(k), 0.5);
-    rig->end_cycle(&c);
-  }
+  run_cycles(*rig, k, 5, 0.0, false);
+  run_cycles(*rig, k, 15, 0.5);
   EXPECT_EQ(rig->cia402_state(), canopen::cia402::State::kOperationEnabled);
   rig.reset();
   bench.stop_drive();
