@@ -49,6 +49,7 @@ class ScriptedReader {
   }
   template <class Duration>
   bool wait_take(T& out, Duration timeout) {
+    ++waits_;
     if (take(out)) return true;
     if (!in_flight_.empty()) {
       out = in_flight_.front();
@@ -59,8 +60,11 @@ class ScriptedReader {
     return false;
   }
 
+  int waits() const { return waits_; }
+
  private:
   std::deque<T> arrived_, in_flight_;
+  int waits_ = 0;
 };
 
 Sample at(std::uint64_t cycle) { return Sample{cycle}; }
@@ -91,9 +95,9 @@ TEST(LockstepInput, IsLostAfterAWholeWaitThenOnlyPolledWhileSilent) {
   EXPECT_FALSE(take_lockstep_input(reader, s, 3, steady_clock::now() + milliseconds(20), lost));
   EXPECT_TRUE(lost);
   // Silent: a poll, not another wait.
-  const auto start = steady_clock::now();
+  const int waits_before = reader.waits();
   EXPECT_FALSE(take_lockstep_input(reader, s, 4, steady_clock::now() + milliseconds(2000), lost));
-  EXPECT_LT(steady_clock::now() - start, milliseconds(500));
+  EXPECT_EQ(reader.waits(), waits_before);
   EXPECT_TRUE(lost);
 }
 
