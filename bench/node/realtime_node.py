@@ -54,7 +54,7 @@ def fifo_priority(system):
         return int(yaml.safe_load(f)["realtime"]["fifo_priority"])
 
 
-def machine_floor(a, out, seconds, priority, period_us=1000):
+def machine_floor(out, seconds, priority, period_us=1000):
     """cyclictest: one thread at the control thread's priority, memory locked, woken every period on
     absolute time and doing nothing else. Its wake-up latency bounds from below what any cycle on
     this machine can achieve; a wake-up later than 0.9 of the period is a miss by the node's rule."""
@@ -135,10 +135,12 @@ def compositions(a, env, out):
           "| RMSE real time (deg) | RMSE lockstep (deg) | ratio | steal during the launch (ms) |")
     print("|---|---|---|---|---|---|---|---|---|")
     print("\n".join(rows))
-    print_floor(machine_floor(a, out, a.floor_seconds or 10, fifo_priority("config/system/sim_node_realtime.yaml")))
+    print_floor(out, a.floor_seconds or 10)
 
 
-def print_floor(row):
+def print_floor(out, seconds):
+    """The machine's floor for `seconds` at servo-node's control priority, as a table."""
+    row = machine_floor(out, seconds, fifo_priority("config/system/sim_node_realtime.yaml"))
     print()
     print("| machine floor | wake-ups later than 0.9 period | wake-up latency min / median / p99 / p99.9 / max (us) "
           "| steal (ms) |")
@@ -212,7 +214,7 @@ def soak(a, env, out):
     print(f"| servo-node, sine 600 s | {m.group(1)} of {m.group(2)} | {m.group(3)} | "
           f"{float(m.group(4)):.0f} / {float(m.group(5)):.0f} / {float(m.group(6)):.0f} / "
           f"{float(m.group(7)):.0f} / {float(m.group(8)):.0f} | {rss_start / 1024:.1f} / {last / 1024:.1f} / {peak / 1024:.1f} | {stolen:.0f} |")
-    print_floor(machine_floor(a, out, a.floor_seconds or 600, fifo_priority("config/system/sim_node_realtime.yaml")))
+    print_floor(out, a.floor_seconds or 600)
 
 
 def main():
