@@ -12,6 +12,7 @@
 #include "dds/domain.h"
 #include "dds/errors.h"
 #include "dds/locality.h"
+#include "dds/shm_cleanup.h"
 
 namespace servo::dds {
 
@@ -101,6 +102,11 @@ Participant::Participant(const ParticipantOptions& options)
   // its start, it broke the shared-memory transport of the peers starting
   // beside it (a 6 s real-time run: 1297-3622 late commands with it, 1-3
   // without; cause not found). servo-launch cleans before its children start.
+  // Dead readers' ports are reserved instead (nothing removed): Fast DDS
+  // would give this participant a killed one's port, find it a zombie and
+  // replace the file, while the writers go on pushing into the old one (a
+  // restarted controller deaf for good: faults.fallback.lockstep).
+  reserve_dead_readers_ports();
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   participant_ =
       factory->create_participant(domain_id_, profile.qos, &discovery_, fdds::StatusMask::none());

@@ -16,6 +16,7 @@
 #include <set>
 #include <vector>
 
+#include <spdlog/fmt/ranges.h>
 #include <spdlog/spdlog.h>
 
 namespace servo::dds {
@@ -126,10 +127,13 @@ class Cleaner {
       ::closedir(dir);
     }
     for (const auto& name : names) {
-      if (is_data_segment(name)) {
-        clean_with_locks(name, {name + "_el"}, {});
+      if (options_.reserve_only) {
+        if (is_port(name)) reserve_if_dead(name, {name + "_el", name + "_sl"});
+      } else if (is_data_segment(name)) {
+        clean_with_locks(name, {name + "_el"}, {}, false);
       } else if (is_port(name)) {
-        clean_with_locks(name, {name + "_el", name + "_sl"}, {"sem." + name + "_mutex"});
+        clean_with_locks(name, {name + "_el", name + "_sl"}, {"sem." + name + "_mutex"}, true);
+        reserve_if_dead(name, {name + "_el", name + "_sl"});
       } else if (starts_with(name, kSegmentPrefix) &&
                  (ends_with(name, "_el") || ends_with(name, "_sl"))) {
         const std::string owner = name.substr(0, name.size() - 3);
@@ -161,8 +165,10 @@ class Cleaner {
     for (const auto& n : also) unlink_if_ours(n);
   }
 
+  // `reused_name`: a port, whose name a restarted participant takes again
+  // (a data segment's name is random).
   void clean_with_locks(const std::string& segment, const std::vector<std::string>& locks,
-                        const std::vector<std::string>& companions) {
+                        const std::vector<std::string>& companions, bool reused_name) {
     if (!check_file(path(segment), options_.min_age).ours_and_old) return;
     std::vector<std::unique_ptr<FreeLock>> taken;
     std::vector<std::string> also = companions;
@@ -177,16 +183,44 @@ class Cleaner {
     }
     if (taken.empty()) {
       // No lock file at all: stale only when no live process maps it.
-      if (!mapped_) {
-        mapped_ = options_.mapped_files ? options_.mapped_files(options_.directory)
-                                        : files_mapped_by_live_processes(options_.directory);
-      }
-      if (!mapped_->complete || mapped_->names.count(segment) != 0) return;
+      if (!mapped().complete || mapped().names.count(segment) != 0) return;
     } else {
       for (const auto& l : taken)
         if (!l->still_named()) return;
+      // A dead reader's port that live writers still map stays, its lock
+      // held (the header says why); removed by the first cleaner after the
+      // last process that maps it is gone.
+      if (reused_name && mapped().names.count(segment) != 0) return;  // for reserve_if_dead
     }
     stale(segment, also);
+  }
+
+  // A port whose readers are dead (every reader lock file old, free) while
+  // live processes map it: its locks are held (the header says why). The
+  // port itself may look young: the writers still push into it.
+  void reserve_if_dead(const std::string& port, const std::vector<std::string>& locks) {
+    if (!check_file(path(port), options_.min_age).exists) return;
+    std::vector<std::unique_ptr<FreeLock>> taken;
+    for (const auto& lock : locks) {
+      const FileCheck c = check_file(path(lock), options_.min_age);
+      if (!c.exists) continue;
+      if (!c.ours_and_old) return;
+      auto l = std::make_unique<FreeLock>(path(lock));
+      if (!l->acquired() || !l->still_named()) return;
+      taken.push_back(std::move(l));
+    }
+    if (taken.empty() || mapped().names.count(port) == 0) return;
+    result.reserved_ports.push_back(port);
+    if (options_.dry_run) return;
+    for (auto& l : taken) result.reservations.emplace_back(std::move(l));
+  }
+
+  const MappedFiles& mapped() {
+    if (!mapped_) {
+      mapped_ = options_.mapped_files ? options_.mapped_files(options_.directory)
+                                      : files_mapped_by_live_processes(options_.directory);
+    }
+    return *mapped_;
   }
 
   // A lock file whose segment or port is gone (its owner died between the two
@@ -247,15 +281,41 @@ ShmCleanupResult clean_stale_shm_segments(const ShmCleanupOptions& options) {
   return cleaner.result;
 }
 
+namespace {
+
+// Keeps a result's reservations for the life of the process.
+void hold_reservations(ShmCleanupResult& r) {
+  static std::mutex mutex;
+  static std::vector<std::shared_ptr<void>> held;
+  if (r.reserved_ports.empty()) return;
+  spdlog::info(
+      "shared memory: {} port(s) of dead readers still mapped by live processes kept and "
+      "locked, so that this process's participants take other ports: {}",
+      r.reserved_ports.size(), fmt::join(r.reserved_ports, ", "));
+  std::lock_guard lock(mutex);
+  for (auto& l : r.reservations) held.push_back(std::move(l));
+  r.reservations.clear();
+}
+
+}  // namespace
+
 void clean_stale_shm_segments_once() {
   static std::once_flag cleaned;
   std::call_once(cleaned, [] {
-    const ShmCleanupResult r = clean_stale_shm_segments();
+    ShmCleanupResult r = clean_stale_shm_segments();
     if (r.removed > 0) {
       spdlog::info("shared memory: removed {} stale Fast DDS segment(s) left by dead processes",
                    r.removed);
     }
+    hold_reservations(r);
   });
+}
+
+void reserve_dead_readers_ports() {
+  ShmCleanupOptions options;
+  options.reserve_only = true;
+  ShmCleanupResult r = clean_stale_shm_segments(options);
+  hold_reservations(r);
 }
 
 }  // namespace servo::dds

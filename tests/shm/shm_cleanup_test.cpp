@@ -10,7 +10,9 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -131,6 +133,83 @@ TEST_F(ShmCleanup, ALocklessFileIsStaleOnlyWhenNoLiveProcessMapsIt) {
   EXPECT_EQ(r.removed, 1);
   EXPECT_TRUE(exists("fastrtps_port7415"));
   EXPECT_FALSE(exists("fastrtps_port7417"));
+}
+
+// Whether anyone (this process included) holds a lock on `name`.
+bool locked(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY);
+  if (fd < 0) return false;
+  const bool taken = ::flock(fd, LOCK_EX | LOCK_NB) != 0;
+  ::close(fd);
+  return taken;
+}
+
+servo::dds::MappedFiles mapping(std::set<std::string> names) {
+  servo::dds::MappedFiles m;
+  m.names = std::move(names);
+  return m;
+}
+
+TEST_F(ShmCleanup, ADeadReadersPortThatALiveProcessMapsIsKeptAndItsLockHeld) {
+  // Port 7421: its reader died, a live writer still pushes into it. Port
+  // 7423: its reader died and nobody maps it.
+  make("fastrtps_port7421", 64);
+  make("fastrtps_port7421_el");
+  make("fastrtps_port7423", 64);
+  make("fastrtps_port7423_el");
+  auto o = ageless(options());
+  o.mapped_files = [](const std::string&) { return mapping({"fastrtps_port7421"}); };
+  {
+    const auto r = clean_stale_shm_segments(o);
+    EXPECT_EQ(r.removed, 1);
+    EXPECT_FALSE(exists("fastrtps_port7423"));
+    EXPECT_TRUE(exists("fastrtps_port7421"));
+    EXPECT_TRUE(exists("fastrtps_port7421_el"));
+    EXPECT_EQ(r.reserved_ports, std::vector<std::string>{"fastrtps_port7421"});
+    // Held: Fast DDS, finding it locked, gives its participant another port.
+    EXPECT_TRUE(locked(dir_.file("fastrtps_port7421_el")));
+  }
+  // Released with the result.
+  EXPECT_FALSE(locked(dir_.file("fastrtps_port7421_el")));
+}
+
+TEST_F(ShmCleanup, ReservingRemovesNothingAndSkipsLiveAndYoungReaders) {
+  make(kDeadSegment, 64);
+  make(std::string(kDeadSegment) + "_el");
+  make("fastrtps_port7425", 64);  // dead reader, mapped
+  make("fastrtps_port7425_el");
+  make("fastrtps_port7427", 64);  // live reader
+  make("fastrtps_port7427_el");
+  hold("fastrtps_port7427_el", LOCK_EX);
+  auto o = ageless(options());
+  o.reserve_only = true;
+  o.mapped_files = [](const std::string&) {
+    return mapping({"fastrtps_port7425", "fastrtps_port7427"});
+  };
+  const auto r = clean_stale_shm_segments(o);
+  EXPECT_EQ(r.removed, 0);
+  EXPECT_TRUE(exists(kDeadSegment));
+  EXPECT_EQ(r.reserved_ports, std::vector<std::string>{"fastrtps_port7425"});
+  EXPECT_EQ(r.reservations.size(), 1u);
+
+  // A lock file just made may be a reader about to lock it: left alone.
+  auto young = options();
+  young.reserve_only = true;
+  young.min_age = std::chrono::seconds(30);
+  young.mapped_files = o.mapped_files;
+  EXPECT_TRUE(clean_stale_shm_segments(young).reserved_ports.empty());
+}
+
+TEST_F(ShmCleanup, ADryRunListsADeadReadersPortWithoutHoldingItsLock) {
+  make("fastrtps_port7429", 64);
+  make("fastrtps_port7429_el");
+  auto o = ageless(options());
+  o.dry_run = true;
+  o.mapped_files = [](const std::string&) { return mapping({"fastrtps_port7429"}); };
+  const auto r = clean_stale_shm_segments(o);
+  EXPECT_EQ(r.reserved_ports, std::vector<std::string>{"fastrtps_port7429"});
+  EXPECT_TRUE(r.reservations.empty());
+  EXPECT_FALSE(locked(dir_.file("fastrtps_port7429_el")));
 }
 
 TEST_F(ShmCleanup, ALocklessFileStaysWhenSomeProcessCouldNotBeInspected) {
