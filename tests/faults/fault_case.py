@@ -33,8 +33,14 @@ SPEED_LIMIT = 3000 * 2 * math.pi / 60  # rad/s, the experiment's speed_limit_rpm
 HARD_SPEED = 1.1 * SPEED_LIMIT
 
 
+# The case under way: a failure shows its processes' last log lines.
+CURRENT = None
+
+
 def fail(message):
     print(f"FAIL: {message}", file=sys.stderr)
+    if CURRENT is not None:
+        CURRENT.dump()
     sys.exit(1)
 
 
@@ -73,6 +79,7 @@ class Case:
         self.mark = os.path.join(self.scratch, "started")
         open(self.mark, "w").close()
         self.procs = {}  # name -> Popen, only what this case started
+        self.injected_at = None  # the supervisor's last cycle at the injection
 
     def start(self, name, argv):
         log = open(os.path.join(self.scratch, name.replace("/", "_") + ".log"), "w")
@@ -111,15 +118,22 @@ class Case:
                 return rows
             for name, p in self.procs.items():
                 if p.poll() is not None and name != self.victim_name():
-                    self.dump()
                     fail(f"{name} exited with {p.returncode} while waiting for {what}")
             time.sleep(0.1)
-        self.dump()
         fail(f"no {what} within {seconds} s")
 
     def victim_name(self):
         return {"active": "controller/dsftsc_feso", "fallback": "controller/pid",
                 "stop_supervisor": "supervisor", "stop_rig": "rig"}.get(self.victim, self.victim)
+
+    def transport_stall(self):
+        """(ms, cycle) of the longest gap between two statuses after the
+        injection when longer than STALL_MS, else None."""
+        statuses = [x for x in self.read()["S"] if self.injected_at is not None
+                    and int(x[2]) >= self.injected_at]
+        gaps = [((int(b[1]) - int(a[1])) / 1e6, int(a[2])) for a, b in zip(statuses, statuses[1:])]
+        worst = max(gaps, default=None)
+        return worst if worst and worst[0] > STALL_MS else None
 
     def dump(self):
         for name in self.procs:
@@ -128,6 +142,16 @@ class Case:
                 lines = f.readlines()
             print(f"--- {name} (last lines)", file=sys.stderr)
             sys.stderr.writelines(lines[-15:])
+        # Where the run stalled (a lockstep timeout is wall-clock), and where
+        # it faulted, as the probe saw the supervisor.
+        statuses = self.read()["S"]
+        gaps = sorted(((int(b[1]) - int(a[1])) / 1e6, a[2], b[2])
+                      for a, b in zip(statuses, statuses[1:]))[-5:]
+        print("--- longest gaps between statuses (ms, cycle, next cycle): "
+              + ", ".join(f"{g:.0f} {c} {n}" for g, c, n in reversed(gaps)), file=sys.stderr)
+        fault = first(statuses, lambda s: int(s[3]) == FAULT)
+        if fault:
+            print(f"--- first FAULT status: {fault}", file=sys.stderr)
 
     def stop_survivors(self):
         """SIGTERM every process still alive; each must exit 0 within 20 s."""
@@ -204,9 +228,21 @@ def check_shared_memory(case):
           "left (not removable as root here)")
 
 
-def main():
-    victim, mode = sys.argv[1], sys.argv[2]
-    case = Case(victim, mode)
+# A SIGKILL that lands while the victim holds its shared-memory port's lock
+# leaves the lock held: every survivor's write to that port then waits 1 s
+# for it (Fast DDS 2.9's interprocess lock timeout, not configurable; seen
+# with strace: a shared futex, FUTEX_WAIT_BITSET, timed out after 1.000 s),
+# until Fast DDS replaces the port. Seen in 1 of 12-14 kills, survivors'
+# statuses 1.0-3.1 s apart. Longer than the matrix's 0.4 s lockstep waits, it
+# makes a live process lost: another outcome, from the transport. Such a
+# case is run once more, and says so; the configured waits never part two
+# statuses by more than 0.45 s (measured), so 0.9 s is unambiguous.
+STALL_MS = 900
+
+
+def attempt(victim, mode):
+    global CURRENT
+    case = CURRENT = Case(victim, mode)
     N, T, Q = case.watchdog, case.command_timeout, case.stop_periods
     case.start_system()
     try:
@@ -227,7 +263,23 @@ def main():
                 p.kill()
                 p.wait()
     check_shared_memory(case)
-    print("PASS")
+
+
+def main():
+    victim, mode = sys.argv[1], sys.argv[2]
+    for tries in (1, 2):
+        try:
+            attempt(victim, mode)
+            print("PASS")
+            return
+        except SystemExit as failed:
+            stall = CURRENT.transport_stall()
+            if failed.code == 0 or tries == 2 or mode != "lockstep" or victim.startswith(
+                    "stop_") or stall is None:
+                raise
+            print(f"the survivors stalled {stall[0]:.0f} ms at cycle {stall[1]} after the kill "
+                  "(as when the victim dies holding its shared-memory port's lock); the case runs once "
+                  "more", flush=True)
 
 
 def run(case, N, T, Q):
@@ -237,6 +289,7 @@ def run(case, N, T, Q):
         "RUNNING past cycle 1500")
     name = case.victim_name()
     proc = case.procs[name]
+    case.injected_at = max(int(s[2]) for s in case.read()["S"])
     if victim.startswith("stop_"):
         proc.send_signal(signal.SIGSTOP)
         time.sleep(2.0)
@@ -360,7 +413,6 @@ def run(case, N, T, Q):
         fail(f"{periods} periods to the outcome, bound {bound}")
     survivors, bad = case.stop_survivors()
     if bad:
-        case.dump()
         fail("; ".join(bad))
     print(f"outcome: {outcome}")
     print(f"periods to it: {periods} (bound {bound}); max |motor speed| {top:.1f} rad/s "
