@@ -49,6 +49,10 @@ constexpr const char* kUsage =
     "controller that starts; --wait-for one more service to be ready before cycle 0;\n"
     "--trace records every topic to FILE.mcap from the same queue.\n";
 constexpr const char* kProgram = "servo-node";
+// What one cycle can record: RigState, Reference, DisturbanceEstimate,
+// DriveCommand, SupervisorStatus and one ControllerOutput a controller
+// (NodePublisher).
+constexpr std::size_t kTraceRoomForACycle = 5 + servo::supervision::kMaxControllers;
 
 // An operator command as the control thread takes it: fixed size.
 struct OperatorMail {
@@ -222,6 +226,11 @@ int run_node(int argc, char** argv) {
         bool any = false;
         while (records.try_pop(r)) {
           any = true;
+          // Lockstep's trace is complete: its writer thread, not the
+          // machine's load, sets the pace (one cycle records a dozen
+          // samples; a loaded run dropped 1846 of 10616).
+          while (lockstep && trace && trace->room() < kTraceRoomForACycle)
+            std::this_thread::sleep_for(microseconds(100));
           publisher.publish(r);
           events.on(r);
           last_cycle = r.rig.cycle;

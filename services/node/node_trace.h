@@ -23,6 +23,12 @@ class NodeTrace {
   // Finishes the file and gives it its requested name; false with a message.
   bool close(std::string* error);
   trace::TraceCounters counters() const { return recorder_->counters(); }
+  // Free slots of the recorder's queue, about: lockstep waits for room
+  // instead of dropping (a lockstep trace is complete).
+  std::size_t room() const {
+    const std::size_t queued = recorder_->queuedSamplesApprox();
+    return queued < recorder_->queueCapacity() ? recorder_->queueCapacity() - queued : 0;
+  }
 
  private:
   std::string path_;
