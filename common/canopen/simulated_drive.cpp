@@ -413,6 +413,7 @@ void SimulatedDrive::watch_master(double now, std::vector<can::Frame>& out) {
     machine_.quick_stop();
   // The quick-stop ramp, or (disable voltage, a coasting fault) torque off now.
   ramping_ = option == 3 || (option == 1 && od_.get(od::kFaultReactionOption, 0) == 2);
+  loss_.ramped = ramping_;
   if (!ramping_) end_reaction(false);
 }
 

@@ -30,6 +30,7 @@ struct MasterLossRecord {
   std::int16_t option = 0;           // 0x6007 then in force
   double deadline_s = 0.0;           // 0x1400:5 then in force
   double speed_at_loss = 0.0;        // rad/s of the motor
+  bool ramped = false;               // the reaction ramps (else torque off at once, or none)
   bool disabled = false;             // the reaction ended: no more torque
   long periods_to_disabled = 0;      // own-clock periods from the loss to it
   bool stood_still = false;          // it ended at standstill, not on the time bound

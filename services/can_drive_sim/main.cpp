@@ -115,10 +115,14 @@ int main(int argc, char** argv) {
     loop.on_master_loss = [&](const canopen::MasterLossRecord& r) {
       if (!r.lost) return;
       if (!r.disabled) {
+        // What 0x6007 (and, for a fault, 0x605E) made of it.
+        const char* reaction = r.option == 0 ? "no action, the last target stays applied at"
+                               : r.ramped    ? "quick-stop ramp from"
+                                             : "torque off at once, coasting from";
         spdlog::warn(
             "servo-can-drive-sim: master lost at SYNC {}: no RPDO for {:.0f} ms; EMCY 0x8250; "
-            "0x6007 = {}: quick-stop ramp from {:.1f} rad/s",
-            drive.syncs(), 1e3 * r.deadline_s, r.option, r.speed_at_loss);
+            "0x6007 = {}: {} {:.1f} rad/s",
+            drive.syncs(), 1e3 * r.deadline_s, r.option, reaction, r.speed_at_loss);
         return;
       }
       spdlog::warn(

@@ -268,6 +268,7 @@ TEST(CanDriveRig, ALostMasterIsAQuickStopByTheDriveThenALatchedFault) {
   const canopen::MasterLossRecord& r = bench.drive->master_loss();
   ASSERT_TRUE(r.lost);
   EXPECT_EQ(r.option, 1);  // the bridge asked for a fault with the quick-stop ramp
+  EXPECT_TRUE(r.ramped);
   EXPECT_DOUBLE_EQ(r.deadline_s, 0.100);
   EXPECT_TRUE(r.disabled);
   EXPECT_TRUE(r.stood_still) << "speed at the loss " << r.speed_at_loss;
