@@ -16,7 +16,8 @@ set_tests_properties(systemd.package PROPERTIES FIXTURES_SETUP servo_deb TIMEOUT
                      LABELS systemd RUN_SERIAL TRUE)
 
 # Each boots its own container; one at a time keeps the 1 ms loops honest.
-foreach(check verify start runs_until_stopped kill_controller watchdog trace upgrade remove)
+foreach(check verify start runs_until_stopped kill_controller watchdog can_node trace upgrade
+              remove)
   add_test(NAME systemd.${check}
            COMMAND bash ${runner} ${check} ${SERVO_SYSTEMD_SANDBOX} ${packages}
                    ${SERVO_SOURCE_DIR}/tests/mcap_node)

@@ -4,7 +4,8 @@
 #
 #   inside.sh MODE DEB [MCAP_NODE_DIR]
 #
-# MODE: verify | start | runs_until_stopped | kill_controller | watchdog | trace | upgrade | remove
+# MODE: verify | start | runs_until_stopped | kill_controller | watchdog | can_node | trace |
+#       upgrade | remove
 # Every wait is bounded (poll counts below); only PIDs that systemd reports
 # for the servo units are ever signalled.
 set -euo pipefail
@@ -358,6 +359,66 @@ check_kill_controller() {
   status
 }
 
+# servo-node hosting the CAN drive bridge (can_node_deployed.yaml, its
+# simulated drive a process of its own in the node's cgroup) under systemd:
+# it runs, and killed, it is restarted with a drive of its own on a new
+# private bus; the killed node's drive goes with its cgroup, and its bus
+# file too.
+# The drive: the child of the node's main PID (as systemd reports it).
+drive_of_node() {
+  local main
+  main=$(main_pid servo-node)
+  [[ $main =~ ^[1-9][0-9]*$ ]] || return 0
+  ps -o pid=,comm= --ppid "$main" | awk '$2 ~ /^servo-can-drive/ {print $1}'
+}
+buses() { ls /dev/shm 2>/dev/null | grep -c '^servo-vbus-' || true; }
+check_can_node() {
+  install_package
+  system_file=/etc/servo/system/can_node_deployed.yaml
+  sed -i "s|^SERVO_SYSTEM=.*|SERVO_SYSTEM=$system_file|" /etc/servo/servo.env
+  use_long_sine
+  start_system 20
+  start_watch
+  ensure_running
+  local drive user
+  drive=$(drive_of_node)
+  [[ $drive =~ ^[0-9]+$ ]] || fail "no single simulated drive in servo-node's cgroup: '$drive'"
+  user=$(ps -o user= -p "$drive")
+  [[ $user == servo ]] || fail "the simulated drive runs as '$user', not servo"
+  log "the simulated drive: pid $drive, user $user, servo-node's child; $(buses) bus file(s)"
+  journalctl --no-pager -q -u servo-node -g 'configured and started' -o cat | tail -1
+  local c1 c2
+  c1=$(cycle)
+  sleep 1.5
+  c2=$(cycle)
+  ((c2 > c1)) || fail "the cycle does not advance ($c1 -> $c2)"
+  log "cycle $c1 -> $c2 in ~1.5 s over the CAN bus"
+
+  local pid t0
+  pid=$(main_pid servo-node)
+  t0=$(now)
+  kill -KILL "$pid"
+  log "kill -9 $pid (servo-node)"
+  wait_restarts servo-node 1 30
+  log "systemd restarted servo-node $(since "$t0") s after the kill"
+  wait_service_ready servo-node 30
+  # Its supervisor restarted with it: never back with authority by itself.
+  wait_field state 20 '^IDLE$'
+  log "the restarted node's supervisor waits for the operator: IDLE"
+  ! kill -0 "$drive" 2>/dev/null || fail "the killed node's drive $drive is still alive"
+  local again
+  again=$(drive_of_node)
+  [[ $again =~ ^[0-9]+$ && $again != "$drive" ]] || fail "no new simulated drive: '$again'"
+  [[ $(buses) == 1 ]] || fail "$(buses) bus files in /dev/shm, 1 expected: $(ls /dev/shm)"
+  log "a new drive (pid $again) on a new bus; the old drive and its bus gone"
+  ensure_running
+  c1=$(cycle)
+  sleep 1.5
+  c2=$(cycle)
+  ((c2 > c1)) || fail "the cycle does not advance after the restart ($c1 -> $c2)"
+  log "armed and started again: cycle $c1 -> $c2"
+}
+
 # The hung service: servo-node in the deployed system (it hosts the rig and
 # the supervisor: back from its restart it waits for the operator).
 check_watchdog() {
@@ -548,6 +609,7 @@ case $mode in
   runs_until_stopped) check_runs_until_stopped ;;
   kill_controller) check_kill_controller ;;
   watchdog) check_watchdog ;;
+  can_node) check_can_node ;;
   trace) check_trace ;;
   remove) check_remove ;;
   upgrade) check_upgrade ;;
