@@ -165,6 +165,26 @@ class Cleaner {
     for (const auto& n : also) unlink_if_ours(n);
   }
 
+  // The existing lock files among `locks`, each old, ours and free, taken
+  // (kept locked while the caller acts; their names added to `names`) and
+  // still under their names; false when any is young, another's or held.
+  bool take_free_locks(const std::vector<std::string>& locks,
+                       std::vector<std::unique_ptr<FreeLock>>& taken,
+                       std::vector<std::string>& names) {
+    for (const auto& lock : locks) {
+      const FileCheck c = check_file(path(lock), options_.min_age);
+      if (!c.exists) continue;
+      if (!c.ours_and_old) return false;  // just made, or another user's: leave all
+      auto l = std::make_unique<FreeLock>(path(lock));
+      if (!l->acquired()) return false;  // held by a live process (or vanished: its owner closed)
+      taken.push_back(std::move(l));
+      names.push_back(lock);
+    }
+    for (const auto& l : taken)
+      if (!l->still_named()) return false;
+    return true;
+  }
+
   // `reused_name`: a port, whose name a restarted participant takes again
   // (a data segment's name is random).
   void clean_with_locks(const std::string& segment, const std::vector<std::string>& locks,
@@ -172,25 +192,15 @@ class Cleaner {
     if (!check_file(path(segment), options_.min_age).ours_and_old) return;
     std::vector<std::unique_ptr<FreeLock>> taken;
     std::vector<std::string> also = companions;
-    for (const auto& lock : locks) {
-      const FileCheck c = check_file(path(lock), options_.min_age);
-      if (!c.exists) continue;
-      if (!c.ours_and_old) return;  // just made, or another user's: leave all
-      auto l = std::make_unique<FreeLock>(path(lock));
-      if (!l->acquired()) return;  // held by a live process (or vanished: its owner closed)
-      taken.push_back(std::move(l));
-      also.push_back(lock);
-    }
+    if (!take_free_locks(locks, taken, also)) return;
     if (taken.empty()) {
       // No lock file at all: stale only when no live process maps it.
       if (!mapped().complete || mapped().names.count(segment) != 0) return;
-    } else {
-      for (const auto& l : taken)
-        if (!l->still_named()) return;
+    } else if (reused_name && mapped().names.count(segment) != 0) {
       // A dead reader's port that live writers still map stays, its lock
-      // held (the header says why); removed by the first cleaner after the
-      // last process that maps it is gone.
-      if (reused_name && mapped().names.count(segment) != 0) return;  // for reserve_if_dead
+      // held by reserve_if_dead (the header says why); removed by the first
+      // cleaner after the last process that maps it is gone.
+      return;
     }
     stale(segment, also);
   }
@@ -201,15 +211,9 @@ class Cleaner {
   void reserve_if_dead(const std::string& port, const std::vector<std::string>& locks) {
     if (!check_file(path(port), options_.min_age).exists) return;
     std::vector<std::unique_ptr<FreeLock>> taken;
-    for (const auto& lock : locks) {
-      const FileCheck c = check_file(path(lock), options_.min_age);
-      if (!c.exists) continue;
-      if (!c.ours_and_old) return;
-      auto l = std::make_unique<FreeLock>(path(lock));
-      if (!l->acquired() || !l->still_named()) return;
-      taken.push_back(std::move(l));
-    }
-    if (taken.empty() || mapped().names.count(port) == 0) return;
+    std::vector<std::string> names;
+    if (!take_free_locks(locks, taken, names) || taken.empty() || mapped().names.count(port) == 0)
+      return;
     result.reserved_ports.push_back(port);
     if (options_.dry_run) return;
     for (auto& l : taken) result.reservations.emplace_back(std::move(l));

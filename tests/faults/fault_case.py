@@ -131,9 +131,8 @@ class Case:
         injection when longer than STALL_MS, else None."""
         statuses = [x for x in self.read()["S"] if self.injected_at is not None
                     and int(x[2]) >= self.injected_at]
-        gaps = [((int(b[1]) - int(a[1])) / 1e6, int(a[2])) for a, b in zip(statuses, statuses[1:])]
-        worst = max(gaps, default=None)
-        return worst if worst and worst[0] > STALL_MS else None
+        worst = max(status_gaps(statuses), default=None)
+        return worst[:2] if worst and worst[0] > STALL_MS else None
 
     def dump(self):
         for name in self.procs:
@@ -145,8 +144,7 @@ class Case:
         # Where the run stalled (a lockstep timeout is wall-clock), and where
         # it faulted, as the probe saw the supervisor.
         statuses = self.read()["S"]
-        gaps = sorted(((int(b[1]) - int(a[1])) / 1e6, a[2], b[2])
-                      for a, b in zip(statuses, statuses[1:]))[-5:]
+        gaps = sorted(status_gaps(statuses))[-5:]
         print("--- longest gaps between statuses (ms, cycle, next cycle): "
               + ", ".join(f"{g:.0f} {c} {n}" for g, c, n in reversed(gaps)), file=sys.stderr)
         fault = first(statuses, lambda s: int(s[3]) == FAULT)
@@ -185,6 +183,12 @@ def rejoin(case, column, what):
         f"{what} again after the restart")
     back = first(rows["S"], lambda s: int(s[column]) == 1 and int(s[2]) > since)
     return f"; restarted, {what} again at cycle {back[2]}"
+
+
+def status_gaps(statuses):
+    """(ms, cycle, next cycle) between each two consecutive SupervisorStatus rows."""
+    return [((int(b[1]) - int(a[1])) / 1e6, int(a[2]), int(b[2]))
+            for a, b in zip(statuses, statuses[1:])]
 
 
 def first(rows, predicate):

@@ -134,6 +134,14 @@ status() {
 }
 field() { status | sed -n "s/^  $1  *//p" | head -1; }
 cycle() { status | sed -n 's/^supervisor status at cycle \([0-9]*\).*/\1/p'; }
+# The newest cycle, then again 1.5 s later: fails with "the cycle does not
+# advance $1" unless it moved; leaves them in $c1 and $c2.
+cycle_advances() {
+  c1=$(cycle)
+  sleep 1.5
+  c2=$(cycle)
+  ((c2 > c1)) || fail "the cycle does not advance${1:+ $1} ($c1 -> $c2)"
+}
 
 # Waits (at most $2 s) until field $1 of the newest status matches $3.
 wait_field() {
@@ -257,11 +265,8 @@ check_start() {
     fail "the recorder does not say it records the sine experiment"
   # The cycle advances.
   local c1 c2
-  c1=$(cycle)
-  sleep 1.5
-  c2=$(cycle)
-  ((c2 > c1)) || fail "the cycle does not advance ($c1 -> $c2)"
-  log "cycle $c1 -> $c2 in ~1 s"
+  cycle_advances
+  log "cycle $c1 -> $c2 in ~1.5 s"
 
   local lines
   lines=$(journalctl --no-pager -q -u servo-node -p info -o cat | wc -l)
@@ -324,10 +329,7 @@ check_runs_until_stopped() {
     [[ $(restarts "$u") == 0 ]] || fail "$u restarted ($(restarts "$u"))"
   done
   local c1 c2
-  c1=$(cycle)
-  sleep 1.5
-  c2=$(cycle)
-  ((c2 > c1)) || fail "the clock stopped after the run ($c1 -> $c2)"
+  cycle_advances "after the run"
   log "every unit still active after the run, the clock runs (cycle $c1 -> $c2)"
 }
 
@@ -388,10 +390,7 @@ check_can_node() {
   log "the simulated drive: pid $drive, user $user, servo-node's child; $(buses) bus file(s)"
   journalctl --no-pager -q -u servo-node -g 'configured and started' -o cat | tail -1
   local c1 c2
-  c1=$(cycle)
-  sleep 1.5
-  c2=$(cycle)
-  ((c2 > c1)) || fail "the cycle does not advance ($c1 -> $c2)"
+  cycle_advances
   log "cycle $c1 -> $c2 in ~1.5 s over the CAN bus"
 
   local pid t0
@@ -412,10 +411,7 @@ check_can_node() {
   [[ $(buses) == 1 ]] || fail "$(buses) bus files in /dev/shm, 1 expected: $(ls /dev/shm)"
   log "a new drive (pid $again) on a new bus; the old drive and its bus gone"
   ensure_running
-  c1=$(cycle)
-  sleep 1.5
-  c2=$(cycle)
-  ((c2 > c1)) || fail "the cycle does not advance after the restart ($c1 -> $c2)"
+  cycle_advances "after the restart"
   log "armed and started again: cycle $c1 -> $c2"
 }
 
