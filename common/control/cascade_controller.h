@@ -35,7 +35,7 @@ struct CascadeParameters {
   CharacteristicModelParameters model;
   ModelUnits units;
   DscParameters dsc;
-  bool dsc_speed_limited = true;  // hold DSC's virtual speed a1 to speed_limit
+  bool dsc_speed_limited = true;  // hold DSC's position feedback in a1 to speed_limit
   RigParameters nominal;          // what model-based laws believe
   // Input saturation corrupts the regression of eq. (25): while w_md sits on
   // the speed limit the switching-surface term drives sigma0 to its floor and

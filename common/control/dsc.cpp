@@ -24,7 +24,7 @@ void Dsc::virtual_controls(const PlantState& s, double reference, double referen
                            const Chain& chain, double (&alpha)[3], DscStep& out) const {
   const double tau = p_.filter_time_constant;
   out.e1 = s.load_position - reference;
-  alpha[0] = clamp(-p_.k1 * out.e1 + reference_rate, -p_.load_speed_limit, p_.load_speed_limit);
+  alpha[0] = clamp(-p_.k1 * out.e1, -p_.load_speed_limit, p_.load_speed_limit) + reference_rate;
   out.e2 = s.load_speed - alpha[0];
   alpha[1] = -p_.k2 * out.e2 - out.e1 + (alpha[0] - filtered_[0]) / tau;
   out.e3 = chain.x3 - alpha[1];

@@ -15,9 +15,11 @@ namespace servo {
 struct DscParameters {
   double k1 = 60.0, k2 = 100.0, k3 = 15.0, k4 = 30.0;
   double filter_time_constant = 0.002;  // tau_i, s
-  // |a1| is held to this load speed (rad/s): the speed limit expressed as the
-  // virtual speed command, so that a large step slews instead of winding the
-  // chain up against the drive's overspeed limiter.
+  // a1's position feedback |k1 e1| is held to this load speed (rad/s), the
+  // speed limit at the load: a large step slews at the limit instead of
+  // winding the chain up against the drive's overspeed limiter. Only the
+  // feedback is held, not a1 = -k1 e1 + xd': near a fast reference a held a1
+  // loses all position feedback and its derivative jumps when it comes off.
   double load_speed_limit = 1e9;
 };
 

@@ -48,10 +48,10 @@ dsc:
   k3: 15
   k4: 30
   filter_time_constant_s: 0.002
-  # Not in the paper: a1 (the virtual load speed) is held to the speed limit
-  # so the step slews at the limit instead of winding up against the drive's
-  # overspeed limiter. It costs DSC at the sine's torque reversals, where the
-  # reference runs at 89% of the limit (README: "DSC and the speed limit").
+  # Not in the paper: the position feedback -k1 e1 in a1 (the virtual load
+  # speed) is held to the speed limit, so the step slews at the limit instead
+  # of winding up against the drive's overspeed limiter. The reference rate
+  # is added after: on the sine (89% of the limit) it never binds.
   virtual_speed_limited: true
 proportional:
   position_gain_per_s: 20

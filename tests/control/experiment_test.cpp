@@ -35,6 +35,15 @@ TEST(Experiments, AdaptiveControllersTrackTheSine) {
   }
 }
 
+// DSC on its exact nominal model: worse than the adaptive laws at the torque
+// reversals, but it keeps the load (0.14 degrees RMSE, 0.43 max).
+TEST(Experiments, DscTracksTheSineOnItsExactModel) {
+  const Score s = run(load("sine"), "dsc");
+  EXPECT_LT(s.get("rmse_deg"), 0.5);
+  EXPECT_LT(s.get("mae_deg"), 1.0);
+  EXPECT_EQ(s.get("fault_time_s"), -1.0);
+}
+
 TEST(Experiments, AdaptiveControllersStayBoundedUnderTheInertiaChange) {
   const ExperimentConfig e = load("sine_inertia");
   for (const char* id : {"dsftsc", "dsftsc_feso"}) {
