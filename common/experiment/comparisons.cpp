@@ -7,6 +7,7 @@
 
 #include "control/characteristic_model_prior.h"
 #include "experiment/closed_loop_run.h"
+#include "experiment/json_file.h"
 #include "experiment/open_loop_runs.h"
 
 namespace servo::experiment {
@@ -193,24 +194,16 @@ std::string format_comparisons(const Comparisons& c) {
 }
 
 void write_comparisons_json(const std::string& path, const Comparisons& c) {
-  std::FILE* f = std::fopen(path.c_str(), "w");
-  if (!f) throw std::runtime_error("cannot write " + path);
-  std::fprintf(f, "{\n  \"experiment\": \"%s\",\n  \"comparisons\": [", c.experiment.c_str());
-  for (size_t i = 0; i < c.rows.size(); ++i) {
-    const ComparisonRow& row = c.rows[i];
-    std::fprintf(f, "%s\n    {\"group\": \"%s\", \"variant\": \"%s\", \"controller\": \"%s\"",
-                 i ? "," : "", row.group.c_str(), row.variant.c_str(), row.score.id.c_str());
-    for (const auto& [name, v] : row.score.values) {
-      std::fprintf(f, ", \"%s\": ", name.c_str());
-      if (std::isfinite(v))
-        std::fprintf(f, "%.10g", v);
-      else
-        std::fputs("null", f);
-    }
-    std::fputs("}", f);
+  nlohmann::ordered_json doc;
+  doc["experiment"] = c.experiment;
+  doc["comparisons"] = nlohmann::ordered_json::array();
+  for (const ComparisonRow& row : c.rows) {
+    nlohmann::ordered_json entry = {
+        {"group", row.group}, {"variant", row.variant}, {"controller", row.score.id}};
+    for (const auto& [name, v] : row.score.values) entry[name] = json_figure(v);
+    doc["comparisons"].push_back(std::move(entry));
   }
-  std::fputs("\n  ]\n}\n", f);
-  if (std::fclose(f) != 0) throw std::runtime_error("cannot write " + path);
+  write_json_file(path, doc);
 }
 
 }  // namespace servo::experiment

@@ -3,15 +3,14 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
-#include <cstdint>
 #include <cstdio>
-#include <fstream>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
 
 #include "control/metrics.h"
 #include "control/units.h"
+#include "experiment/json_file.h"
 
 namespace servo::experiment {
 
@@ -91,21 +90,6 @@ Score score_modeling(const ExperimentConfig& e, const std::string& id, const Tra
   return s;
 }
 
-namespace {
-
-// A figure as JSON: null when not finite (JSON has no NaN), an integer when it is one
-// (fault_time_s is -1, not -1.0, for the scripts that compare it as text).
-nlohmann::ordered_json figure(double v) {
-  if (!std::isfinite(v)) return nullptr;
-  constexpr double kLargestExactInteger = 9007199254740992.0;  // 2^53
-  if (v == std::trunc(v) && std::fabs(v) <= kLargestExactInteger) {
-    return static_cast<std::int64_t>(v);
-  }
-  return v;
-}
-
-}  // namespace
-
 void write_metrics_json(const std::string& path, const std::string& experiment,
                         const std::vector<Score>& scores) {
   // ordered_json: the figures stay in the order they are reported.
@@ -115,12 +99,9 @@ void write_metrics_json(const std::string& path, const std::string& experiment,
   for (const Score& s : scores) {
     nlohmann::ordered_json& figures = doc["controllers"][s.id];
     figures = nlohmann::ordered_json::object();
-    for (const auto& [name, v] : s.values) figures[name] = figure(v);
+    for (const auto& [name, v] : s.values) figures[name] = json_figure(v);
   }
-  std::ofstream out(path);
-  out << doc.dump(2) << '\n';
-  out.close();
-  if (!out) throw std::runtime_error("cannot write " + path);
+  write_json_file(path, doc);
 }
 
 std::string format_table(const std::string& experiment, const std::vector<Score>& scores) {

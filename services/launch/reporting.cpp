@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <stdexcept>
 
 #include "bridge/enum_names.h"
@@ -76,13 +75,6 @@ std::string realtime_summary_line(const std::string& controller, const RunTiming
                 controller.c_str(), t.deadline_misses, t.latency_us.min, t.latency_us.median,
                 t.latency_us.p99, t.latency_us.max);
   return line;
-}
-
-void write_json_file(const std::string& path, const nlohmann::ordered_json& doc) {
-  std::ofstream out(path);
-  out << doc.dump(2) << '\n';
-  out.close();
-  if (!out) throw std::runtime_error("cannot write " + path);
 }
 
 }  // namespace servo::launch

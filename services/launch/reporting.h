@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "experiment/json_file.h"
 #include "launch/run_collector.h"
 
 namespace servo::launch {
@@ -46,7 +47,6 @@ class TimingReport {
 // "ID: deadline misses N, release-to-command latency us: min .. median .. p99 .. max ..".
 std::string realtime_summary_line(const std::string& controller, const RunTiming& timing);
 
-// Writes `doc` to `path`, indented; throws std::runtime_error when it cannot.
-void write_json_file(const std::string& path, const nlohmann::ordered_json& doc);
+using experiment::write_json_file;
 
 }  // namespace servo::launch
