@@ -79,6 +79,8 @@ inline const CLI::Validator kNonNegativeNumber =
     number_check([](double v) { return v >= 0.0; }, "a number >= 0");
 inline const CLI::Validator kPositiveNumber =
     number_check([](double v) { return v > 0.0; }, "a positive number");
+inline const CLI::Validator kPositiveWholeNumber =
+    number_check([](double v) { return v >= 1.0 && v == std::floor(v); }, "a whole number >= 1");
 
 // The reason a parse failed, in words: an argument CLI11 did not expect is named as
 // "unknown option --x" (or "unexpected argument 'x'"), the rest as CLI11 says it.

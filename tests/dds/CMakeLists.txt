@@ -1,7 +1,7 @@
 # DDS foundation tests. Each test uses its own DDS domain (noted beside it,
 # 100-139 here) so ctest -j runs never cross-talk.
 add_executable(servo-dds-test-peer dds_test_peer.cpp)
-target_link_libraries(servo-dds-test-peer PRIVATE servo_dds servo_runtime servo_warnings)
+target_link_libraries(servo-dds-test-peer PRIVATE servo_dds servo_runtime CLI11::CLI11 servo_warnings)
 
 add_executable(servo_dds_tests
   profile_test.cpp

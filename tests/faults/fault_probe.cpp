@@ -29,6 +29,7 @@
 #include "idl/SupervisorStatus.h"
 #include "runtime/stop_signals.h"
 #include "service/bus_qos.h"
+#include "service/command_line.h"
 #include "service/security_config.h"
 #include "service/system_config.h"
 
@@ -57,15 +58,17 @@ int main(int argc, char** argv) {
   using servo::DriveCommand;
   using servo::RigState;
   using servo::SupervisorStatus;
-  if (argc != 3) {
-    std::fprintf(stderr, "usage: fault_probe SYSTEM.yaml OUT.csv\n");
-    return 2;
-  }
+  std::string system_file, out_file;
+  CLI::App app{"Writes every sample of the fault-outcome topics to OUT.csv until SIGTERM.",
+               "fault_probe"};
+  app.add_option("system", system_file, "the system file")->type_name("SYSTEM.yaml")->required();
+  app.add_option("out", out_file, "the CSV written")->type_name("OUT.csv")->required();
+  service::parse_or_exit(app, argc, argv);
   runtime::install_stop_signal_handlers();
-  const service::SystemConfig system = service::load_system(argv[1]);
-  std::FILE* out = std::fopen(argv[2], "w");
+  const service::SystemConfig system = service::load_system(system_file);
+  std::FILE* out = std::fopen(out_file.c_str(), "w");
   if (!out) {
-    std::perror(argv[2]);
+    std::perror(out_file.c_str());
     return 1;
   }
   // The matrix's last probe removes what the victims left, as servo-launch

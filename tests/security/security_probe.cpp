@@ -32,6 +32,7 @@
 #include "idl/RigState.h"
 #include "idl/SupervisorStatus.h"
 #include "service/bus_qos.h"
+#include "service/command_line.h"
 #include "service/heartbeat.h"
 #include "service/security_config.h"
 #include "service/system_config.h"
@@ -146,17 +147,50 @@ int collect(const std::string& system_file, const std::string& role, long cycles
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::string mode = argc > 1 ? argv[1] : "";
+  using servo::service::kPositiveNumber;
+  CLI::App app{"Aims a participant at the system and prints what it saw as key=value lines.",
+               "security_probe"};
+  app.require_subcommand(1);
+  double seconds = 0.0;
+  std::string system_file, role, out_file;
+  long cycles = 0;
+  CLI::App* intruder_mode =
+      app.add_subcommand("intruder", "a plain participant publishing ARM, START and 500 A");
+  intruder_mode->add_option("seconds", seconds, "how long")
+      ->type_name("SECONDS")
+      ->required()
+      ->check(kPositiveNumber);
+  CLI::App* monitor_mode =
+      app.add_subcommand("monitor", "the monitor identity: reads, then may not command");
+  monitor_mode->add_option("system", system_file, "the system file")
+      ->type_name("SYSTEM.yaml")
+      ->required();
+  monitor_mode->add_option("seconds", seconds, "how long at most")
+      ->type_name("SECONDS")
+      ->required()
+      ->check(kPositiveNumber);
+  CLI::App* collect_mode =
+      app.add_subcommand("collect", "ROLE's identity: cycle,load_position of every RigState");
+  collect_mode->add_option("system", system_file, "the system file")
+      ->type_name("SYSTEM.yaml")
+      ->required();
+  collect_mode->add_option("role", role, "whose identity")->type_name("ROLE")->required();
+  collect_mode->add_option("cycles", cycles, "the run's cycles")
+      ->type_name("CYCLES")
+      ->required()
+      ->check(servo::service::kPositiveWholeNumber);
+  collect_mode->add_option("out", out_file, "the CSV written")->type_name("OUT.csv")->required();
+  collect_mode->add_option("seconds", seconds, "how long at most")
+      ->type_name("SECONDS")
+      ->required()
+      ->check(kPositiveNumber);
+  servo::service::parse_or_exit(app, argc, argv);
   try {
-    if (mode == "intruder" && argc == 3) return intruder(std::atof(argv[2]));
-    if (mode == "monitor" && argc == 4) return monitor(argv[2], std::atof(argv[3]));
-    if (mode == "collect" && argc == 7)
-      return collect(argv[2], argv[3], std::atol(argv[4]), argv[5], std::atof(argv[6]));
+    if (intruder_mode->parsed()) return intruder(seconds);
+    if (monitor_mode->parsed()) return monitor(system_file, seconds);
+    return collect(system_file, role, cycles, out_file, seconds);
   } catch (const std::exception& error) {
-    spdlog::error("security_probe {}: {}", mode, error.what());
+    spdlog::error("security_probe {}: {}", app.get_subcommands().front()->get_name(), error.what());
     return 1;
   }
-  std::cerr << "usage: security_probe intruder SECONDS | monitor SYSTEM SECONDS | collect SYSTEM "
-               "ROLE CYCLES OUT.csv SECONDS\n";
-  return 2;
 }
