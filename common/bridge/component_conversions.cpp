@@ -1,8 +1,17 @@
 #include "bridge/component_conversions.h"
 
+#include <type_traits>
+
 #include "bridge/control_conversions.h"
 
 namespace servo::bridge {
+
+// The fixed storage of the components holds what the IDL's bounded strings do, no more.
+static_assert(sizeof(components::DriveSideStatus::fault_reason) - 1 ==
+              std::remove_reference_t<decltype(servo::RigState().drive_fault_reason())>::max_size);
+static_assert(
+    supervision::kFaultReasonCapacity - 1 ==
+    std::remove_reference_t<decltype(servo::SupervisorStatus().fault_reason())>::max_size);
 
 servo::RigState to_idl(const RigSample& sample, const components::DriveSideStatus& drive,
                        std::uint32_t deadline_misses, double command_latency_us) {

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "components/drive_status.h"
+#include "control/quick_stop.h"
 #include "control/rig_simulator.h"
 
 namespace servo::components {
@@ -26,7 +27,7 @@ struct DriveSideStatus {
   bool truth_valid = false;             // the sample carries simulation truth
   bool drive_fault = false;             // the drive is in fault (EMCY, statusword, heartbeat)
   std::uint16_t drive_error_code = 0;   // its error code (CiA 402 0x603F), 0 if none
-  char fault_reason[64] = {};           // why it stopped or faulted; empty otherwise
+  char fault_reason[QuickStop::kReasonCapacity] = {};  // why it stopped or faulted; empty otherwise
   void set_reason(const char* why) { std::snprintf(fault_reason, sizeof fault_reason, "%s", why); }
 };
 

@@ -64,7 +64,7 @@ const char* to_string(QuickStopPhase phase);
 
 class QuickStop {
  public:
-  static constexpr std::size_t kReasonCapacity = 64;  // RigState's string<64>
+  static constexpr std::size_t kReasonCapacity = 161;  // RigState's string<160> and a NUL
 
   // Throws std::invalid_argument when the config is refused.
   explicit QuickStop(const QuickStopConfig& config);

@@ -33,7 +33,7 @@ inline const char* to_string(OperatorOutcome outcome) {
   return "?";
 }
 
-inline constexpr std::size_t kFaultReasonCapacity = 128;    // the IDL's string<128>
+inline constexpr std::size_t kFaultReasonCapacity = 193;    // the IDL's string<192> and a NUL
 inline constexpr std::size_t kOperatorResultCapacity = 96;  // the IDL's string<96>
 
 // The fields of the IDL SupervisorStatus the supervisor decides (loop timing

@@ -214,6 +214,11 @@ TEST(CanDriveRig, EmcyOvercurrentFaultsNamingTheCodeAndResetsOnlyOnEnable) {
   EXPECT_TRUE(side.drive_fault);
   EXPECT_EQ(side.drive_error_code, 0x2310);
   EXPECT_NE(std::string(side.fault_reason).find("0x2310"), std::string::npos) << side.fault_reason;
+  // Whole, not cut to the sample's storage (RigState.drive_fault_reason was 64 characters).
+  EXPECT_EQ(std::string(side.fault_reason), st.reason);
+  EXPECT_NE(st.reason.find("(continuous over current (device output side)), error register"),
+            std::string::npos)
+      << st.reason;
   // Still enabled by the supervisor: no reset by itself.
   for (; k < 50; ++k) {
     rig->begin_cycle();

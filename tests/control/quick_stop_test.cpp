@@ -202,9 +202,9 @@ TEST(QuickStop, AnAskedStopRampsFromTheNextStepAndKeepsTheFirstReason) {
   b.stop.trigger("another reason");
   b.step(command(true, 7.0));
   EXPECT_STREQ(b.stop.reason(), "drive fault 0x2310");
-  // A long reason is cut to RigState's string<64>.
+  // A long reason is cut to RigState's string<160>.
   QuickStop other(config());
-  other.trigger(std::string(100, 'x'));
+  other.trigger(std::string(200, 'x'));
   other.step(command(true, 0.0), 0.0);
   EXPECT_EQ(std::string(other.reason()), std::string(QuickStop::kReasonCapacity - 1, 'x'));
 }
