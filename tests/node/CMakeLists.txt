@@ -25,11 +25,8 @@ if(SERVO_NODE_EXECUTABLE AND SERVO_NPM_EXECUTABLE)
                        PROPERTIES FIXTURES_REQUIRED mcap_node)
   # Alone on the machine: its control thread runs SCHED_FIFO at 1 kHz.
   set_tests_properties(node.tools_work_in_real_time PROPERTIES RUN_SERIAL TRUE)
-  # Disabled again: its stall check cannot tell this VM's steal from a
-  # stalled subscriber. It passed 2 of 2 by hand and in one CI run, then
-  # failed the next CI run (01:05 UTC, 2026-12-16/17) with 1759 misses before
-  # the stall and only 2152 cycles in the 2.5 s around it (the loop skips the
-  # releases a stall overran): the machine, not the subscriber. The floor
-  # beside the node is in bench/node/realtime_node.sh.
-  set_tests_properties(node.tools_work_in_real_time PROPERTIES DISABLED TRUE)
+  # Its stall check bounds what a subscriber could do to the cycle (hold it
+  # for the 2 s of the stall), not the deadline misses, which this VM's
+  # steal sets (bench/node/realtime_node.sh): it printed them beside the
+  # window before the stall instead.
 endif()

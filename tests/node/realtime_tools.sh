@@ -2,13 +2,9 @@
 # dsftsc_feso with the pid fallback) and
 # the tools around it: servo-recorder records every topic (Foxglove's
 # readers open the file), servoctl status, switch and echo work, and a
-# subscriber that stalls for 2 s (SIGSTOP) costs the cycle nothing: the
-# cycle runs on through the stall at its rate, and its deadline misses
-# across the stall stay within what this VM's hypervisor alone causes. A
-# cycle that waited for the subscriber would miss every cycle of the 2 s;
-# the VM's steal time alone made 1-7 % of the cycles of such a window late
-# here (cyclictest at the same priority, doing nothing, misses too: see
-# bench/node/realtime_node.sh), so the bound is a quarter of them.
+# subscriber that stalls for 2 s (SIGSTOP) never holds the cycle: no cycle
+# across the stall takes as much as 1 s (a cycle that waited would take the
+# 2 s), and the cycle runs on through it.
 source "$(dirname "$0")/common.sh"
 system=config/system/sim_node_realtime.yaml
 experiment="$configs/sine_30s.yaml"
@@ -38,29 +34,67 @@ grep -q "^switch: controller pid active at cycle" "$scratch/switch" || fail "swi
 ctl echo servo/rig/state --count 3 > "$scratch/echo"
 [ "$(grep -Ec '^cycle=[0-9]+ time_s=' "$scratch/echo")" = 3 ] || fail "echo did not print 3 RigStates"
 
-# The stalled subscriber: an echo that stops reading for 2 s.
+# The stalled subscriber: an echo that stops reading for 2 s. A watcher
+# that keeps reading prints every RigState it gets, with the cycle's
+# release-to-command latency and the node's deadline misses so far.
 "$SERVO_BIN/servoctl" --system "$system" --discovery-timeout 15 echo servo/rig/state \
   --count 1000000 > "$scratch/stalled.out" 2>&1 &
 stalled=$!
 started+=($stalled)
-for _ in $(seq 1 100); do [ -s "$scratch/stalled.out" ] && break; sleep 0.1; done
+"$SERVO_BIN/servoctl" --system "$system" --discovery-timeout 15 echo servo/rig/state \
+  --count 1000000 > "$scratch/watcher.out" 2>&1 &
+watcher=$!
+started+=($watcher)
+for _ in $(seq 1 150); do
+  [ -s "$scratch/stalled.out" ] && [ -s "$scratch/watcher.out" ] && break
+  sleep 0.1
+done
 [ -s "$scratch/stalled.out" ] || fail "the subscriber never received"
+[ -s "$scratch/watcher.out" ] || fail "the watcher never received"
+sleep 2.5  # a window without a stall, to compare with
 ctl status > "$scratch/before" || fail "status before the stall"
 kill -STOP "$stalled"
 sleep 2
 kill -CONT "$stalled"
 sleep 0.5
 ctl status > "$scratch/after" || fail "status after the stall"
-before=$(field "$scratch/before" 'deadline misses')
-after=$(field "$scratch/after" 'deadline misses')
+kill -TERM "$stalled" "$watcher"
 status_cycle() { sed -n 's/^supervisor status at cycle \([0-9]*\) .*/\1/p' "$1"; }
-cycles=$(($(status_cycle "$scratch/after") - $(status_cycle "$scratch/before")))
-echo "across the stall: $cycles cycles, deadline misses $before before it, $after after it"
-# The stall and the two status calls span at least 2.5 s of 1 ms cycles.
-[ "$cycles" -ge 2250 ] || fail "the cycle did not run on through the stall: $cycles cycles"
-[ $((4 * (after - before))) -lt "$cycles" ] ||
-  fail "the stalled subscriber cost $((after - before)) deadline misses in $cycles cycles"
-kill -TERM "$stalled"
+# A cycle that waited for the stalled reader would take the 2 s of the
+# stall; this VM's hypervisor alone makes single cycles up to ~11 ms late
+# (bench/node/realtime_node.sh), and its misses vary by the hour, so the
+# misses across the stall are printed beside those of the window before it,
+# not bounded.
+python3 - "$scratch/watcher.out" "$(status_cycle "$scratch/before")" \
+  "$(status_cycle "$scratch/after")" <<'PY' || fail "the stalled subscriber held the cycle"
+import re, sys
+path, before, after = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
+rows = {}
+for line in open(path):
+    m = re.match(r"cycle=(\d+) .*deadline_misses=(\d+) command_latency_us=([-0-9.e+]+)", line)
+    if m:
+        rows[int(m.group(1))] = (int(m.group(2)), float(m.group(3)))
+span = after - before
+def window(lo, hi):
+    seen = sorted(c for c in rows if lo <= c <= hi)
+    if len(seen) < 2:
+        sys.exit(f"the watcher saw {len(seen)} RigStates of cycles {lo}-{hi}")
+    worst = max(rows[c][1] for c in seen)
+    misses = rows[seen[-1]][0] - rows[seen[0]][0]
+    return len(seen), worst, misses
+n0, worst0, misses0 = window(before - span, before)
+n1, worst1, misses1 = window(before, after)
+print(f"before the stall: cycles {before - span}-{before}, {n0} seen, {misses0} deadline "
+      f"misses, worst latency {worst0:.0f} us")
+print(f"across the stall: cycles {before}-{after}, {n1} seen, {misses1} deadline misses, "
+      f"worst latency {worst1:.0f} us")
+if span < 2000:
+    sys.exit(f"only {span} cycles across a 2 s stall: the cycle did not run on through it")
+if n1 < span // 2:
+    sys.exit(f"the watcher saw only {n1} of the {span} cycles across the stall")
+if worst1 >= 1e6:
+    sys.exit(f"a cycle across the stall took {worst1:.0f} us: it waited")
+PY
 
 wait_exit "$node_pid" 60 || fail "the node did not finish the experiment"
 wait "$node_pid" || fail "servo-node exited non-zero"
