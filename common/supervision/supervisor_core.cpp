@@ -152,7 +152,7 @@ SupervisorDecision SupervisorCore::step(const SupervisorInputs& in) {
 
   int observer_switch = -1;
   if (state_ == SupervisorState::kArmed || state_ == SupervisorState::kRunning)
-    observer_switch = observer_event(in);
+    observer_switch = observer_event();
 
   d.active_controller = active_;
   int watchdog_switch = -1;
@@ -224,7 +224,7 @@ void SupervisorCore::check_drive(const DriveStatusInput& drive) {
     trip(FaultCause::kDriveSafeStop, "drive safe stop: %.*s", length_of(why), why.data());
 }
 
-int SupervisorCore::observer_event(const SupervisorInputs& in) {
+int SupervisorCore::observer_event() {
   if (observer_available() || !needs_observer(active_)) return -1;
   ++watchdog_events_;
   const char* active = ids_[static_cast<std::size_t>(active_)].c_str();
@@ -241,7 +241,8 @@ int SupervisorCore::observer_event(const SupervisorInputs& in) {
          observer_stale_periods_, active, fallback);
     return -1;
   }
-  if (judge(in.controllers[static_cast<std::size_t>(fallback_)], in.cycle) != Verdict::kUsable) {
+  // Available over the watchdog's periods, as for the controller watchdog.
+  if (!controller_available(fallback_)) {
     trip(FaultCause::kObserverLost,
          "observer lost: no estimate for %d periods, controller %s needs it, fallback %s "
          "unavailable",
@@ -387,7 +388,7 @@ double SupervisorCore::run_cycle(const SupervisorInputs& in, Verdict rig, int& w
       break;
   }
   if (controller_bad_periods_ >= watchdog_periods_) {
-    command = watchdog_event(in, watchdog_switch);
+    command = watchdog_event(watchdog_switch);
     if (state_ == SupervisorState::kFault) return 0.0;
   }
 
@@ -402,12 +403,13 @@ double SupervisorCore::run_cycle(const SupervisorInputs& in, Verdict rig, int& w
   return current;
 }
 
-double SupervisorCore::watchdog_event(const SupervisorInputs& in, int& watchdog_switch) {
+double SupervisorCore::watchdog_event(int& watchdog_switch) {
   ++watchdog_events_;
-  const bool fallback_usable =
-      fallback_ >= 0 && fallback_ != active_ &&
-      judge(in.controllers[static_cast<std::size_t>(fallback_)], in.cycle) == Verdict::kUsable &&
-      (!needs_observer(fallback_) || observer_available());
+  // The fallback is taken when it is available (a usable sample within the
+  // last watchdog_periods, as status.fallback_available says), not only when
+  // its sample of this very cycle is here: in real time the supervisor does
+  // not wait for a shadow, so that sample is often still on its way.
+  const bool fallback_usable = fallback_ != active_ && fallback_can_take_over();
   if (fallback_usable) {
     watchdog_switch = fallback_;
     return 0.0;  // the fallback, seeded from zero, drives from the next cycle

@@ -149,7 +149,7 @@ class SupervisorCore {
   void track_availability(const SupervisorInputs& in, SupervisorDecision& d);
   void check_cycle_sequence(unsigned long long cycle);
   void check_drive(const DriveStatusInput& drive);
-  int observer_event(const SupervisorInputs& in);
+  int observer_event();
   bool observer_available() const;
   bool controller_available(int controller) const;
   bool fallback_can_take_over() const;
@@ -160,7 +160,7 @@ class SupervisorCore {
                                  const char*& why);
   bool fault_cause_cleared(const SupervisorInputs& in, Verdict rig) const;
   double run_cycle(const SupervisorInputs& in, Verdict rig, int& watchdog_switch);
-  double watchdog_event(const SupervisorInputs& in, int& watchdog_switch);
+  double watchdog_event(int& watchdog_switch);
   void enter_running();
   // Formats fault_reason (printf-style) and enters FAULT.
   [[gnu::format(printf, 3, 4)]] void trip(FaultCause cause, const char* format, ...);

@@ -143,10 +143,16 @@ int run_supervisor(int argc, char** argv) {
         // ever delays the command. Lockstep waits for every controller
         // (collect_output: one silent for the watchdog's N periods is only
         // polled, so a dead process costs the run N timeouts, not one a cycle).
+        // A driving controller silent for a cycle is only polled in real
+        // time (waited for again as soon as it is heard): waiting out the
+        // deadline for a dead one would make every command of the watchdog's
+        // periods late for the rig, whose own command timeout then stopped
+        // the drive before the fallback could take over (faults.active.realtime).
         const bool needed = lockstep || static_cast<int>(i) == supervisor.driving();
         const int silent_before = slots[i].silent;
-        const bool present = service::collect_output(*outputs[i], slots[i], cycle, deadline,
-                                                     rig_present && needed, own.watchdog_periods);
+        const bool present =
+            service::collect_output(*outputs[i], slots[i], cycle, deadline, rig_present && needed,
+                                    lockstep ? own.watchdog_periods : 1);
         in.outputs[i] = slots[i].has_latest() ? &slots[i].latest : nullptr;
         // Lockstep: what the core does without it (hold, then the watchdog)
         // is declared here, never silent.

@@ -214,6 +214,21 @@ TEST(SupervisorObserverLoss, NPeriodsWithoutAnEstimateSwitchToTheFallbackThatDoe
   EXPECT_EQ(d.status.active_controller.view(), "pid");
 }
 
+// Real time: the fallback's sample of the cycle the observer is declared lost
+// may still be on its way (the supervisor never waits for a shadow); a
+// fallback usable within the watchdog's periods takes over.
+TEST(SupervisorObserverLoss, TheFallbackTakesOverThoughItsSampleOfThatCycleIsLate) {
+  SupervisorCore core(observer_config());
+  unsigned long long k = arm_and_start_observed(core);
+  for (int lost = 1; lost < 5; ++lost) core.step(with_observer(k++, false));
+  SupervisorInputs fifth = with_observer(k++, false);
+  sample(fifth, kPid).cycle -= 1;
+  const SupervisorDecision d = core.step(fifth);
+  EXPECT_EQ(d.status.state, SupervisorState::kRunning);
+  EXPECT_TRUE(d.switch_scheduled);
+  EXPECT_EQ(d.next_controller, kPid);
+}
+
 TEST(SupervisorObserverLoss, TheEstimateOfTheCycleBeforeIsFreshAnOlderOneIsNot) {
   SupervisorCore core(observer_config());
   unsigned long long k = arm_and_start_observed(core);

@@ -121,6 +121,37 @@ TEST(SupervisorWatchdog, AStaleSampleCountsAsMissing) {
   EXPECT_EQ(core.state(), SupervisorState::kFault);
 }
 
+// Real time: the supervisor does not wait for a shadow, so the fallback's
+// sample of the watchdog's cycle may still be on its way. A fallback with a
+// usable sample within the watchdog's periods takes over all the same.
+TEST(SupervisorWatchdog, TheFallbackTakesOverThoughItsSampleOfThatCycleIsLate) {
+  SupervisorCore core(with_fallback());
+  unsigned long long k = arm_and_start(core);
+  for (int missing = 1; missing < 5; ++missing) core.step(dsc_missing(k++));
+  SupervisorInputs fifth = dsc_missing(k++);
+  sample(fifth, kPid).cycle -= 1;  // pid's newest is of the cycle before
+  const SupervisorDecision d = core.step(fifth);
+  EXPECT_EQ(d.status.state, SupervisorState::kRunning);
+  EXPECT_TRUE(d.switch_scheduled);
+  EXPECT_EQ(d.next_controller, kPid);
+  EXPECT_EQ(core.step(dsc_missing(k++)).current, 6.0);
+}
+
+// A fallback whose samples stopped as long ago as the watchdog's periods is
+// not available.
+TEST(SupervisorWatchdog, AFallbackSilentForTheWatchdogPeriodsIsNotTaken) {
+  SupervisorCore core(with_fallback());
+  unsigned long long k = arm_and_start(core);
+  for (int i = 0; i < 5; ++i) {
+    SupervisorInputs in = dsc_missing(k++);
+    sample(in, kPid).present = false;
+    core.step(in);
+  }
+  EXPECT_EQ(core.state(), SupervisorState::kFault);
+  EXPECT_STREQ(core.status().fault_reason,
+               "watchdog: no sample from controller dsc for 5 periods, fallback pid unavailable");
+}
+
 TEST(SupervisorWatchdog, AnUnavailableFallbackIsASafeStop) {
   SupervisorCore core(with_fallback());
   unsigned long long k = arm_and_start(core);
