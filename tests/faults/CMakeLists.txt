@@ -20,10 +20,11 @@ foreach(mode realtime lockstep)
     set_tests_properties(faults.${victim}.${mode} PROPERTIES
       ENVIRONMENT "SERVO_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};SERVO_SOURCE=${SERVO_SOURCE_DIR};FAULT_PROBE=$<TARGET_FILE:fault_probe>;SERVO_DDS_DOMAIN=${domain}"
       TIMEOUT 240 LABELS faults RUN_SERIAL TRUE)
-    # Real time does not pass yet: per-process real time regressed with the
-    # fail-safe wiring (5c624ff: 39-2446 late commands in a 6 s run where
-    # 173557d had 81-172), and the cases fault before or beside their
-    # injection. Run by hand: ctest -L faults -R realtime (README).
+    # Real time does not pass yet: 5 of 8 passed on 2026-12-17 after two
+    # supervisor fixes; the others, and once a case before its injection,
+    # ended in the rig's own stop ("commands lost for 100 periods") amid
+    # 0.6-1.1 s gaps of the whole system on this VM. Run by hand:
+    # tests/faults/fault_case.py VICTIM realtime, as the README shows.
     if(mode STREQUAL realtime)
       set_tests_properties(faults.${victim}.${mode} PROPERTIES DISABLED TRUE)
     endif()

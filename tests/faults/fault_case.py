@@ -103,6 +103,9 @@ class Case:
         try:
             with open(self.csv) as f:
                 for line in f:
+                    # The probe may be writing the last line: only whole ones.
+                    if not line.endswith("\n"):
+                        break
                     fields = line.rstrip("\n").split(",")
                     if fields[0] in rows and len(fields) >= 3:
                         rows[fields[0]].append(fields)
@@ -312,12 +315,25 @@ def run(case, N, T, Q):
         c = [int(r[2]) for r in rows[kind] if cond(r)]
         return max(c) if c else None
 
+    # A killed victim's newest sample before the outcome at cycle `at`, read
+    # after it: the probe, a plain subscriber, can lag behind the kill by
+    # hundreds of cycles on a loaded machine (real time), so the periods are
+    # counted from what the victim really sent last, not from what had
+    # arrived then. A frozen one sends again after SIGCONT: what had arrived
+    # after its 2 s freeze is what it sent.
+    def last_before(at, kind, cond=lambda r: True, seen=None):
+        if victim.startswith("stop_"):
+            return seen
+        newest = last_cycle(case.read(), kind, lambda r: cond(r) and int(r[2]) < at)
+        return newest if newest is not None else seen
+
     outcome, periods, bound = "", None, None
     if victim in ("observer",):
         last = last_cycle(injected, "E")
         rows = case.wait_until(lambda r: any(s[4] == "pid" and int(s[2]) > last for s in r["S"]), 30,
                                "a switch to pid")
         sw = first(rows["S"], lambda s: s[4] == "pid" and int(s[2]) > last)
+        last = last_before(int(sw[2]), "E", seen=last)
         # Fresh means of k or k - 1: the loss shows one cycle later.
         periods, bound = int(sw[2]) - last, N + 3
         time.sleep(1.0)
@@ -344,6 +360,7 @@ def run(case, N, T, Q):
             sw = first(rows["S"], lambda s: int(s[5]) == 0 and int(s[2]) > last)
             outcome = "fallback_available false, dsftsc_feso RUNNING"
             outcome += rejoin(case, 5, "fallback_available")
+        last = last_before(int(sw[2]), "O", lambda o: o[3] == vid, seen=last)
         periods, bound = int(sw[2]) - last, N + 2
         time.sleep(1.0)
         end = case.read()["S"][-1]
@@ -368,6 +385,7 @@ def run(case, N, T, Q):
         latch = first(rows["R"], lambda x: int(x[5]) == 1 and int(x[2]) > last)
         if "commands lost" not in latch[6]:
             fail(f"safe stop reason: {latch[6]}")
+        last = last_before(int(latch[2]), "C", seen=last)
         periods, bound = int(latch[2]) - last, T + 2
         rows = case.wait_until(
             lambda r: any(int(x[2]) > int(latch[2]) + Q + 2 for x in r["R"]), 30,
@@ -396,6 +414,7 @@ def run(case, N, T, Q):
         fault = first(rows["S"], lambda s: int(s[3]) == FAULT)
         if "rig" not in fault[9]:
             fail(f"fault reason: {fault[9]}")
+        last = last_before(int(fault[2]), "R", seen=last)
         periods, bound = int(fault[2]) - last, N + 2
         time.sleep(1.0)
         rows = case.read()
