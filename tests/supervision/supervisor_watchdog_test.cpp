@@ -137,32 +137,22 @@ TEST(SupervisorWatchdog, TheFallbackTakesOverThoughItsSampleOfThatCycleIsLate) {
   EXPECT_EQ(core.step(dsc_missing(k++)).current, 6.0);
 }
 
-// A fallback whose samples stopped as long ago as the watchdog's periods is
-// not available.
-TEST(SupervisorWatchdog, AFallbackSilentForTheWatchdogPeriodsIsNotTaken) {
-  SupervisorCore core(with_fallback());
-  unsigned long long k = arm_and_start(core);
-  for (int i = 0; i < 5; ++i) {
-    SupervisorInputs in = dsc_missing(k++);
-    sample(in, kPid).present = false;
-    core.step(in);
-  }
-  EXPECT_EQ(core.state(), SupervisorState::kFault);
-  EXPECT_STREQ(core.status().fault_reason,
-               "watchdog: no sample from controller dsc for 5 periods, fallback pid unavailable");
-}
-
+// A fallback without a usable sample for the watchdog's periods, silent or
+// rejected, is not available: the motor stops.
 TEST(SupervisorWatchdog, AnUnavailableFallbackIsASafeStop) {
-  SupervisorCore core(with_fallback());
-  unsigned long long k = arm_and_start(core);
-  for (int i = 0; i < 5; ++i) {
-    SupervisorInputs in = dsc_missing(k++);
-    sample(in, kPid).valid = false;
-    core.step(in);
+  for (const bool silent : {true, false}) {
+    SupervisorCore core(with_fallback());
+    unsigned long long k = arm_and_start(core);
+    for (int i = 0; i < 5; ++i) {
+      SupervisorInputs in = dsc_missing(k++);
+      (silent ? sample(in, kPid).present : sample(in, kPid).valid) = false;
+      core.step(in);
+    }
+    EXPECT_EQ(core.state(), SupervisorState::kFault) << silent;
+    EXPECT_STREQ(core.status().fault_reason,
+                 "watchdog: no sample from controller dsc for 5 periods, fallback pid unavailable")
+        << silent;
   }
-  EXPECT_EQ(core.state(), SupervisorState::kFault);
-  EXPECT_STREQ(core.status().fault_reason,
-               "watchdog: no sample from controller dsc for 5 periods, fallback pid unavailable");
 }
 
 TEST(SupervisorWatchdog, TheFallbackFailingInTurnIsASafeStop) {
