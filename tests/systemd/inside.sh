@@ -25,6 +25,19 @@ use_processes() {
   units=(servo-rig-sim servo-observer servo-controller@dsftsc_feso servo-controller@pid
     servo-supervisor servo-recorder)
 }
+# The same units on one process per service in lockstep: what an admin
+# chooses where the machine cannot hold per-process 1 ms real time (this VM:
+# README "Deployment"). A copy of the installed sim_realtime.yaml in lockstep,
+# with the lockstep supervisor (5-period watchdog) and 0.4 s lockstep waits,
+# so that a dead process costs seconds, not the 5 s default's minutes.
+use_lockstep_processes() {
+  use_processes
+  system_file=/etc/servo/system/sim_processes_lockstep.yaml
+  sed -e 's/^mode: realtime/mode: lockstep/' -e 's/^lockstep_timeout_s: .*/lockstep_timeout_s: 0.4/' \
+    -e 's#supervisor_realtime.yaml#supervisor.yaml#' /etc/servo/system/sim_realtime.yaml \
+    >"$system_file"
+  sed -i "s|^SERVO_PROCESS_SYSTEM=.*|SERVO_PROCESS_SYSTEM=$system_file|" /etc/servo/servo.env
+}
 # WatchdogSec= of the units (deploy/systemd).
 watchdog_s=10
 t_start=$(date +%s.%N)
@@ -334,8 +347,8 @@ check_runs_until_stopped() {
 }
 
 check_kill_controller() {
-  use_processes
   install_package
+  use_lockstep_processes
   use_long_sine
   start_system 20
   start_watch
@@ -357,7 +370,8 @@ check_kill_controller() {
   ctl switch dsftsc_feso || fail "servoctl switch dsftsc_feso"
   wait_field 'active controller' 5 '^dsftsc_feso$'
   wait_field state 2 RUNNING
-  log "servoctl switch dsftsc_feso: active again"
+  cycle_advances "after the switch back"
+  log "servoctl switch dsftsc_feso: active again, cycle $c1 -> $c2"
   status
 }
 
