@@ -5,7 +5,10 @@
 #     sends EMCY 0x8250 and quick-stops, then latches FAULT. On SIGCONT the
 #     node does not command again by itself: its supervisor is in FAULT
 #     naming 0x8250. servoctl reset, arm, start: the fault reset goes out on
-#     the rising enable and the run goes on.
+#     the rising enable and the run goes on. On the bus (the bridge's candump
+#     log, read with python3-can): from the EMCY to the arm no enable and no
+#     fault reset; after the arm the fault reset (0x80), then 0x06, 0x07,
+#     0x0F, and the drive's statusword "operation enabled" only then.
 #  2. SIGKILL the node: the drive, alone, does the same, and ends itself and
 #     the node's private bus.
 # Each reaction: torque off within the ramp's time at the drive file's
@@ -19,7 +22,8 @@ fail() {
   exit 1
 }
 experiment="$SERVO_SOURCE/tests/node/configs/sine_30s.yaml"
-can_system_from can_node_sim_realtime node "simulated_drive: {inject: []}"
+can_system_from can_node_sim_realtime node "simulated_drive: {inject: []}" \
+  "candump_log: $scratch/bus.log"
 system="$scratch/node.yaml"
 ctl() { timeout 60 "$SERVO_BIN/servoctl" --system "$system" --discovery-timeout 15 "$@"; }
 field() { sed -n "s/^  $2  *//p" "$1"; }
@@ -52,6 +56,8 @@ sleep 1
 state_is FAULT || fail "the FAULT did not stay latched"
 ctl reset > "$scratch/reset" 2>&1 || fail "reset: $(cat "$scratch/reset")"
 cat "$scratch/reset"
+sleep 1  # reset alone: the drive must stay in FAULT, not enabled
+t_arm=$(date +%s.%N)
 ctl arm > "$scratch/arm" 2>&1 || fail "arm: $(cat "$scratch/arm")"
 ctl start > "$scratch/start" 2>&1 || fail "start: $(cat "$scratch/start")"
 for _ in $(seq 1 10); do state_is RUNNING && break; sleep 1; done
@@ -59,6 +65,44 @@ state_is RUNNING || fail "not RUNNING after reset, arm, start: $(cat "$scratch/s
 sleep 2
 state_is RUNNING || fail "the run did not go on after the reset: $(cat "$scratch/status")"
 echo "reset, arm, start: RUNNING again"
+t_running=$(date +%s.%N)
+/usr/bin/python3 - "$scratch/bus.log" "$t_arm" "$t_running" <<'PY' || fail "the bus does not show the reset sequence"
+import sys, tempfile
+import can
+log, t_arm, t_running = sys.argv[1], float(sys.argv[2]), float(sys.argv[3])
+node = 1
+# The bridge is still writing its log: read its whole lines only.
+text = open(log).read()
+whole = tempfile.NamedTemporaryFile("w", suffix=".log", delete=False)
+whole.write(text[: text.rfind("\n") + 1])
+whole.close()
+msgs = [m for m in can.LogReader(whole.name) if m.timestamp <= t_running]
+emcy = next((m for m in msgs if m.arbitration_id == 0x80 + node
+             and (m.data[0] | m.data[1] << 8) == 0x8250), None)
+assert emcy is not None, "no EMCY 0x8250 in the bus log"
+after = [m for m in msgs if m.timestamp > emcy.timestamp]
+def word(m):
+    return m.data[0] | m.data[1] << 8
+rpdos = [m for m in after if m.arbitration_id == 0x200 + node]
+early = [hex(word(m)) for m in rpdos if m.timestamp < t_arm and (word(m) & 0x80 or word(m) & 0xF == 0xF)]
+assert not early, f"an enable or a fault reset before the arm: {early[:5]}"
+reset = next((m for m in rpdos if word(m) & 0x80), None)
+assert reset is not None and reset.timestamp >= t_arm, "no fault reset after the arm"
+words = []
+for m in rpdos:
+    if m.timestamp >= reset.timestamp and (not words or words[-1] != word(m)):
+        words.append(word(m))
+assert words[:4] == [0x80, 0x06, 0x07, 0x0F], [hex(w) for w in words[:6]]
+first_0f = next(m for m in rpdos if m.timestamp > reset.timestamp and word(m) == 0x0F)
+enabled = [m for m in after if m.arbitration_id == 0x180 + node and word(m) & 0x6F == 0x27]
+assert enabled, "the drive never reported operation enabled again"
+assert not [m for m in enabled if m.timestamp < first_0f.timestamp], \
+    "operation enabled before the controlword 0x0F"
+print(f"bus: EMCY 0x8250 at {emcy.timestamp:.3f}; no enable or fault reset until the arm at "
+      f"{t_arm:.3f} ({len([m for m in rpdos if m.timestamp < t_arm])} RPDOs); then "
+      + ", ".join(hex(w) for w in words[:4])
+      + f"; operation enabled {enabled[0].timestamp - reset.timestamp:.3f} s after the fault reset")
+PY
 
 # 2. Killed.
 kill -KILL "$node_pid"
