@@ -154,36 +154,35 @@ int main(int argc, char** argv) {
   double seconds = 0.0;
   std::string system_file, role, out_file;
   long cycles = 0;
+  // The positionals the modes share, bound to the same variables.
+  auto add_system = [&](CLI::App* mode) {
+    mode->add_option("system", system_file, "the system file")
+        ->type_name("SYSTEM.yaml")
+        ->required();
+  };
+  auto add_seconds = [&](CLI::App* mode, const char* help) {
+    mode->add_option("seconds", seconds, help)
+        ->type_name("SECONDS")
+        ->required()
+        ->check(kPositiveNumber);
+  };
   CLI::App* intruder_mode =
       app.add_subcommand("intruder", "a plain participant publishing ARM, START and 500 A");
-  intruder_mode->add_option("seconds", seconds, "how long")
-      ->type_name("SECONDS")
-      ->required()
-      ->check(kPositiveNumber);
+  add_seconds(intruder_mode, "how long");
   CLI::App* monitor_mode =
       app.add_subcommand("monitor", "the monitor identity: reads, then may not command");
-  monitor_mode->add_option("system", system_file, "the system file")
-      ->type_name("SYSTEM.yaml")
-      ->required();
-  monitor_mode->add_option("seconds", seconds, "how long at most")
-      ->type_name("SECONDS")
-      ->required()
-      ->check(kPositiveNumber);
+  add_system(monitor_mode);
+  add_seconds(monitor_mode, "how long at most");
   CLI::App* collect_mode =
       app.add_subcommand("collect", "ROLE's identity: cycle,load_position of every RigState");
-  collect_mode->add_option("system", system_file, "the system file")
-      ->type_name("SYSTEM.yaml")
-      ->required();
+  add_system(collect_mode);
   collect_mode->add_option("role", role, "whose identity")->type_name("ROLE")->required();
   collect_mode->add_option("cycles", cycles, "the run's cycles")
       ->type_name("CYCLES")
       ->required()
       ->check(servo::service::kPositiveWholeNumber);
   collect_mode->add_option("out", out_file, "the CSV written")->type_name("OUT.csv")->required();
-  collect_mode->add_option("seconds", seconds, "how long at most")
-      ->type_name("SECONDS")
-      ->required()
-      ->check(kPositiveNumber);
+  add_seconds(collect_mode, "how long at most");
   servo::service::parse_or_exit(app, argc, argv);
   try {
     if (intruder_mode->parsed()) return intruder(seconds);
