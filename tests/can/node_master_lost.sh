@@ -67,16 +67,14 @@ state_is RUNNING || fail "the run did not go on after the reset: $(cat "$scratch
 echo "reset, arm, start: RUNNING again"
 t_running=$(date +%s.%N)
 /usr/bin/python3 - "$scratch/bus.log" "$t_arm" "$t_running" <<'PY' || fail "the bus does not show the reset sequence"
-import sys, tempfile
+import io, sys
 import can
 log, t_arm, t_running = sys.argv[1], float(sys.argv[2]), float(sys.argv[3])
 node = 1
 # The bridge is still writing its log: read its whole lines only.
 text = open(log).read()
-whole = tempfile.NamedTemporaryFile("w", suffix=".log", delete=False)
-whole.write(text[: text.rfind("\n") + 1])
-whole.close()
-msgs = [m for m in can.LogReader(whole.name) if m.timestamp <= t_running]
+whole = io.StringIO(text[: text.rfind("\n") + 1])
+msgs = [m for m in can.CanutilsLogReader(whole) if m.timestamp <= t_running]
 emcy = next((m for m in msgs if m.arbitration_id == 0x80 + node
              and (m.data[0] | m.data[1] << 8) == 0x8250), None)
 assert emcy is not None, "no EMCY 0x8250 in the bus log"

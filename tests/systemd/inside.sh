@@ -370,6 +370,7 @@ check_kill_controller() {
   ctl switch dsftsc_feso || fail "servoctl switch dsftsc_feso"
   wait_field 'active controller' 5 '^dsftsc_feso$'
   wait_field state 2 RUNNING
+  local c1 c2
   cycle_advances "after the switch back"
   log "servoctl switch dsftsc_feso: active again, cycle $c1 -> $c2"
   status
