@@ -50,6 +50,7 @@ void SupervisorComponent::step(const SupervisorCycleInputs& in, SupervisorCycleO
     c.current_command = o->outputs.current_command;
     c.speed_command = o->outputs.speed_command;
     c.valid = o->valid;
+    c.restarted = in.restarted[static_cast<std::size_t>(i)];
   }
   s.observer.present = in.observer_present;
   s.observer.cycle = in.observer_cycle;

@@ -20,6 +20,9 @@ struct SupervisorCycleInputs {
   // The newest output of each controller (indexed like the system's list),
   // nullptr when none: only those stamped k count.
   std::array<const ControllerOutputSample*, supervision::kMaxControllers> outputs{};
+  // Controller i's output of k comes from a process that replaced the one
+  // before it (supervision::ControllerSampleInput::restarted).
+  std::array<bool, supervision::kMaxControllers> restarted{};
   // The newest observer estimate held (present) and its cycle: fresh when
   // of k or k - 1.
   bool observer_present = false;

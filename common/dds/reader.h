@@ -36,6 +36,10 @@ class ReaderEndpoint : private eprosima::fastdds::dds::DataReaderListener {
 
   int32_t matched_writers() const;
   bool wait_for_matched(int32_t count, std::chrono::nanoseconds timeout) const;
+  // How often a taken sample came from another writer than the one taken
+  // before it: its publisher was replaced (a restarted process). For the
+  // thread that takes.
+  uint64_t writer_changes() const { return writer_changes_; }
   eprosima::fastdds::dds::DataReader& native() { return *reader_; }
 
  private:
@@ -48,6 +52,9 @@ class ReaderEndpoint : private eprosima::fastdds::dds::DataReaderListener {
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
   // Preallocated: a take allocates nothing here.
   eprosima::fastdds::dds::SampleInfo info_;
+  eprosima::fastrtps::rtps::InstanceHandle_t last_writer_;
+  bool have_writer_ = false;
+  uint64_t writer_changes_ = 0;
   mutable std::mutex mutex_;
   mutable std::condition_variable changed_;
   // Counts arrivals so a waiter cannot miss one between its take and its wait.
@@ -73,6 +80,7 @@ class Reader {
   }
 
   int32_t matched_writers() const { return endpoint_.matched_writers(); }
+  uint64_t writer_changes() const { return endpoint_.writer_changes(); }
   bool wait_for_matched(int32_t count, std::chrono::nanoseconds timeout) const {
     return endpoint_.wait_for_matched(count, timeout);
   }

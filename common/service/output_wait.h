@@ -21,6 +21,11 @@ struct OutputSlot {
   components::ControllerOutputSample ahead;
   // Cycles in a row stepped without this controller's output.
   int silent = 0;
+  // Its outputs came from a new writer (the process was replaced) since the
+  // core was last given one of them: set here, cleared by the supervisor
+  // once a step had the restarted controller's output of its cycle.
+  bool restarted = false;
+  std::uint64_t writer_changes = 0;
   OutputSlot() {
     latest.cycle = kNoCycle;
     ahead.cycle = kNoCycle;
@@ -74,6 +79,10 @@ bool collect_output(Reader& reader, OutputSlot& slot, std::uint64_t cycle,
       keep(o);
       if (o.cycle() >= cycle) break;
     }
+  }
+  if (reader.writer_changes() != slot.writer_changes) {
+    slot.writer_changes = reader.writer_changes();
+    slot.restarted = true;
   }
   const bool present = slot.latest.cycle == cycle;
   slot.silent = present ? 0 : slot.silent + 1;

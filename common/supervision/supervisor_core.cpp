@@ -156,16 +156,18 @@ SupervisorDecision SupervisorCore::step(const SupervisorInputs& in) {
 
   d.active_controller = active_;
   int watchdog_switch = -1;
+  bool restart_switch = false;
   double current = 0.0;
   if (state_ == SupervisorState::kRunning) {
-    current = run_cycle(in, rig, watchdog_switch);
+    current = run_cycle(in, rig, watchdog_switch, restart_switch);
     last_applied_current_ = current;
   }
   d.fault_entered = trips_ != trips_before;
   d.current = current;
   d.last_applied_current = current;
   d.enable = state_ == SupervisorState::kArmed || state_ == SupervisorState::kRunning;
-  schedule_next(in.cycle, requested_switch, watchdog_switch, observer_switch, start_requested, d);
+  schedule_next(in.cycle, requested_switch, watchdog_switch, restart_switch, observer_switch,
+                start_requested, d);
   update_status(in.cycle);
   d.status = status_;
   return d;
@@ -342,7 +344,8 @@ bool SupervisorCore::fault_cause_cleared(const SupervisorInputs& in, Verdict rig
   return true;
 }
 
-double SupervisorCore::run_cycle(const SupervisorInputs& in, Verdict rig, int& watchdog_switch) {
+double SupervisorCore::run_cycle(const SupervisorInputs& in, Verdict rig, int& watchdog_switch,
+                                 bool& restart_switch) {
   if (rig == Verdict::kUsable) {
     rig_bad_periods_ = 0;
     rig_bad_rejected_ = false;
@@ -368,8 +371,14 @@ double SupervisorCore::run_cycle(const SupervisorInputs& in, Verdict rig, int& w
   }
 
   const ControllerSampleInput& sample = in.controllers[static_cast<std::size_t>(active_)];
+  const Verdict verdict = judge(sample, in.cycle);
+  if (verdict != Verdict::kMissing && sample.restarted) {
+    restart_event(watchdog_switch);
+    restart_switch = watchdog_switch >= 0;
+    return 0.0;
+  }
   double command = 0.0;
-  switch (judge(sample, in.cycle)) {
+  switch (verdict) {
     case Verdict::kUsable:
       controller_bad_periods_ = 0;
       controller_bad_rejected_ = false;
@@ -427,6 +436,24 @@ double SupervisorCore::watchdog_event(int& watchdog_switch) {
   return 0.0;
 }
 
+void SupervisorCore::restart_event(int& watchdog_switch) {
+  ++watchdog_events_;
+  // Its observer and model states are new: driving on with them would be a
+  // jump the operator never asked for. A shadow until switched to again.
+  const char* active = ids_[static_cast<std::size_t>(active_)].c_str();
+  if (fallback_ != active_ && fallback_can_take_over()) {
+    watchdog_switch = fallback_;
+    return;
+  }
+  if (fallback_ < 0)
+    trip(FaultCause::kControllerWatchdog,
+         "controller %s restarted (its state began anew), no fallback", active);
+  else
+    trip(FaultCause::kControllerWatchdog,
+         "controller %s restarted (its state began anew), fallback %s unavailable", active,
+         ids_[static_cast<std::size_t>(fallback_)].c_str());
+}
+
 void SupervisorCore::enter_running() {
   state_ = SupervisorState::kRunning;
   // A fresh limiter: an earlier overspeed must not shorten the next trip time.
@@ -459,8 +486,8 @@ void SupervisorCore::enter_fault(FaultCause cause) {
 }
 
 void SupervisorCore::schedule_next(unsigned long long cycle, int requested_switch,
-                                   int watchdog_switch, int observer_switch, bool start_requested,
-                                   SupervisorDecision& d) {
+                                   int watchdog_switch, bool restart_switch, int observer_switch,
+                                   bool start_requested, SupervisorDecision& d) {
   const unsigned long long next_cycle = cycle + 1;
   int target = active_;
   SwitchCause cause = SwitchCause::kScript;
@@ -482,7 +509,7 @@ void SupervisorCore::schedule_next(unsigned long long cycle, int requested_switc
   }
   if (watchdog_switch >= 0) {
     target = watchdog_switch;
-    cause = SwitchCause::kWatchdog;
+    cause = restart_switch ? SwitchCause::kControllerRestarted : SwitchCause::kWatchdog;
   }
   if (target != active_) {
     pending_controller_ = target;

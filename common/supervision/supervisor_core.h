@@ -60,6 +60,11 @@ namespace servo::supervision {
 //   longer than overspeed_trip_time trips as before ("overspeed").
 // - Watchdogs (RUNNING): rig sample missing N periods -> FAULT; active
 //   controller's sample missing or rejected N periods -> fallback or FAULT.
+// - Restart (RUNNING): the active controller's sample marked restarted (its
+//   process was replaced: it came back before the watchdog's N periods, with
+//   a state begun anew) is not applied: the fallback drives from the next
+//   cycle (cause "controller restarted"), else FAULT. The restarted one is a
+//   shadow, available again, until a switch asks for it.
 // - Observer (ARMED, RUNNING): no fresh estimate for N periods while the
 //   active controller needs it (controllers_needing_observer) -> a switch to
 //   the fallback (cause "observer lost"), if the fallback does not need the
@@ -159,14 +164,17 @@ class SupervisorCore {
   OperatorOutcome decide_request(const SupervisorInputs& in, Verdict rig, int& requested_switch,
                                  const char*& why);
   bool fault_cause_cleared(const SupervisorInputs& in, Verdict rig) const;
-  double run_cycle(const SupervisorInputs& in, Verdict rig, int& watchdog_switch);
+  double run_cycle(const SupervisorInputs& in, Verdict rig, int& watchdog_switch,
+                   bool& restart_switch);
   double watchdog_event(int& watchdog_switch);
+  void restart_event(int& watchdog_switch);
   void enter_running();
   // Formats fault_reason (printf-style) and enters FAULT.
   [[gnu::format(printf, 3, 4)]] void trip(FaultCause cause, const char* format, ...);
   void enter_fault(FaultCause cause);
   void schedule_next(unsigned long long cycle, int requested_switch, int watchdog_switch,
-                     int observer_switch, bool start_requested, SupervisorDecision& d);
+                     bool restart_switch, int observer_switch, bool start_requested,
+                     SupervisorDecision& d);
   void update_status(unsigned long long cycle);
 
   // Configuration, in fixed storage.

@@ -29,6 +29,10 @@ struct ControllerSampleInput {
   double current_command = 0.0;  // A
   double speed_command = 0.0;    // rad/s, motor
   bool valid = false;            // the controller's own verdict on its output
+  // The controller's process was replaced (a new DDS writer, e.g. systemd
+  // restarted it) since its last output the core was given: its state began
+  // anew, so it may not go on driving as if nothing happened.
+  bool restarted = false;
 };
 
 // The newest observer estimate the service holds. Fresh when stamped with

@@ -4,7 +4,7 @@
 
 namespace servo::supervision {
 
-enum class SwitchCause { kOperator, kScript, kWatchdog, kObserverLost };
+enum class SwitchCause { kOperator, kScript, kWatchdog, kObserverLost, kControllerRestarted };
 
 inline const char* to_string(SwitchCause cause) {
   switch (cause) {
@@ -16,6 +16,8 @@ inline const char* to_string(SwitchCause cause) {
       return "watchdog fallback";
     case SwitchCause::kObserverLost:
       return "observer lost";
+    case SwitchCause::kControllerRestarted:
+      return "controller restarted";
   }
   return "?";
 }

@@ -154,6 +154,13 @@ int run_supervisor(int argc, char** argv) {
             service::collect_output(*outputs[i], slots[i], cycle, deadline, rig_present && needed,
                                     lockstep ? own.watchdog_periods : 1);
         in.outputs[i] = slots[i].has_latest() ? &slots[i].latest : nullptr;
+        // The core is told once, with the restarted process's output of k.
+        if (present && slots[i].restarted) {
+          in.restarted[i] = true;
+          slots[i].restarted = false;
+          spdlog::warn("{}: {} restarted (its outputs come from a new process) at cycle {}",
+                       kProgram, system.controllers[i], cycle);
+        }
         // Lockstep: what the core does without it (hold, then the watchdog)
         // is declared here, never silent.
         if (lockstep && rig_present && !present && silent_before == 0)

@@ -28,12 +28,15 @@ struct Sample {
 };
 
 // What has arrived is there for take(); what is in flight arrives only
-// during a wait, as a sample sent an instant after a poll does.
+// during a wait, as a sample sent an instant after a poll does. Each sample
+// comes from the writer current when it was sent (replace_writer: its
+// process restarted).
 template <class T>
 class ScriptedReader {
  public:
-  void arrived(const T& s) { arrived_.push_back(s); }
-  void in_flight(const T& s) { in_flight_.push_back(s); }
+  void arrived(const T& s) { arrived_.push_back({s, writer_}); }
+  void in_flight(const T& s) { in_flight_.push_back({s, writer_}); }
+  void replace_writer() { ++writer_; }
   // The next cycle: whatever was in flight has arrived by then.
   void land() {
     while (!in_flight_.empty()) {
@@ -43,7 +46,8 @@ class ScriptedReader {
   }
   bool take(T& out) {
     if (arrived_.empty()) return false;
-    out = arrived_.front();
+    taken(arrived_.front());
+    out = arrived_.front().sample;
     arrived_.pop_front();
     return true;
   }
@@ -52,7 +56,8 @@ class ScriptedReader {
     ++waits_;
     if (take(out)) return true;
     if (!in_flight_.empty()) {
-      out = in_flight_.front();
+      taken(in_flight_.front());
+      out = in_flight_.front().sample;
       in_flight_.pop_front();
       return true;
     }
@@ -61,10 +66,22 @@ class ScriptedReader {
   }
 
   int waits() const { return waits_; }
+  std::uint64_t writer_changes() const { return writer_changes_; }
 
  private:
-  std::deque<T> arrived_, in_flight_;
+  struct Sent {
+    T sample;
+    int writer;
+  };
+  void taken(const Sent& s) {
+    if (last_writer_ >= 0 && s.writer != last_writer_) ++writer_changes_;
+    last_writer_ = s.writer;
+  }
+  std::deque<Sent> arrived_, in_flight_;
   int waits_ = 0;
+  int writer_ = 0;
+  int last_writer_ = -1;
+  std::uint64_t writer_changes_ = 0;
 };
 
 Sample at(std::uint64_t cycle) { return Sample{cycle}; }
@@ -173,6 +190,30 @@ TEST(CollectOutput, AnOutputAheadIsKeptForItsCycle) {
   EXPECT_EQ(slot.ahead.cycle, 11u);
   EXPECT_TRUE(collect_output(reader, slot, 11, steady_clock::now() + milliseconds(50), true, 5));
   EXPECT_EQ(slot.latest.cycle, 11u);
+}
+
+// A controller killed and restarted faster than the watchdog's N periods:
+// its outputs come back from a new writer, and the slot says so until the
+// supervisor clears it (the core then hands over to the fallback). The old
+// writer's outputs before the kill never count as a restart.
+TEST(CollectOutput, AnOutputFromANewWriterMarksTheControllerRestarted) {
+  ScriptedReader<servo::ControllerOutput> reader;
+  OutputSlot slot;
+  for (std::uint64_t k = 0; k < 3; ++k) {
+    reader.arrived(output_of(k));
+    EXPECT_TRUE(collect_output(reader, slot, k, steady_clock::now() + milliseconds(50), true, 5));
+    EXPECT_FALSE(slot.restarted) << "cycle " << k;
+  }
+  EXPECT_FALSE(collect_output(reader, slot, 3, steady_clock::now() + milliseconds(20), true, 5));
+  EXPECT_FALSE(slot.restarted);
+  reader.replace_writer();
+  reader.arrived(output_of(4));
+  EXPECT_TRUE(collect_output(reader, slot, 4, steady_clock::now() + milliseconds(50), true, 5));
+  EXPECT_TRUE(slot.restarted);
+  slot.restarted = false;  // the supervisor's step had it
+  reader.arrived(output_of(5));
+  EXPECT_TRUE(collect_output(reader, slot, 5, steady_clock::now() + milliseconds(50), true, 5));
+  EXPECT_FALSE(slot.restarted);
 }
 
 }  // namespace

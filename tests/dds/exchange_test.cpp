@@ -89,6 +89,37 @@ TEST(Exchange, TakeLatestKeepsNewestAndDrains) {  // domain 112
   EXPECT_FALSE(reader.take(latest));
 }
 
+// The supervisor tells a restarted controller from one that was only late
+// by the writer of its outputs: a new process is a new writer (its PID is in
+// the GUID prefix). In one process a participant created after another was
+// deleted may reuse its GUID, so the second one here is created first.
+TEST(Exchange, ASampleFromAReplacedWriterIsCounted) {  // domain 119
+  Participant reader_side(options_for(119, "reader_side"));
+  EndpointQos qos;
+  qos.depth = 16;
+  Reader<RigState> reader(reader_side, topics::kRigState, qos);
+  RigState received;
+  auto first = std::make_unique<Participant>(options_for(119, "first_process"));
+  auto first_writer = std::make_unique<Writer<RigState>>(*first, topics::kRigState, qos);
+  ASSERT_TRUE(first_writer->wait_for_matched(1, kDiscoveryTimeout));
+  ASSERT_TRUE(reader.wait_for_matched(1, kDiscoveryTimeout));
+  for (uint64_t cycle = 1; cycle <= 3; ++cycle) ASSERT_TRUE(first_writer->write(rig_state(cycle)));
+  for (uint64_t cycle = 1; cycle <= 3; ++cycle) ASSERT_TRUE(reader.wait_take(received, 5s));
+  EXPECT_EQ(reader.writer_changes(), 0u);
+
+  Participant second(options_for(119, "second_process"));
+  first_writer.reset();
+  first.reset();
+  Writer<RigState> writer(second, topics::kRigState, qos);
+  ASSERT_TRUE(writer.wait_for_matched(1, kDiscoveryTimeout));
+  for (uint64_t cycle = 4; cycle <= 5; ++cycle) ASSERT_TRUE(writer.write(rig_state(cycle)));
+  for (uint64_t cycle = 4; cycle <= 5; ++cycle) {
+    ASSERT_TRUE(reader.wait_take(received, 5s)) << "cycle " << cycle;
+    EXPECT_EQ(received.cycle(), cycle);
+    EXPECT_EQ(reader.writer_changes(), 1u) << "cycle " << cycle;
+  }
+}
+
 TEST(Exchange, KeepLastDepthOneDeliversNewest) {  // domain 113
   Participant participant(options_for(113, "depth_one"));
   Writer<RigState> writer(participant, topics::kRigState);

@@ -6,7 +6,8 @@
 add_executable(fault_probe fault_probe.cpp)
 target_link_libraries(fault_probe PRIVATE servo_service servo_warnings)
 
-set(fault_victims observer supervisor rig active fallback recorder stop_supervisor stop_rig)
+set(fault_victims observer supervisor rig active restart_active fallback recorder stop_supervisor
+    stop_rig)
 foreach(mode realtime lockstep)
   if(mode STREQUAL realtime)
     set(domain 220)

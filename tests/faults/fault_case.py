@@ -6,6 +6,7 @@ the motor went; then SIGTERM every survivor and check each exits 0.
 
     fault_case.py VICTIM MODE      VICTIM: observer supervisor rig active
                                    fallback recorder stop_supervisor stop_rig
+                                   restart_active (SIGKILL, started again at once)
                                    MODE: realtime lockstep
 
 Bounds come from the configuration (watchdog_periods, command_timeout_periods,
@@ -126,7 +127,8 @@ class Case:
         fail(f"no {what} within {seconds} s")
 
     def victim_name(self):
-        return {"active": "controller/dsftsc_feso", "fallback": "controller/pid",
+        return {"active": "controller/dsftsc_feso", "restart_active": "controller/dsftsc_feso",
+                "fallback": "controller/pid",
                 "stop_supervisor": "supervisor", "stop_rig": "rig"}.get(self.victim, self.victim)
 
     def transport_stall(self):
@@ -186,6 +188,16 @@ def rejoin(case, column, what):
         f"{what} again after the restart")
     back = first(rows["S"], lambda s: int(s[column]) == 1 and int(s[2]) > since)
     return f"; restarted, {what} again at cycle {back[2]}"
+
+
+def switch_cause(case):
+    """The cause the supervisor logged for its first switch ("switch at
+    cycle K: A -> B (CAUSE)")."""
+    with open(os.path.join(case.scratch, "supervisor.log")) as f:
+        for line in f:
+            if "switch at cycle" in line:
+                return line.rstrip().rsplit("(", 1)[1].rstrip(")")
+    fail("the supervisor logged no switch")
 
 
 def status_gaps(statuses):
@@ -307,7 +319,11 @@ def run(case, N, T, Q):
         proc.kill()
         proc.wait()
         injected = case.read()
-        action = "SIGKILL"
+        if victim == "restart_active":
+            # As systemd's Restart= does, only sooner: back within the
+            # watchdog's periods, with a state begun anew.
+            case.service(name, "servo-controller", "--id", "dsftsc_feso")
+        action = action_of(victim)
     print(f"{action} {name} ({mode})")
 
     # What the victim last did, as the probe saw it.
@@ -331,7 +347,7 @@ def run(case, N, T, Q):
     if victim in ("observer",):
         last = last_cycle(injected, "E")
         rows = case.wait_until(lambda r: any(s[4] == "pid" and int(s[2]) > last for s in r["S"]), 30,
-                               "a switch to pid")
+                               "switch to pid")
         sw = first(rows["S"], lambda s: s[4] == "pid" and int(s[2]) > last)
         last = last_before(int(sw[2]), "E", seen=last)
         # Fresh means of k or k - 1: the loss shows one cycle later.
@@ -345,14 +361,27 @@ def run(case, N, T, Q):
             fail("observer_available still true")
         outcome = "switch to pid (observer lost), RUNNING"
         outcome += rejoin(case, 6, "observer_available")
-    elif victim in ("active", "fallback"):
-        vid = "dsftsc_feso" if victim == "active" else "pid"
+    elif victim in ("active", "restart_active", "fallback"):
+        vid = "pid" if victim == "fallback" else "dsftsc_feso"
         last = last_cycle(injected, "O", lambda o: o[3] == vid)
-        if victim == "active":
+        if victim != "fallback":
             rows = case.wait_until(lambda r: any(s[4] == "pid" and int(s[2]) > last for s in r["S"]),
-                                   30, "a switch to pid")
+                                   30, "switch to pid")
             sw = first(rows["S"], lambda s: s[4] == "pid" and int(s[2]) > last)
-            outcome = "switch to pid (watchdog), RUNNING"
+            cause = switch_cause(case)
+            outcome = f"switch to pid ({cause}), RUNNING"
+            if victim == "active" and cause != "watchdog fallback":
+                fail(f"switch cause {cause!r}, not the watchdog's")
+            # Back before the watchdog's N periods or not, the restarted one
+            # never drives on: it is a shadow, its outputs taken again.
+            if victim == "restart_active":
+                if cause not in ("controller restarted", "watchdog fallback"):
+                    fail(f"switch cause {cause!r}")
+                rows = case.wait_until(
+                    lambda r: any(o[3] == vid and int(o[2]) > int(sw[2]) for o in r["O"]), 30,
+                    "the restarted controller's outputs")
+                back = first(rows["O"], lambda o: o[3] == vid and int(o[2]) > int(sw[2]))
+                outcome += f"; its outputs again from cycle {back[2]}, a shadow"
         else:
             rows = case.wait_until(
                 lambda r: any(int(s[5]) == 0 and int(s[2]) > last for s in r["S"]), 30,
@@ -364,7 +393,7 @@ def run(case, N, T, Q):
         periods, bound = int(sw[2]) - last, N + 2
         time.sleep(1.0)
         end = case.read()["S"][-1]
-        want = "pid" if victim == "active" else "dsftsc_feso"
+        want = "dsftsc_feso" if victim == "fallback" else "pid"
         if int(end[3]) != RUNNING or end[4] != want:
             fail(f"not RUNNING on {want} at the end: {end}")
     elif victim == "recorder":
@@ -450,6 +479,8 @@ def run(case, N, T, Q):
 
 
 def action_of(victim):
+    if victim == "restart_active":
+        return "SIGKILL, started again at once"
     return "SIGSTOP 2 s" if victim.startswith("stop_") else "SIGKILL"
 
 

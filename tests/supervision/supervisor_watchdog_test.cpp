@@ -227,5 +227,59 @@ TEST(SupervisorWatchdog, ARigDropoutDoesNotResetTheOverspeedTimer) {
   EXPECT_LE(cycles, 201);
 }
 
+// A controller killed and restarted within the watchdog's N periods (systemd
+// restarts it in a second; lockstep waits 0.4 s a cycle): its output is back
+// before the watchdog fires, from a process whose state began anew. It never
+// drives on as if nothing happened: the fallback takes over at once, and the
+// restarted one is a shadow, available, until a switch asks for it.
+TEST(SupervisorWatchdog, ARestartedActiveControllerHandsOverToTheFallbackAtOnce) {
+  SupervisorCore core(with_fallback());
+  unsigned long long k = arm_and_start(core);
+  ASSERT_EQ(core.step(healthy(k++, 0.0, 3.0)).current, 3.0);
+  ASSERT_EQ(core.step(dsc_missing(k++)).current, 3.0);  // killed: held
+  SupervisorInputs back = healthy(k, 0.0, 9.0);
+  sample(back, kDsc).restarted = true;
+  SupervisorDecision d = core.step(back);
+  ++k;
+  EXPECT_EQ(d.status.state, SupervisorState::kRunning);
+  EXPECT_EQ(d.current, 0.0);  // the restarted one's 9 A is not applied
+  EXPECT_TRUE(d.switch_scheduled);
+  EXPECT_EQ(d.next_controller, kPid);
+  EXPECT_EQ(d.status.watchdog_events, 1u);
+  ASSERT_EQ(core.switch_log().size(), 1);
+  EXPECT_EQ(core.switch_log()[0].cause, SwitchCause::kControllerRestarted);
+  EXPECT_STREQ(to_string(SwitchCause::kControllerRestarted), "controller restarted");
+  d = core.step(healthy(k++, 0.0, 4.0));
+  EXPECT_EQ(d.active_controller, kPid);
+  EXPECT_EQ(d.current, 6.0);
+  EXPECT_TRUE(d.status.controller_available[kDsc]);  // a shadow again
+}
+
+TEST(SupervisorWatchdog, ARestartedActiveControllerWithoutAFallbackIsASafeStop) {
+  SupervisorCore core(test_config());
+  unsigned long long k = arm_and_start(core);
+  core.step(healthy(k++, 0.0, 3.0));
+  SupervisorInputs back = healthy(k++, 0.0, 9.0);
+  sample(back, kDsc).restarted = true;
+  const SupervisorDecision d = core.step(back);
+  EXPECT_EQ(d.status.state, SupervisorState::kFault);
+  EXPECT_EQ(d.current, 0.0);
+  EXPECT_FALSE(d.enable);
+  EXPECT_STREQ(d.status.fault_reason,
+               "controller dsc restarted (its state began anew), no fallback");
+}
+
+// A restarted shadow changes nothing: it is a shadow still.
+TEST(SupervisorWatchdog, ARestartedShadowIsNoEvent) {
+  SupervisorCore core(with_fallback());
+  unsigned long long k = arm_and_start(core);
+  SupervisorInputs in = healthy(k++, 0.0, 3.0);
+  sample(in, kPid).restarted = true;
+  const SupervisorDecision d = core.step(in);
+  EXPECT_EQ(d.current, 3.0);
+  EXPECT_FALSE(d.switch_scheduled);
+  EXPECT_EQ(d.status.watchdog_events, 0u);
+}
+
 }  // namespace
 }  // namespace servo::supervision

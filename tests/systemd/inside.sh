@@ -360,7 +360,8 @@ check_kill_controller() {
   kill -KILL "$pid"
   log "kill -9 $pid (servo-controller@dsftsc_feso, active)"
   wait_field 'active controller' 5 '^pid$'
-  log "the supervisor fell back to pid $(since "$t0") s after the kill"
+  log "the supervisor fell back to pid $(since "$t0") s after the kill:" \
+    "$(journalctl --no-pager -q -o cat -u servo-supervisor -g 'switch at cycle' | tail -1)"
   wait_restarts servo-controller@dsftsc_feso 1 30
   [[ $(restarts servo-controller@dsftsc_feso) == 1 ]] || fail "NRestarts is not 1"
   log "systemd restarted it (NRestarts=1, active) $(since "$t0") s after the kill"
