@@ -18,6 +18,7 @@ source "$(dirname "$0")/common.sh"
 source "$SERVO_SOURCE/tests/support/wait_exit.sh"
 fail() {
   echo "FAIL: $*" >&2
+  [ ! -s "$scratch/ctl_errors" ] || { echo "--- servoctl failures" >&2; cat "$scratch/ctl_errors" >&2; }
   grep -E "servo-node: |servo-can-drive-sim: |servo-can-bridge: " "$scratch/node.log" | tail -n 40 >&2
   exit 1
 }
@@ -27,14 +28,39 @@ can_system_from can_node_sim_realtime node "simulated_drive: {inject: []}" \
 system="$scratch/node.yaml"
 ctl() { timeout 60 "$SERVO_BIN/servoctl" --system "$system" --discovery-timeout 15 "$@"; }
 field() { sed -n "s/^  $2  *//p" "$1"; }
-state_is() { ctl status > "$scratch/status" 2>/dev/null && [ "$(field "$scratch/status" state)" = "$1" ]; }
+# The supervisor's state as servoctl status reports it ($scratch/status). A
+# servoctl that failed is said (exit status, last error line) and run again,
+# 3 times at most: a tool's failure is not the node's state.
+current_state() {
+  local rc
+  for _ in 1 2 3; do
+    rc=0
+    ctl status > "$scratch/status" 2> "$scratch/status.err" || rc=$?
+    if [ "$rc" -eq 0 ]; then
+      field "$scratch/status" state
+      return 0
+    fi
+    echo "servoctl status exited $rc: $(tail -n 2 "$scratch/status.err" | tr '\n' ' ')" |
+      tee -a "$scratch/ctl_errors" >&2
+    sleep 1
+  done
+  return 1
+}
+state_is() { [ "$(current_state)" = "$1" ]; }
+# wait_state STATE TRIES: polls about once a second until STATE is reported.
+wait_state() {
+  for _ in $(seq 1 "$2"); do
+    state_is "$1" && return 0
+    sleep 1
+  done
+  return 1
+}
 
 "$SERVO_BIN/servo-node" --system "$system" --experiment "$experiment" --id dsftsc_feso \
   > "$scratch/node.log" 2>&1 &
 node_pid=$!
 started+=($node_pid)
-for _ in $(seq 1 40); do state_is RUNNING && break; sleep 1; done
-state_is RUNNING || fail "the node never reported RUNNING"
+wait_state RUNNING 40 || fail "the node never reported RUNNING"
 drive_pid=$(sed -n 's/.*simulated drive pid \([0-9]*\) on vbus:\([^ ]*\).*/\1/p' "$scratch/node.log")
 bus=$(sed -n 's/.*simulated drive pid [0-9]* on vbus:\([^ ]*\).*/\1/p' "$scratch/node.log")
 [ -n "$drive_pid" ] && [ -n "$bus" ] || fail "no simulated drive in the node's log"
@@ -46,8 +72,7 @@ kill -STOP "$node_pid"
 sleep 2
 kill -CONT "$node_pid"
 sleep 1
-for _ in $(seq 1 10); do state_is FAULT && break; sleep 1; done
-state_is FAULT || fail "the node resumed after the freeze without a fault: $(cat "$scratch/status")"
+wait_state FAULT 10 || fail "the node resumed after the freeze without a fault: $(cat "$scratch/status")"
 reason=$(field "$scratch/status" 'fault reason')
 echo "after the freeze: FAULT, $reason"
 case "$reason" in *0x8250*) ;; *) fail "the fault does not name the drive's EMCY 0x8250: $reason" ;; esac
@@ -60,8 +85,7 @@ sleep 1  # reset alone: the drive must stay in FAULT, not enabled
 t_arm=$(date +%s.%N)
 ctl arm > "$scratch/arm" 2>&1 || fail "arm: $(cat "$scratch/arm")"
 ctl start > "$scratch/start" 2>&1 || fail "start: $(cat "$scratch/start")"
-for _ in $(seq 1 10); do state_is RUNNING && break; sleep 1; done
-state_is RUNNING || fail "not RUNNING after reset, arm, start: $(cat "$scratch/status")"
+wait_state RUNNING 10 || fail "not RUNNING after reset, arm, start: $(cat "$scratch/status")"
 sleep 2
 state_is RUNNING || fail "the run did not go on after the reset: $(cat "$scratch/status")"
 echo "reset, arm, start: RUNNING again"
