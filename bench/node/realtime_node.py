@@ -14,7 +14,7 @@ import yaml
 LATENCY = re.compile(
     r"(\d+) deadline misses in (\d+) cycles, (\d+) loop overruns; release-to-command latency "
     r"min ([\d.]+) median ([\d.]+) p99 ([\d.]+) p99.9 ([\d.]+) max ([\d.]+) us")
-TRACE = re.compile(r"trace .*: (\d+) samples written, (\d+) dropped")
+TRACE = re.compile(r"trace .*: (\d+) samples written, (\d+) dropped; writer thread CPU ([\d.]+) s")
 RECORDER = re.compile(r"(\d+) samples received .* ([\d.]+) s CPU")
 
 
@@ -149,14 +149,19 @@ def print_floor(out, seconds):
 
 
 def recording(a, env, out):
-    """CPU per recorded sample: servo-recorder over DDS against the node's own --trace."""
+    """CPU per recorded sample: servo-recorder over DDS against the node's own --trace. The
+    node's cost is its CPU with the trace minus without, over `a.pairs` interleaved pairs of
+    runs (one pair alone is at the mercy of this VM's steal): each pair and the median."""
     sine = "config/experiments/sine.yaml"
     system = "config/system/sim_node_realtime.yaml"
     node = [f"{a.bin}/servo-node", "--system", system, "--experiment", sine, "--id", "dsftsc_feso"]
-    _, bare_cpu = run(node, f"{out}/node_bare.log", env, 120)
-    _, traced_cpu = run(node + ["--trace", f"{out}/node.mcap"], f"{out}/node_trace.log", env, 120)
-    m = TRACE.search(open(f"{out}/node_trace.log").read())
-    written = int(m.group(1)) if m else 0
+    pairs = []
+    for i in range(a.pairs):
+        _, bare_cpu = run(node, f"{out}/node_bare.log", env, 120)
+        _, traced_cpu = run(node + ["--trace", f"{out}/node.mcap"], f"{out}/node_trace.log", env, 120)
+        m = TRACE.search(open(f"{out}/node_trace.log").read())
+        pairs.append((bare_cpu, traced_cpu, int(m.group(1)) if m else 0,
+                      float(m.group(3)) if m else 0.0))
     # servo-recorder beside an untraced node, which waits for it before cycle 0.
     rec_log = f"{out}/recorder.log"
     with open(rec_log, "w") as rl:
@@ -171,16 +176,24 @@ def recording(a, env, out):
             rec.wait(timeout=30)
     r = RECORDER.search(open(rec_log).read())
     print()
-    print("| recording | samples | CPU (s) | CPU per sample (us) |")
-    print("|---|---|---|---|")
+    print("| recording | samples | CPU (s) | CPU per sample (us) | the node's trace writer thread alone (us a sample) |")
+    print("|---|---|---|---|---|")
     if r:
         received, cpu = int(r.group(1)), float(r.group(2))
-        print(f"| servo-recorder (over DDS) | {received} | {cpu:.2f} | {cpu / max(received, 1) * 1e6:.1f} |")
+        print(f"| servo-recorder (over DDS) | {received} | {cpu:.2f} | {cpu / max(received, 1) * 1e6:.1f} | - |")
     else:
-        print(f"| servo-recorder (over DDS) | ? | ? | ? (no summary in {rec_log}) |")
-    extra = traced_cpu - bare_cpu
-    print(f"| servo-node --trace (CPU of the node with trace minus without) | {written} | {extra:.2f} | "
-          f"{extra / max(written, 1) * 1e6:.1f} |")
+        print(f"| servo-recorder (over DDS) | ? | ? | ? (no summary in {rec_log}) | - |")
+    per_sample, writer = [], []
+    for i, (bare_cpu, traced_cpu, written, writer_cpu) in enumerate(pairs, 1):
+        extra = traced_cpu - bare_cpu
+        per_sample.append(extra / max(written, 1) * 1e6)
+        writer.append(writer_cpu / max(written, 1) * 1e6)
+        print(f"| servo-node --trace, pair {i} (CPU {traced_cpu:.2f} s with the trace, {bare_cpu:.2f} s "
+              f"without) | {written} | {extra:.2f} | {per_sample[-1]:.1f} | {writer[-1]:.2f} |")
+    if len(per_sample) > 1:
+        median = lambda v: sorted(v)[len(v) // 2]
+        print(f"| servo-node --trace, median of {len(per_sample)} pairs | | | "
+              f"{median(per_sample):.1f} | {median(writer):.2f} |")
 
 
 def soak(a, env, out):
@@ -222,6 +235,9 @@ def main():
     p.add_argument("--root", required=True)
     p.add_argument("--build", default=None)
     p.add_argument("--soak", action="store_true")
+    p.add_argument("--recording", action="store_true", help="only the recording CPU table")
+    p.add_argument("--pairs", type=int, default=3,
+                   help="interleaved runs with and without the node's trace (default 3)")
     p.add_argument("--floor-seconds", type=int, default=None,
                    help="length of the cyclictest run (default: as long as the node's run)")
     a = p.parse_args()
@@ -232,6 +248,8 @@ def main():
     with tempfile.TemporaryDirectory(prefix="servo-node-bench.") as out:
         if a.soak:
             soak(a, env, out)
+        elif a.recording:
+            recording(a, env, out)
         else:
             compositions(a, env, out)
             recording(a, env, out)

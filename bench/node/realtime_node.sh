@@ -7,6 +7,8 @@
 #                                                           against lockstep, recording CPU
 #   bash bench/node/realtime_node.sh --soak [--build DIR]   600 000 cycles of servo-node: misses,
 #                                                           latency percentiles, RSS start/end
+#   bash bench/node/realtime_node.sh --recording [--pairs N]
+#                                                           the recording CPU table alone
 # Both modes end with the machine's floor: cyclictest (Debian's rt-tests) at
 # the control thread's priority for as long as the node ran (--floor-seconds
 # N to change it), and the hypervisor's steal time during each run.

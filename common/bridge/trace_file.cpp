@@ -1,6 +1,7 @@
 #include "bridge/trace_file.h"
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <stdexcept>
 #include <system_error>
@@ -30,6 +31,9 @@ trace::TraceRecorderOptions trace_file_options(const std::string& path) {
   options.queue_capacity = kTraceFileQueueCapacity;
   options.max_sample_bytes = std::max<std::size_t>(512, largest_message_size());
   options.threading = trace::WriterThreading::kBackgroundThread;
+  // Woken every 10 ms, not every 1 ms: the writer then takes a node's 70
+  // samples in one go instead of 7 ten times (the queue holds 2.3 s of them).
+  options.idle_poll_period = std::chrono::milliseconds(10);
   return options;
 }
 

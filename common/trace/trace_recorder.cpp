@@ -2,6 +2,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include <time.h>
+
 #include <cstdio>
 #include <utility>
 
@@ -115,6 +117,11 @@ void TraceRecorder::runWriterThread() {
   // close() has stopped new samples; take what is left.
   writePendingMetadata();
   drainQueue();
+  timespec cpu{};
+  if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &cpu) == 0)
+    writer_cpu_ns_.store(static_cast<std::uint64_t>(cpu.tv_sec) * 1000000000u +
+                             static_cast<std::uint64_t>(cpu.tv_nsec),
+                         std::memory_order_relaxed);
 }
 
 std::size_t TraceRecorder::drainQueue() {
@@ -254,6 +261,7 @@ TraceCounters TraceRecorder::counters() const {
   counters.dropped_oversize = dropped_oversize_.load(std::memory_order_relaxed);
   counters.dropped_invalid = dropped_invalid_.load(std::memory_order_relaxed);
   counters.dropped_write_error = dropped_write_error_.load(std::memory_order_relaxed);
+  counters.writer_cpu_ns = writer_cpu_ns_.load(std::memory_order_relaxed);
   std::lock_guard<std::mutex> lock(mutex_);
   counters.files = files_.size();
   return counters;

@@ -69,6 +69,9 @@ struct TraceCounters {
   // Taken from the queue but lost because the file could not be written.
   std::uint64_t dropped_write_error = 0;
   std::uint64_t files = 0;
+  // CPU time the writer thread has used (kBackgroundThread), read when it
+  // ends: what recording costs beside the producer's record() calls.
+  std::uint64_t writer_cpu_ns = 0;
 
   std::uint64_t droppedTotal() const {
     return dropped_queue_full + dropped_oversize + dropped_invalid + dropped_write_error;
@@ -157,6 +160,7 @@ class TraceRecorder {
   std::unique_ptr<std::atomic<std::uint64_t>[]> channel_drops_;
 
   std::atomic<std::uint64_t> dropped_queue_full_{0};
+  std::atomic<std::uint64_t> writer_cpu_ns_{0};
   std::atomic<std::uint64_t> dropped_oversize_{0};
   std::atomic<std::uint64_t> dropped_invalid_{0};
   std::atomic<std::uint64_t> dropped_write_error_{0};

@@ -312,13 +312,15 @@ int run_node(int argc, char** argv) {
                  cycle.next_cycle() == 0 ? 0 : cycle.next_cycle() - 1, dropped.load());
     if (trace) {
       std::string error;
-      const trace::TraceCounters t = trace->counters();
       if (!trace->close(&error)) {
         spdlog::error("{}: trace: {}", kProgram, error);
         return 1;
       }
-      spdlog::info("{}: trace {}: {} samples written, {} dropped", kProgram, args.trace, t.written,
-                   t.droppedTotal());
+      // After close: it writes what was still queued.
+      const trace::TraceCounters t = trace->counters();
+      spdlog::info("{}: trace {}: {} samples written, {} dropped; writer thread CPU {:.3f} s",
+                   kProgram, args.trace, t.written, t.droppedTotal(),
+                   static_cast<double>(t.writer_cpu_ns) * 1e-9);
     }
     for (auto& h : hosted) h->set_detail("done");
     process.heartbeat().set_detail("done");
