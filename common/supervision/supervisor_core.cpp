@@ -413,44 +413,37 @@ double SupervisorCore::run_cycle(const SupervisorInputs& in, Verdict rig, int& w
 }
 
 double SupervisorCore::watchdog_event(int& watchdog_switch) {
+  char why[kFaultReasonCapacity];
+  std::snprintf(why, sizeof why, "watchdog: %s from controller %s for %d periods",
+                controller_bad_rejected_ ? "no valid sample" : "no sample",
+                ids_[static_cast<std::size_t>(active_)].c_str(), controller_bad_periods_);
+  fall_back_or_trip(why, watchdog_switch);
+  return 0.0;  // the fallback, seeded from zero, drives from the next cycle
+}
+
+void SupervisorCore::restart_event(int& watchdog_switch) {
+  // Its observer and model states are new: driving on with them would be a
+  // jump the operator never asked for. A shadow until switched to again.
+  char why[kFaultReasonCapacity];
+  std::snprintf(why, sizeof why, "controller %s restarted (its state began anew)",
+                ids_[static_cast<std::size_t>(active_)].c_str());
+  fall_back_or_trip(why, watchdog_switch);
+}
+
+void SupervisorCore::fall_back_or_trip(const char* why, int& watchdog_switch) {
   ++watchdog_events_;
   // The fallback is taken when it is available (a usable sample within the
   // last watchdog_periods, as status.fallback_available says), not only when
   // its sample of this very cycle is here: in real time the supervisor does
   // not wait for a shadow, so that sample is often still on its way.
-  const bool fallback_usable = fallback_ != active_ && fallback_can_take_over();
-  if (fallback_usable) {
-    watchdog_switch = fallback_;
-    return 0.0;  // the fallback, seeded from zero, drives from the next cycle
-  }
-  const char* what = controller_bad_rejected_ ? "no valid sample" : "no sample";
-  const char* active = ids_[static_cast<std::size_t>(active_)].c_str();
-  if (fallback_ < 0)
-    trip(FaultCause::kControllerWatchdog,
-         "watchdog: %s from controller %s for %d periods, no fallback", what, active,
-         controller_bad_periods_);
-  else
-    trip(FaultCause::kControllerWatchdog,
-         "watchdog: %s from controller %s for %d periods, fallback %s unavailable", what, active,
-         controller_bad_periods_, ids_[static_cast<std::size_t>(fallback_)].c_str());
-  return 0.0;
-}
-
-void SupervisorCore::restart_event(int& watchdog_switch) {
-  ++watchdog_events_;
-  // Its observer and model states are new: driving on with them would be a
-  // jump the operator never asked for. A shadow until switched to again.
-  const char* active = ids_[static_cast<std::size_t>(active_)].c_str();
   if (fallback_ != active_ && fallback_can_take_over()) {
     watchdog_switch = fallback_;
     return;
   }
   if (fallback_ < 0)
-    trip(FaultCause::kControllerWatchdog,
-         "controller %s restarted (its state began anew), no fallback", active);
+    trip(FaultCause::kControllerWatchdog, "%s, no fallback", why);
   else
-    trip(FaultCause::kControllerWatchdog,
-         "controller %s restarted (its state began anew), fallback %s unavailable", active,
+    trip(FaultCause::kControllerWatchdog, "%s, fallback %s unavailable", why,
          ids_[static_cast<std::size_t>(fallback_)].c_str());
 }
 

@@ -168,6 +168,10 @@ class SupervisorCore {
                    bool& restart_switch);
   double watchdog_event(int& watchdog_switch);
   void restart_event(int& watchdog_switch);
+  // A watchdog event of the active controller, `why` it happened: the
+  // fallback drives from the next cycle when it can take over, else FAULT
+  // "<why>, no fallback" or "<why>, fallback F unavailable".
+  void fall_back_or_trip(const char* why, int& watchdog_switch);
   void enter_running();
   // Formats fault_reason (printf-style) and enters FAULT.
   [[gnu::format(printf, 3, 4)]] void trip(FaultCause cause, const char* format, ...);
