@@ -48,9 +48,9 @@ bool ReaderEndpoint::take(void* sample) {
   // Skip dispose/unregister notifications: they carry no data.
   while (reader_->take_next_sample(sample, &info_) == ReturnCode_t::RETCODE_OK) {
     if (info_.valid_data) {
-      if (have_writer_ && !(info_.publication_handle == last_writer_)) ++writer_changes_;
+      if (last_writer_.isDefined() && !(info_.publication_handle == last_writer_))
+        ++writer_changes_;
       last_writer_ = info_.publication_handle;
-      have_writer_ = true;
       return true;
     }
   }

@@ -52,8 +52,7 @@ class ReaderEndpoint : private eprosima::fastdds::dds::DataReaderListener {
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
   // Preallocated: a take allocates nothing here.
   eprosima::fastdds::dds::SampleInfo info_;
-  eprosima::fastrtps::rtps::InstanceHandle_t last_writer_;
-  bool have_writer_ = false;
+  eprosima::fastrtps::rtps::InstanceHandle_t last_writer_;  // of the last taken sample
   uint64_t writer_changes_ = 0;
   mutable std::mutex mutex_;
   mutable std::condition_variable changed_;

@@ -160,10 +160,10 @@ class TraceRecorder {
   std::unique_ptr<std::atomic<std::uint64_t>[]> channel_drops_;
 
   std::atomic<std::uint64_t> dropped_queue_full_{0};
-  std::atomic<std::uint64_t> writer_cpu_ns_{0};
   std::atomic<std::uint64_t> dropped_oversize_{0};
   std::atomic<std::uint64_t> dropped_invalid_{0};
   std::atomic<std::uint64_t> dropped_write_error_{0};
+  std::atomic<std::uint64_t> writer_cpu_ns_{0};
   std::atomic<std::uint64_t> written_{0};
 
   // Owned by whoever drains: the writer thread, or the pump()/close() caller.
