@@ -200,10 +200,15 @@ void SupervisorCore::track_availability(const SupervisorInputs& in, SupervisorDe
     if (before != controller_available(i)) d.controller_availability_changed |= 1u << i;
   }
   const bool observer_before = observer_available();
+  // Without RigState(k - 1) there is no estimate of k - 1 to miss: a dead
+  // rig starves the observer too, and that loss is the rig watchdog's to
+  // name (faults.rig.lockstep once read "observer lost" when the observer
+  // had also missed the rig's last sample).
   if (observer_fresh(in))
     observer_stale_periods_ = 0;
-  else if (observer_stale_periods_ < watchdog_periods_)
+  else if (previous_rig_present_ && observer_stale_periods_ < watchdog_periods_)
     ++observer_stale_periods_;
+  previous_rig_present_ = in.rig.present && in.rig.cycle == in.cycle;
   d.observer_availability_changed = observer_before != observer_available();
 }
 

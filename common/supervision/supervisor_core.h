@@ -70,7 +70,9 @@ namespace servo::supervision {
 //   the fallback (cause "observer lost"), if the fallback does not need the
 //   observer and its sample is usable this cycle; otherwise FAULT "observer
 //   lost: ...". While the observer is lost, operator switches to a controller
-//   that needs it are refused and such script entries are skipped.
+//   that needs it are refused and such script entries are skipped. A period
+//   whose previous rig sample is missing does not count as stale (nothing
+//   could be estimated): a dead rig trips as the rig's loss.
 // - Availability, reported in every state, never waited for: a controller is
 //   unavailable after N missing/rejected periods in a row and available again
 //   with its next usable sample; the observer likewise with fresh estimates.
@@ -225,6 +227,7 @@ class SupervisorCore {
   unsigned long rejected_samples_ = 0;
   unsigned long speed_command_hits_ = 0;
   unsigned long trips_ = 0;
+  bool previous_rig_present_ = true;  // RigState of the previous step's cycle
   unsigned long watchdog_events_ = 0;
   char fault_reason_[kFaultReasonCapacity] = {};
   OperatorOutcome last_operator_outcome_ = OperatorOutcome::kNone;

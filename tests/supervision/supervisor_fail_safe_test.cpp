@@ -249,6 +249,32 @@ TEST(SupervisorObserverLoss, TheEstimateOfTheCycleBeforeIsFreshAnOlderOneIsNot) 
   EXPECT_EQ(core.switch_log().size(), 1);
 }
 
+// faults.rig.lockstep: the rig killed right after RigState(c), which the
+// observer and the fallback never got. From c + 1 nothing comes at all.
+// The outcome names the rig, not the observer it starved.
+TEST(SupervisorObserverLoss, ADeadRigTripsAsTheRigNotAsTheObserverItStarved) {
+  SupervisorCore core(observer_config());
+  unsigned long long k = arm_and_start_observed(core);
+  for (int i = 0; i < 10; ++i) core.step(with_observer(k++));
+  SupervisorInputs last = with_observer(k++, false);  // RigState(c); no estimate of c - 1
+  sample(last, kPid).present = false;
+  ASSERT_EQ(core.step(last).status.state, SupervisorState::kRunning);
+  SupervisorDecision d;
+  for (int missing = 1; missing <= 5; ++missing) {
+    SupervisorInputs in = with_observer(k++, false);
+    in.rig.present = false;
+    for (auto& c : in.controllers) c.present = false;
+    d = core.step(in);
+    if (missing < 5) {
+      ASSERT_EQ(d.status.state, SupervisorState::kRunning)
+          << missing << ": " << d.status.fault_reason;
+      ASSERT_FALSE(d.switch_scheduled) << missing;
+    }
+  }
+  EXPECT_EQ(d.status.state, SupervisorState::kFault);
+  EXPECT_STREQ(d.status.fault_reason, "rig sample missing for 5 periods");
+}
+
 TEST(SupervisorObserverLoss, WithoutAFallbackThatDoesNotNeedItTheMotorStops) {
   struct Case {
     const char* fallback;
