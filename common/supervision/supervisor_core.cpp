@@ -97,6 +97,22 @@ SupervisorCore::Verdict SupervisorCore::judge(const ControllerSampleInput& s,
   return Verdict::kUsable;
 }
 
+// Availability asks whether a controller is alive and sound, not whether its
+// sample of this very cycle is here: in real time a shadow is not waited for,
+// and while the driving controller is silent (only polled) the supervisor
+// steps each cycle before any shadow's output of it can arrive, so judged by
+// cycle k alone the fallback lapsed in step with the watchdog it was to answer
+// (faults.active.realtime: "fallback pid unavailable"). A sound sample of k
+// or k - 1 counts, as the observer's freshness does; a dead one lapses one
+// period later than by k alone.
+bool SupervisorCore::alive_and_sound(const ControllerSampleInput& s,
+                                     unsigned long long cycle) const {
+  if (!s.present || s.cycle > cycle || cycle - s.cycle > 1) return false;
+  ControllerSampleInput as_of_now = s;
+  as_of_now.cycle = cycle;
+  return judge(as_of_now, cycle) == Verdict::kUsable;
+}
+
 bool SupervisorCore::observer_fresh(const SupervisorInputs& in) const {
   return in.observer.present && in.observer.cycle <= in.cycle && in.cycle - in.observer.cycle <= 1;
 }
@@ -193,7 +209,7 @@ void SupervisorCore::track_availability(const SupervisorInputs& in, SupervisorDe
   for (int i = 0; i < controller_count_; ++i) {
     const bool before = controller_available(i);
     int& unusable = unusable_periods_[static_cast<std::size_t>(i)];
-    if (judge(in.controllers[static_cast<std::size_t>(i)], in.cycle) == Verdict::kUsable)
+    if (alive_and_sound(in.controllers[static_cast<std::size_t>(i)], in.cycle))
       unusable = 0;
     else if (unusable < watchdog_periods_)
       ++unusable;

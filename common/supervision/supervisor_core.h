@@ -68,14 +68,15 @@ namespace servo::supervision {
 // - Observer (ARMED, RUNNING): no fresh estimate for N periods while the
 //   active controller needs it (controllers_needing_observer) -> a switch to
 //   the fallback (cause "observer lost"), if the fallback does not need the
-//   observer and its sample is usable this cycle; otherwise FAULT "observer
+//   observer and is available; otherwise FAULT "observer
 //   lost: ...". While the observer is lost, operator switches to a controller
 //   that needs it are refused and such script entries are skipped. A period
 //   whose previous rig sample is missing does not count as stale (nothing
 //   could be estimated): a dead rig trips as the rig's loss.
 // - Availability, reported in every state, never waited for: a controller is
-//   unavailable after N missing/rejected periods in a row and available again
-//   with its next usable sample; the observer likewise with fresh estimates.
+//   unavailable after N periods in a row without a sound sample of that cycle
+//   or the one before (missing, stale or rejected), and available again with
+//   its next sound sample; the observer likewise with fresh estimates.
 //   N is watchdog_periods throughout.
 //
 // While RUNNING, with the rig sample and the active controller's sample
@@ -96,8 +97,8 @@ namespace servo::supervision {
 //   re-limited against the latest speed, for at most N-1 periods: real-time
 //   jitter should not jerk the motor. The N-th consecutive missing or
 //   rejected period is a watchdog event: the current is 0 that cycle and the
-//   fallback controller (configured, not the failed one, its sample usable
-//   this cycle, and the observer available if it needs it) drives from the
+//   fallback controller (configured, not the failed one, available, and the
+//   observer available if it needs it) drives from the
 //   next cycle, seeded; otherwise FAULT.
 // - The observer switch is bumpless like an operator's: the active
 //   controller's command still applies that cycle, the fallback is seeded
@@ -149,6 +150,7 @@ class SupervisorCore {
   };
 
   Verdict judge(const ControllerSampleInput& sample, unsigned long long cycle) const;
+  bool alive_and_sound(const ControllerSampleInput& sample, unsigned long long cycle) const;
   bool observer_fresh(const SupervisorInputs& in) const;
   bool needs_observer(int controller) const {
     return needs_observer_[static_cast<std::size_t>(controller)];

@@ -137,6 +137,41 @@ TEST(SupervisorWatchdog, TheFallbackTakesOverThoughItsSampleOfThatCycleIsLate) {
   EXPECT_EQ(core.step(dsc_missing(k++)).current, 6.0);
 }
 
+// Real time, the driving controller dead: the supervisor only polls it, so it
+// steps each cycle before the fallback's output of that cycle arrives. The
+// fallback, one cycle behind all through the watchdog's periods, is alive:
+// it takes over (faults.active.realtime once ended in "fallback pid
+// unavailable" so).
+TEST(SupervisorWatchdog, AFallbackOneCycleBehindThroughTheWatchdogTakesOver) {
+  SupervisorCore core(with_fallback());
+  unsigned long long k = arm_and_start(core);
+  SupervisorDecision d;
+  for (int missing = 1; missing <= 5; ++missing) {
+    SupervisorInputs in = dsc_missing(k++);
+    sample(in, kPid).cycle -= 1;
+    d = core.step(in);
+    EXPECT_TRUE(d.status.fallback_available) << missing;
+  }
+  EXPECT_EQ(d.status.state, SupervisorState::kRunning);
+  EXPECT_TRUE(d.switch_scheduled);
+  EXPECT_EQ(d.next_controller, kPid);
+}
+
+// Older than the cycle before is a dead process's last sample: it lapses.
+TEST(SupervisorWatchdog, AFallbackWhoseNewestSampleIsOlderIsNotAvailable) {
+  SupervisorCore core(with_fallback());
+  unsigned long long k = arm_and_start(core);
+  const unsigned long long last_of_pid = k - 2;
+  for (int i = 0; i < 5; ++i) {
+    SupervisorInputs in = dsc_missing(k++);
+    sample(in, kPid).cycle = last_of_pid;
+    core.step(in);
+  }
+  EXPECT_EQ(core.state(), SupervisorState::kFault);
+  EXPECT_STREQ(core.status().fault_reason,
+               "watchdog: no sample from controller dsc for 5 periods, fallback pid unavailable");
+}
+
 // A fallback without a usable sample for the watchdog's periods, silent or
 // rejected, is not available: the motor stops.
 TEST(SupervisorWatchdog, AnUnavailableFallbackIsASafeStop) {
