@@ -27,6 +27,7 @@
 #include "service/cycle_wait.h"
 #include "service/output_wait.h"
 #include "service/service_args.h"
+#include "service/service_configuration.h"
 #include "service/service_process.h"
 #include "service/supervisor_log.h"
 
@@ -49,21 +50,21 @@ namespace servo {
 int run_supervisor(int argc, char** argv) {
   using namespace std::chrono;
   const service::ServiceArgs args = service::parse_service_args(argc, argv, kUsage, true);
-  service::SystemConfig system;
-  experiment::ExperimentConfig e;
-  service::SupervisorServiceConfig own;
   supervision::SupervisorConfig core_config;
-  if (!service::load_configuration(kProgram, [&] {
-        system = service::load_system(args.system);
-        own = service::load_supervisor_service_config(args.config.empty() ? system.supervisor_config
-                                                                          : args.config);
-        e = experiment::load_experiment(args.experiment);
-        core_config = service::supervisor_core_config(system, e, own, args.id);
+  const auto config = service::load_service_configuration<service::SupervisorServiceConfig>(
+      kProgram, args, [](const service::SystemConfig& s) { return s.supervisor_config; },
+      service::load_supervisor_service_config,
+      [&](const auto& loaded) {
+        core_config =
+            service::supervisor_core_config(loaded.system, loaded.experiment, loaded.own, args.id);
         // This loop steps every cycle once (SupervisorCycleSequence): a jump
         // in the sequence is the supervisor's own freeze or a restarted rig.
         core_config.cycle_gap_is_fault = true;
-      }))
-    return 2;
+      });
+  if (!config) return 2;
+  const service::SystemConfig& system = config->system;
+  const service::SupervisorServiceConfig& own = config->own;
+  const experiment::ExperimentConfig& e = config->experiment;
   return service::run_guarded(kProgram, [&] {
     service::ServiceProcess process(system, "supervisor", "supervisor");
     dds::Participant& participant = process.participant();
