@@ -49,6 +49,8 @@ SupervisorServiceConfig load_supervisor_service_config(const std::string& path) 
   SupervisorServiceConfig c;
   c.file = path;
   c.watchdog_periods = static_cast<int>(root.integer_in("watchdog_periods", 1, 100000));
+  c.hold_periods =
+      static_cast<int>(root.integer_in("hold_last_current_periods", 0, c.watchdog_periods - 1));
   c.fallback = root.text("fallback_controller", "");
   c.auto_run = root.choice("start", {"auto", "operator"}) == "auto";
   c.reject_current = root.positive("reject_current_above_a");
@@ -66,6 +68,7 @@ supervision::SupervisorConfig supervisor_core_config(const SystemConfig& system,
   c.period = e.base_period;
   c.overspeed_trip_time = e.overspeed_trip_time;
   c.watchdog_periods = own.watchdog_periods;
+  c.hold_periods = own.hold_periods;
   c.controllers = system.controllers;
   c.initial_controller = initial_controller;
   c.fallback_controller = own.fallback;

@@ -30,6 +30,7 @@ ControllerServiceConfig load_controller_service_config(const std::string& path);
 struct SupervisorServiceConfig {
   std::string file;
   int watchdog_periods = 5;
+  int hold_periods = 4;
   std::string fallback;
   bool auto_run = true;
   double reject_current = 1000.0;

@@ -28,6 +28,8 @@ void validate(const SupervisorConfig& c) {
   if (!std::isfinite(c.hard_overspeed_fraction) || c.hard_overspeed_fraction < 1.0)
     refuse("hard_overspeed_fraction must be >= 1 (a fraction of limits.speed_limit)");
   if (c.watchdog_periods < 1) refuse("watchdog_periods must be >= 1");
+  if (c.hold_periods < 0 || c.hold_periods >= c.watchdog_periods)
+    refuse("hold_periods must be >= 0 and < watchdog_periods");
   if (c.controllers.empty()) refuse("controllers is empty");
   if (c.controllers.size() > static_cast<std::size_t>(kMaxControllers))
     refuse("more than " + std::to_string(kMaxControllers) + " controllers");

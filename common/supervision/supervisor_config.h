@@ -25,7 +25,13 @@ struct SupervisorConfig {
   // One rig sample with |w_m| above this fraction of limits.speed_limit is a
   // FAULT at once, beside the sustained trip above (>= 1).
   double hard_overspeed_fraction = 1.10;
-  int watchdog_periods = 5;              // N consecutive bad periods before acting
+  int watchdog_periods = 5;  // N consecutive bad periods before acting
+  // How many of those N-1 periods a missing sample of the driving controller
+  // holds the last applied current (jitter); the rest, until the watchdog
+  // acts, command 0 A. Holding for all of a long real-time watchdog drove the
+  // motor from 16 to 356 rad/s on a held 20 A after a controller died
+  // (faults.active.realtime). 0 <= hold_periods < watchdog_periods.
+  int hold_periods = 4;
   std::vector<std::string> controllers;  // known ids, at most kMaxControllers, <= 31 chars
   std::string initial_controller;        // must be one of `controllers`
   std::string fallback_controller;       // empty: a watchdog event is a safe stop

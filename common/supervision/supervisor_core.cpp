@@ -54,6 +54,7 @@ SupervisorCore::SupervisorCore(const SupervisorConfig& config)
       hard_overspeed_speed_(config.hard_overspeed_fraction * config.limits.speed_limit),
       cycle_gap_is_fault_(config.cycle_gap_is_fault),
       watchdog_periods_(config.watchdog_periods),
+      hold_periods_(config.hold_periods),
       reject_current_(config.reject_current),
       reject_speed_(config.effective_reject_speed()),
       limiter_(config.limits),
@@ -408,7 +409,8 @@ double SupervisorCore::run_cycle(const SupervisorInputs& in, Verdict rig, int& w
       break;
     case Verdict::kMissing:
       ++controller_bad_periods_;
-      command = last_applied_current_;  // hold through jitter
+      // Hold through jitter, then no current until the watchdog acts.
+      command = controller_bad_periods_ <= hold_periods_ ? last_applied_current_ : 0.0;
       break;
     case Verdict::kRejected:
       ++controller_bad_periods_;

@@ -94,8 +94,10 @@ namespace servo::supervision {
 //   (not applied here, the controller's own clamp should have caught it) is
 //   counted as a speed-limit hit.
 // - A missing (or stale) controller sample holds the last applied current,
-//   re-limited against the latest speed, for at most N-1 periods: real-time
-//   jitter should not jerk the motor. The N-th consecutive missing or
+//   re-limited against the latest speed, for hold_periods (< N) periods:
+//   real-time jitter should not jerk the motor. Then 0 A until the sample
+//   comes back or the watchdog acts: a dead controller's last current is not
+//   driven on for a long watchdog. The N-th consecutive missing or
 //   rejected period is a watchdog event: the current is 0 that cycle and the
 //   fallback controller (configured, not the failed one, available, and the
 //   observer available if it needs it) drives from the
@@ -192,6 +194,7 @@ class SupervisorCore {
   double hard_overspeed_speed_;  // rad/s
   bool cycle_gap_is_fault_;
   int watchdog_periods_;
+  int hold_periods_;
   double reject_current_;
   double reject_speed_;
   std::array<ControllerId, kMaxControllers> ids_{};

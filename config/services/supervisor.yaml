@@ -3,6 +3,9 @@
 # A rig or active-controller sample missing this many periods in a row is a
 # watchdog event: the fallback controller takes over, or the motor stops.
 watchdog_periods: 5
+# A missing sample of the driving controller holds its last current this
+# many periods (jitter), then 0 A until it is back or the watchdog acts.
+hold_last_current_periods: 4
 fallback_controller: pid          # "" for a safe stop instead
 # auto: RUNNING from cycle 0 (experiments); operator: IDLE until servoctl arm + start.
 start: auto

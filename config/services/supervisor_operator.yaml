@@ -7,6 +7,9 @@
 # 20 ms in real time: the first cycles after start-up, when every process
 # sends for the first time, run late by several periods on this machine.
 watchdog_periods: 20
+# A missing sample of the driving controller holds its last current this
+# many periods (jitter), then 0 A until it is back or the watchdog acts.
+hold_last_current_periods: 5
 fallback_controller: pid          # "" for a safe stop instead
 # auto: RUNNING from cycle 0 (experiments); operator: IDLE until servoctl arm + start.
 start: operator

@@ -73,6 +73,7 @@ class Case:
         sup = os.path.join(here, system_entry(self.system, "supervisor"))
         rig = os.path.join(here, system_entry(self.system, "rig"))
         self.watchdog = int(yaml_value(sup, "watchdog_periods"))
+        self.hold = int(yaml_value(sup, "hold_last_current_periods"))
         self.command_timeout = int(yaml_value(rig, "command_timeout_periods"))
         self.stop_periods = int(round(yaml_value(rig, "quick_stop_max_time_s") / 0.001))
         self.scratch = tempfile.mkdtemp(prefix=f"servo-fault-{victim}-{mode}.")
@@ -372,6 +373,17 @@ def run(case, N, T, Q):
             outcome = f"switch to pid ({cause}), RUNNING"
             if victim == "active" and cause != "watchdog fallback":
                 fail(f"switch cause {cause!r}, not the watchdog's")
+            if victim == "active":
+                # The dead controller's last current is held for the hold's
+                # periods only, then 0 A until the fallback drives (2 cycles
+                # of margin for outputs the probe lost before the kill).
+                dead = last_before(int(sw[2]), "O", lambda o: o[3] == vid, seen=last)
+                held = [c for c in case.read()["C"]
+                        if dead + case.hold + 2 < int(c[2]) <= int(sw[2]) and float(c[3]) != 0.0]
+                if held:
+                    fail(f"current after the {case.hold}-period hold: cycle {held[0][2]} "
+                         f"{float(held[0][3]):.3f} A (the victim's last output {dead})")
+                outcome += f"; 0 A from {case.hold} periods after its last output"
             # Back before the watchdog's N periods or not, the restarted one
             # never drives on: it is a shadow, its outputs taken again.
             if victim == "restart_active":

@@ -5,6 +5,7 @@
 
 #include "../support/temp_dir.h"
 #include "config/config_node.h"
+#include "service/component_configs.h"
 #include "service/system_config.h"
 
 namespace servo::service {
@@ -94,6 +95,29 @@ TEST(SystemConfig, RunUntilStoppedIsServoNodesInRealTimeOnly) {
 
 TEST(SystemConfig, RefusesAnUnknownRealtimeKey) {
   expect_refused("  fifo_priority: 80\n  observer_prio: 60\n", "observer_prio");
+}
+
+// The hold of a missing controller sample must end before the watchdog acts.
+TEST(SupervisorServiceConfig, RefusesAHoldAsLongAsTheWatchdogNamingFileAndKey) {
+  const test_support::TempDir dir("servo-supervisor-config");
+  const std::string path = dir.file("supervisor.yaml");
+  std::ofstream(path) << "watchdog_periods: 20\nhold_last_current_periods: 20\n"
+                      << "fallback_controller: pid\nstart: auto\nreject_current_above_a: 1000\n"
+                      << "output_wait_fraction_of_period: 0.85\n";
+  try {
+    load_supervisor_service_config(path);
+    ADD_FAILURE() << "a 20-period hold under a 20-period watchdog was accepted";
+  } catch (const config::ConfigError& e) {
+    EXPECT_EQ(e.file(), path);
+    EXPECT_EQ(e.key(), "hold_last_current_periods") << e.what();
+  }
+}
+
+TEST(SupervisorServiceConfig, ShippedRealtimeSupervisorHoldsFivePeriodsOfItsTwenty) {
+  const SupervisorServiceConfig c =
+      load_supervisor_service_config(kSystems + "../services/supervisor_realtime.yaml");
+  EXPECT_EQ(c.watchdog_periods, 20);
+  EXPECT_EQ(c.hold_periods, 5);
 }
 
 }  // namespace

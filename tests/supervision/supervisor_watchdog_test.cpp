@@ -62,6 +62,41 @@ TEST(SupervisorWatchdog, HoldsTheLastCurrentThenFallsBackAfterExactlyNMissingPer
   EXPECT_EQ(d.status.switches, 1u);
 }
 
+// A long watchdog (real time: 100 periods) holds only hold_periods of it;
+// then no current until the watchdog hands over, never a dead controller's
+// last 20 A for the whole watchdog.
+TEST(SupervisorWatchdog, TheHoldEndsAfterHoldPeriodsThenNoCurrentUntilTheWatchdog) {
+  SupervisorConfig c = with_fallback();
+  c.watchdog_periods = 10;
+  c.hold_periods = 2;
+  SupervisorCore core(c);
+  unsigned long long k = arm_and_start(core);
+  ASSERT_EQ(core.step(healthy(k++, 0.0, 3.0)).current, 3.0);
+  for (int missing = 1; missing < 10; ++missing) {
+    const SupervisorDecision d = core.step(dsc_missing(k++));
+    EXPECT_EQ(d.current, missing <= 2 ? 3.0 : 0.0) << missing;
+    EXPECT_TRUE(d.enable) << missing;
+    EXPECT_FALSE(d.switch_scheduled) << missing;
+  }
+  const SupervisorDecision d = core.step(dsc_missing(k++));
+  EXPECT_TRUE(d.switch_scheduled);
+  EXPECT_EQ(d.next_controller, kPid);
+  EXPECT_EQ(core.step(dsc_missing(k++)).current, 6.0);
+}
+
+// A sample back after the hold ended drives again at once.
+TEST(SupervisorWatchdog, ASampleBackAfterTheHoldDrivesAgain) {
+  SupervisorConfig c = with_fallback();
+  c.watchdog_periods = 10;
+  c.hold_periods = 2;
+  SupervisorCore core(c);
+  unsigned long long k = arm_and_start(core);
+  core.step(healthy(k++, 0.0, 3.0));
+  for (int missing = 1; missing <= 5; ++missing) core.step(dsc_missing(k++));
+  EXPECT_EQ(core.step(healthy(k++, 0.0, 3.0)).current, 3.0);
+  EXPECT_EQ(core.step(dsc_missing(k++)).current, 3.0);  // a new hold
+}
+
 TEST(SupervisorWatchdog, WithoutAFallbackTheNthMissingPeriodIsASafeStop) {
   SupervisorCore core(test_config());
   unsigned long long k = arm_and_start(core);
