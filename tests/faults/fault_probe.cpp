@@ -5,7 +5,8 @@
 //   fault_probe SYSTEM.yaml OUT.csv
 //
 // Lines (commas inside a reason are written as ';'):
-//   R,wall_ns,cycle,motor_speed,measured_current,safe_stop_latched,drive_fault_reason
+//   R,wall_ns,cycle,motor_speed,measured_current,safe_stop_latched,drive_fault_reason,
+//     deadline_misses,command_latency_us
 //   S,wall_ns,cycle,state,active,fallback_available,observer_available,switches,trips,fault_reason
 //   C,wall_ns,cycle,current_command,enable
 //   E,wall_ns,cycle
@@ -93,10 +94,11 @@ int main(int argc, char** argv) {
   DisturbanceEstimate e;
   ControllerOutput o;
   auto write_rig = [&] {
-    std::fprintf(out, "R,%lld,%llu,%.6f,%.6f,%d,%s\n", wall_ns(),
+    std::fprintf(out, "R,%lld,%llu,%.6f,%.6f,%d,%s,%lu,%.1f\n", wall_ns(),
                  static_cast<unsigned long long>(r.cycle()), r.motor_speed(), r.measured_current(),
                  r.safe_stop_latched() ? 1 : 0,
-                 csv_safe(r.drive_fault_reason().to_string()).c_str());
+                 csv_safe(r.drive_fault_reason().to_string()).c_str(),
+                 static_cast<unsigned long>(r.deadline_misses()), r.command_latency_us());
   };
   while (!runtime::stop_requested()) {
     bool any = false;
