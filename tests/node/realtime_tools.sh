@@ -4,7 +4,7 @@
 # readers open the file), servoctl status, switch and echo work, and a
 # subscriber that stalls for 2 s (SIGSTOP) never holds the cycle: no cycle
 # across the stall takes as much as 1 s (a cycle that waited would take the
-# 2 s), and the cycle runs on through it.
+# 2 s), and the cycle runs on through it; nor do 10 readers joining at once.
 source "$(dirname "$0")/common.sh"
 system=config/system/sim_node_realtime.yaml
 experiment="$configs/sine_30s.yaml"
@@ -58,7 +58,23 @@ sleep 2
 kill -CONT "$stalled"
 sleep 0.5
 ctl status > "$scratch/after" || fail "status after the stall"
-kill -TERM "$stalled" "$watcher"
+after_s=$(date +%s.%N)
+# Ten readers joining at once, each a new participant (issue 13: a tool that
+# joins never stalls a control thread): the cycle writes to no DDS entity,
+# so their discovery and matching cannot hold it. The same join holds the
+# per-process composition's loops for two thirds of the time
+# (bench/faults/readers_join.py).
+joiners=()
+for _ in $(seq 1 10); do
+  "$SERVO_BIN/servoctl" --system "$system" --discovery-timeout 15 echo servo/rig/state \
+    --count 1000000 > /dev/null 2>&1 &
+  joiners+=($!)
+  started+=($!)
+done
+sleep 3
+ctl status > "$scratch/joined" || fail "status after the readers joined"
+joined_s=$(date +%s.%N)
+kill -TERM "$stalled" "$watcher" "${joiners[@]}"
 status_cycle() { sed -n 's/^supervisor status at cycle \([0-9]*\) .*/\1/p' "$1"; }
 # A cycle that waited for the stalled reader would take the 2 s of the
 # stall; this VM's hypervisor alone makes single cycles up to ~11 ms late
@@ -66,9 +82,11 @@ status_cycle() { sed -n 's/^supervisor status at cycle \([0-9]*\) .*/\1/p' "$1";
 # misses across the stall are printed beside those of the window before it,
 # not bounded.
 python3 - "$scratch/watcher.out" "$(status_cycle "$scratch/before")" \
-  "$(status_cycle "$scratch/after")" <<'PY' || fail "the stalled subscriber held the cycle"
+  "$(status_cycle "$scratch/after")" "$(status_cycle "$scratch/joined")" "$after_s" "$joined_s" \
+  <<'PY' || fail "a stalled subscriber or joining readers held the cycle"
 import re, sys
-path, before, after = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
+path, before, after, joined = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), int(sys.argv[4])
+wall = float(sys.argv[6]) - float(sys.argv[5])  # between the two statuses' answers
 rows = {}
 for line in open(path):
     m = re.match(r"cycle=(\d+) .*deadline_misses=(\d+) command_latency_us=([-0-9.e+]+)", line)
@@ -94,6 +112,19 @@ if n1 < span // 2:
     sys.exit(f"the watcher saw only {n1} of the {span} cycles across the stall")
 if worst1 >= 1e6:
     sys.exit(f"a cycle across the stall took {worst1:.0f} us: it waited")
+n2, worst2, misses2 = window(after, joined)
+print(f"10 readers joining: cycles {after}-{joined}, {n2} seen, {misses2} deadline misses, "
+      f"worst latency {worst2:.0f} us")
+# Half the period's rate: a loop the joins held ran at 274-358 cycles a
+# second (the per-process composition, bench/faults/readers_join.py).
+rate = (joined - after) / wall
+print(f"10 readers joining: {rate:.0f} cycles a second over {wall:.1f} s")
+if rate < 500:
+    sys.exit(f"{rate:.0f} cycles a second while 10 readers joined: they held the cycle")
+if n2 < (joined - after) // 2:
+    sys.exit(f"the watcher saw only {n2} of the {joined - after} cycles while readers joined")
+if worst2 >= 1e6:
+    sys.exit(f"a cycle while readers joined took {worst2:.0f} us: it waited")
 PY
 
 wait_exit "$node_pid" 60 || fail "the node did not finish the experiment"
