@@ -14,73 +14,76 @@
 #include "runtime/stop_signals.h"
 #include "service/bus_qos.h"
 #include "service/component_configs.h"
-#include "service/service_args.h"
-#include "service/service_configuration.h"
-#include "service/service_process.h"
+#include "service/service_main.h"
 
 namespace {
 
-constexpr const char* kUsage =
+constexpr const char* kProgram = "servo-observer";
+const servo::service::ServiceFiles<servo::service::ObserverServiceConfig> kFiles{
+    kProgram,
     "usage: servo-observer --system SYSTEM.yaml --experiment EXPERIMENT.yaml [--config "
     "OBSERVER.yaml]\n"
     "The FESO (eq. 8 of the paper) on servo/rig/state: publishes servo::DisturbanceEstimate\n"
-    "(z1..z5 and the compensation current -z5/b0) on servo/observer/estimate every cycle.\n";
-constexpr const char* kProgram = "servo-observer";
+    "(z1..z5 and the compensation current -z5/b0) on servo/observer/estimate every cycle.\n",
+    false,
+    [](const servo::service::SystemConfig& s, const servo::service::ServiceArgs&) {
+      return s.observer_config;
+    },
+    servo::service::load_observer_service_config};
 
 }  // namespace
 
 namespace servo {
 
 int run_observer(int argc, char** argv) {
-  using namespace std::chrono;
-  const service::ServiceArgs args = service::parse_service_args(argc, argv, kUsage);
-  const auto config = service::load_service_configuration<service::ObserverServiceConfig>(
-      kProgram, args, [](const service::SystemConfig& s) { return s.observer_config; },
-      service::load_observer_service_config);
-  if (!config) return 2;
-  const service::SystemConfig& system = config->system;
-  const service::ObserverServiceConfig& own = config->own;
-  const experiment::ExperimentConfig& e = config->experiment;
-  return service::run_guarded(kProgram, [&] {
-    service::ServiceProcess process(system, "observer", "observer", service::CyclePath::kBeside);
-    dds::Reader<RigState> state_reader(process.participant(), dds::topics::kRigState,
-                                       service::bus_qos(system.mode));
-    dds::Writer<DisturbanceEstimate> estimate_writer(
-        process.participant(), dds::topics::kDisturbanceEstimate, service::bus_qos(system.mode));
-    const int controllers = static_cast<int>(system.controllers.size());
-    if (!process.wait_matched(
-            {service::matched("RigState writer", state_reader),
-             service::matched("DisturbanceEstimate readers", estimate_writer, controllers)}))
-      return 1;
-    process.enter_loop();
+  return service::run_service_main(
+      argc, argv, kFiles, service::derive_nothing,
+      [](const auto&, const auto& config, service::Nothing) {
+        using namespace std::chrono;
+        const service::SystemConfig& system = config.system;
+        const experiment::ExperimentConfig& e = config.experiment;
+        service::ServiceProcess process(system, "observer", "observer",
+                                        service::CyclePath::kBeside);
+        dds::Reader<RigState> state_reader(process.participant(), dds::topics::kRigState,
+                                           service::bus_qos(system.mode));
+        dds::Writer<DisturbanceEstimate> estimate_writer(process.participant(),
+                                                         dds::topics::kDisturbanceEstimate,
+                                                         service::bus_qos(system.mode));
+        const int controllers = static_cast<int>(system.controllers.size());
+        if (!process.wait_matched(
+                {service::matched("RigState writer", state_reader),
+                 service::matched("DisturbanceEstimate readers", estimate_writer, controllers)}))
+          return 1;
+        process.enter_loop();
 
-    components::ObserverComponent observer(e.observer, e.base_period, own.gap_reset_periods);
-    RigState state;
-    const bool lockstep = system.mode == service::SystemConfig::Mode::kLockstep;
-    unsigned long long previous = 0;
-    bool have_previous = false;
-    while (!runtime::stop_requested()) {
-      if (!state_reader.wait_take(state, milliseconds(50))) {
-        process.heartbeat().note_waiting();  // alive, waiting for the rig
-        continue;
-      }
-      const unsigned long resets = observer.resets();
-      const bool gap = have_previous && state.cycle() != previous + 1;
-      const components::EstimateSample estimate = observer.step(bridge::from_idl(state));
-      if (observer.resets() != resets && observer.last_gap() > 0)
-        spdlog::warn("{}: {} cycles missing, observer reset", kProgram, observer.last_gap());
-      else if (lockstep && gap)
-        // Lockstep delivers every RigState: a gap here is a lost sample
-        // (a keep-last history overwritten), integrated over, never silent.
-        spdlog::warn("{}: RigState of cycle {} after {}; integrated over the gap", kProgram,
-                     state.cycle(), previous);
-      previous = state.cycle();
-      have_previous = true;
-      estimate_writer.write(bridge::to_idl(estimate));
-      process.heartbeat().set_cycle(state.cycle());
-    }
-    return 0;
-  });
+        components::ObserverComponent observer(e.observer, e.base_period,
+                                               config.own.gap_reset_periods);
+        RigState state;
+        const bool lockstep = system.mode == service::SystemConfig::Mode::kLockstep;
+        unsigned long long previous = 0;
+        bool have_previous = false;
+        while (!runtime::stop_requested()) {
+          if (!state_reader.wait_take(state, milliseconds(50))) {
+            process.heartbeat().note_waiting();  // alive, waiting for the rig
+            continue;
+          }
+          const unsigned long resets = observer.resets();
+          const bool gap = have_previous && state.cycle() != previous + 1;
+          const components::EstimateSample estimate = observer.step(bridge::from_idl(state));
+          if (observer.resets() != resets && observer.last_gap() > 0)
+            spdlog::warn("{}: {} cycles missing, observer reset", kProgram, observer.last_gap());
+          else if (lockstep && gap)
+            // Lockstep delivers every RigState: a gap here is a lost sample
+            // (a keep-last history overwritten), integrated over, never silent.
+            spdlog::warn("{}: RigState of cycle {} after {}; integrated over the gap", kProgram,
+                         state.cycle(), previous);
+          previous = state.cycle();
+          have_previous = true;
+          estimate_writer.write(bridge::to_idl(estimate));
+          process.heartbeat().set_cycle(state.cycle());
+        }
+        return 0;
+      });
 }
 
 }  // namespace servo
