@@ -28,12 +28,17 @@ use_processes() {
 # The same units on one process per service in lockstep: what an admin
 # chooses where the machine cannot hold per-process 1 ms real time (this VM:
 # README "Deployment"). A copy of the installed sim_realtime.yaml in lockstep,
-# with the lockstep supervisor (5-period watchdog) and 0.4 s lockstep waits,
-# so that a dead process costs seconds, not the 5 s default's minutes.
+# with the lockstep supervisor (5-period watchdog) and 1 s lockstep waits,
+# so that a dead process costs seconds, not the 5 s default's minutes. Not
+# less: a SIGKILL inside the victim's shared-memory port lock stalls every
+# write to that port 1 s (README "A reader killed inside its port's lock"),
+# and with 0.4 s waits (the rig gives the supervisor 4) one CI run lost the
+# rig, most likely so ("no DriveCommand for cycle 3739 within 1.6 s"; FAULT "rig
+# sample missing for 5 periods" in the cycle of the fallback).
 use_lockstep_processes() {
   use_processes
   system_file=/etc/servo/system/sim_processes_lockstep.yaml
-  sed -e 's/^mode: realtime/mode: lockstep/' -e 's/^lockstep_timeout_s: .*/lockstep_timeout_s: 0.4/' \
+  sed -e 's/^mode: realtime/mode: lockstep/' -e 's/^lockstep_timeout_s: .*/lockstep_timeout_s: 1.0/' \
     -e 's#supervisor_realtime.yaml#supervisor.yaml#' /etc/servo/system/sim_realtime.yaml \
     >"$system_file"
   sed -i "s|^SERVO_PROCESS_SYSTEM=.*|SERVO_PROCESS_SYSTEM=$system_file|" /etc/servo/servo.env
@@ -359,7 +364,7 @@ check_kill_controller() {
   t0=$(now)
   kill -KILL "$pid"
   log "kill -9 $pid (servo-controller@dsftsc_feso, active)"
-  wait_field 'active controller' 5 '^pid$'
+  wait_field 'active controller' 15 '^pid$'
   log "the supervisor fell back to pid $(since "$t0") s after the kill:" \
     "$(journalctl --no-pager -q -o cat -u servo-supervisor -g 'switch at cycle' | tail -1)"
   wait_restarts servo-controller@dsftsc_feso 1 30
