@@ -21,10 +21,11 @@ foreach(mode realtime lockstep)
     set_tests_properties(faults.${victim}.${mode} PROPERTIES
       ENVIRONMENT "SERVO_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};SERVO_SOURCE=${SERVO_SOURCE_DIR};FAULT_PROBE=$<TARGET_FILE:fault_probe>;SERVO_DDS_DOMAIN=${domain}"
       TIMEOUT 240 LABELS faults RUN_SERIAL TRUE)
-    # Real time does not pass yet: 5 of 8 passed on 2026-12-17 after two
-    # supervisor fixes; the others, and once a case before its injection,
-    # ended in the rig's own stop ("commands lost for 100 periods") amid
-    # 0.6-1.1 s gaps of the whole system on this VM. Run by hand:
+    # Real time is not reliable here yet: after four supervisor fixes all
+    # nine passed in one round (2026-12-17 11:31-11:34 UTC), but per-process
+    # real time on this VM does not start reliably (a start ended in the hard
+    # overspeed before any injection; tools that join hold its loops, see
+    # bench/faults/readers_join.py). Run by hand:
     # tests/faults/fault_case.py VICTIM realtime, as the README shows.
     if(mode STREQUAL realtime)
       set_tests_properties(faults.${victim}.${mode} PROPERTIES DISABLED TRUE)
