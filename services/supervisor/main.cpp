@@ -237,6 +237,12 @@ int run_supervisor(int argc, char** argv) {
             if (plan.drop) continue;
             for (auto k = plan.missing_from; k < plan.cycle; ++k) step_cycle(k, false);
             step_cycle(plan.cycle, true);
+            // The rig's next sample answers this command: its silence counts
+            // from here. Counted from its sample, a lockstep wait for a dead
+            // controller's output used up the rig's whole budget, and the rig
+            // was lost 50 ms after that step (faults.restart_active.lockstep:
+            // FAULT "rig sample missing" in the cycle of the fallback).
+            silent_since = steady_clock::now();
             continue;
           }
           process.heartbeat().note_waiting();
