@@ -32,9 +32,9 @@ use_processes() {
 # so that a dead process costs seconds, not the 5 s default's minutes. Not
 # less: a SIGKILL inside the victim's shared-memory port lock stalls every
 # write to that port 1 s (README "A reader killed inside its port's lock"),
-# and with 0.4 s waits (the rig gives the supervisor 4) one CI run lost the
-# rig, most likely so ("no DriveCommand for cycle 3739 within 1.6 s"; FAULT "rig
-# sample missing for 5 periods" in the cycle of the fallback).
+# and the rig gives the supervisor 4 waits. (One CI run with 0.4 s waits lost
+# the rig after the kill; that was the supervisor counting the rig's silence
+# from its sample instead of from its own command, since fixed.)
 use_lockstep_processes() {
   use_processes
   system_file=/etc/servo/system/sim_processes_lockstep.yaml
