@@ -158,9 +158,12 @@ int run_rig_service(int argc, char** argv, const char* program, const char* usag
       else
         spdlog::info("{}: drive safe stop released at cycle {}", program, cycle);
     };
-    // Lockstep steps every cycle this way. Real time does so for cycle 0
-    // only: every process sends its first sample of the run then, and first
-    // sends are slow, so the periodic clock starts when that command is back.
+    // Lockstep steps every cycle this way. Real time does so for its first
+    // handshake_cycles only: every process sends each topic for the first
+    // time then, and first sends are slow, so the periodic clock starts when
+    // the last of those commands is back. With cycle 0 alone, cycles 2-8 of
+    // every start came late (1-11 late commands by cycle 200 in 8 starts,
+    // 0-1 with 20 handshake cycles).
     // A command not back within the handshake means the supervisor is lost:
     // the drive stops by itself (its quick stop, latched), and the rig steps
     // on at one period of wall time a cycle until commands come back.
@@ -169,21 +172,29 @@ int run_rig_service(int argc, char** argv, const char* program, const char* usag
     // after, it stalled the first periodic cycles 49-87 ms, and the watchdogs
     // tripped at cycle 19-20 in 18 of 40 starts (0 of 40 before cycle 0).
     if (!lockstep) process.enter_loop();
-    const long handshake_cycles = lockstep ? cycles : 1;
+    const long handshake_cycles =
+        lockstep ? cycles : std::min<long>(cycles, system.handshake_cycles);
     bool commands_lost = false;
     for (long k = 0; k < handshake_cycles && !runtime::stop_requested(); ++k) {
       const RigSample s = rig->begin_cycle();
       const nanoseconds wait = commands_lost ? period : handshake;
-      if (exchange(s, 0, 0.0, runtime::monotonic_now() + wait)) {
+      const nanoseconds began = runtime::monotonic_now();
+      if (exchange(s, 0, 0.0, began + wait)) {
         if (commands_lost) spdlog::info("{}: DriveCommand back at cycle {}", program, s.cycle);
         commands_lost = false;
         const components::DriveCommandSample c = bridge::to_sample(command);
         rig->end_cycle(&c);
         note_drive(s.cycle);
+        // Real time: a handshake cycle lasts a period at least. Faster, the
+        // observer (below the path) fell behind: no estimate of the cycle or
+        // the one before for 20 cycles, a switch "observer lost" at cycle 20
+        // in 6 of 30 starts.
+        if (!lockstep) std::this_thread::sleep_for(began + period - runtime::monotonic_now());
         continue;
       }
       if (runtime::stop_requested()) break;
-      if (!lockstep) {
+      // Before any command the drive has nothing to stop: the start failed.
+      if (!lockstep && k == 0) {
         spdlog::error("{}: no DriveCommand for cycle {} within {} s", program, s.cycle,
                       4 * system.lockstep_timeout);
         return 1;

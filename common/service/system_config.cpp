@@ -78,6 +78,8 @@ SystemConfig load_system(const std::string& path) {
       rt.fail("watcher_priority",
               "must be below observer_priority and dds_thread_priority: "
               "a watcher must never delay a control thread");
+    s.handshake_cycles =
+        static_cast<int>(rt.integer_in("handshake_cycles", 1, 10000, s.handshake_cycles));
   }
   root.finish();
   return s;

@@ -58,6 +58,11 @@ struct SystemConfig {
   // thread, so they never delay the cycle, and above the machine's normal
   // load, so their sockets do not overflow while it runs. 0: normal scheduler.
   int watcher_priority = 0;
+  // Real-time mode, per-process composition: the first cycles the rig steps
+  // as lockstep does, each when its DriveCommand is back (and a period at
+  // least), before its periodic clock starts. Every process sends each of
+  // its topics for the first time in them, and first sends are slow.
+  int handshake_cycles = 20;
 
   // The names the services announce, e.g. "rig", "controller/dsc".
   std::vector<std::string> service_names() const;

@@ -25,3 +25,8 @@ realtime:
   # servo-launch's collector and servo-recorder only listen: below every
   # control thread, above the machine's normal load.
   watcher_priority: 10
+  # The first cycles the rig steps only when their command is back (as
+  # lockstep does, each a period at least, so the observer keeps up) before
+  # its 1 kHz clock starts: every process sends each topic for the first
+  # time in them, and first sends are slow.
+  handshake_cycles: 20

@@ -37,6 +37,7 @@ TEST(SystemConfig, ShippedRealtimeSystemPutsTheObserverBelowThePath) {
   EXPECT_GT(s.dds_thread_priority, s.observer_priority);
   EXPECT_GT(s.observer_priority, s.watcher_priority);
   EXPECT_GT(s.watcher_priority, 0);
+  EXPECT_EQ(s.handshake_cycles, 20);
 }
 
 TEST(SystemConfig, ShippedLockstepSystemLoads) {
@@ -70,6 +71,11 @@ TEST(SystemConfig, RefusesAWatcherAtOrAboveAnyControlThread) {
       "watcher_priority");
   expect_refused("  fifo_priority: 80\n  dds_thread_priority: 70\n  watcher_priority: 75\n",
                  "watcher_priority");
+}
+
+TEST(SystemConfig, RefusesARealTimeStartWithoutAHandshakeCycle) {
+  // Cycle 0 is always exchanged: the rig's clock starts on its command.
+  expect_refused("  fifo_priority: 80\n  handshake_cycles: 0\n", "handshake_cycles");
 }
 
 TEST(SystemConfig, RefusesDdsThreadsAtOrAboveTheControlThread) {

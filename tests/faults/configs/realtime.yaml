@@ -20,3 +20,8 @@ realtime:
   dds_thread_priority: 70
   observer_priority: 60
   watcher_priority: 10
+  # The first cycles the rig steps only when their command is back (as
+  # lockstep does, each a period at least, so the observer keeps up) before
+  # its 1 kHz clock starts: every process sends each topic for the first
+  # time in them, and first sends are slow.
+  handshake_cycles: 20
