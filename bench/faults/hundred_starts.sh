@@ -97,7 +97,12 @@ for i in $(seq 1 "$runs"); do
   fi
   why=$(grep -m1 -E "FAULT at cycle|error|no DriveCommand|not ready|not matched" "$log" |
     sed 's/^\[[^]]*\] \[[a-z]*\] //' | cut -c1-150 || true)
-  printf '%s\t%s\t%s\t%s\t%s\n' "$i" "$status" "$rc" "$wall" "$why" >> "$results"
+  # The rig's count of commands that came after their cycle's deadline, and
+  # the supervisor's first switch (none is scripted: any is a watchdog's).
+  late=$(sed -n 's/.*: \([0-9]*\) late commands, .*/\1/p' "$log" | tail -1)
+  switch=$(grep -m1 -o "switch at cycle .*" "$log" | cut -c1-100 || true)
+  printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$i" "$status" "$rc" "$wall" "${late:--}" "$why" \
+    "$switch" >> "$results"
   printf 'run %d: %s (exit %s, %s s)%s\n' "$i" "$status" "$rc" "$wall" "${why:+: $why}" >&2
   if [ "$status" != finished ] && [ -n "$keep" ]; then
     mkdir -p "$keep"
