@@ -17,6 +17,7 @@ names a JSON-lines file the case appends its outcome to (the README table).
 import json
 import math
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -92,7 +93,13 @@ class Case:
                           "--experiment", EXPERIMENT, *extra])
 
     def start_system(self):
-        self.start("probe", [PROBE, self.system, self.csv])
+        probe = [PROBE, self.system, self.csv]
+        if self.mode == "realtime":
+            # As servo-recorder reads, at watcher_priority: a shared-memory
+            # reader on the normal scheduler can hold the control threads'
+            # writes to its port (README, "Is it the join, or the readers?").
+            probe = ["chrt", "-f", str(int(yaml_value(self.system, "watcher_priority")))] + probe
+        self.start("probe", probe)
         self.service("supervisor", "servo-supervisor", "--id", "dsftsc_feso")
         self.service("observer", "servo-observer")
         self.service("controller/dsftsc_feso", "servo-controller", "--id", "dsftsc_feso")
@@ -199,6 +206,32 @@ def switch_cause(case):
             if "switch at cycle" in line:
                 return line.rstrip().rsplit("(", 1)[1].rstrip(")")
     fail("the supervisor logged no switch")
+
+
+def last_received(case, name, pattern):
+    """Lockstep: the last cycle a survivor received of a dead writer's topic,
+    from the first line of its log saying cycle K was missing (PATTERN's
+    group), else None."""
+    with open(os.path.join(case.scratch, name.replace("/", "_") + ".log")) as f:
+        for line in f:
+            found = re.search(pattern, line)
+            if found:
+                return int(found.group(1)) - 1
+    return None
+
+
+def count_from_survivor(case, last, name, pattern, what):
+    """The probe can lose a killed writer's last samples for good (no
+    retransmission from the dead): in a CI run it saw commands up to 1490
+    while the rig had received 1541, 71 periods before the latch instead of
+    20. In lockstep a survivor's log says what it received."""
+    if case.mode != "lockstep":
+        return last
+    received = last_received(case, name, pattern)
+    if received is not None and received > last:
+        print(f"the probe saw {what} up to cycle {last}, {name} received {received}")
+        return received
+    return last
 
 
 def status_gaps(statuses):
@@ -351,6 +384,8 @@ def run(case, N, T, Q):
                                "switch to pid")
         sw = first(rows["S"], lambda s: s[4] == "pid" and int(s[2]) > last)
         last = last_before(int(sw[2]), "E", seen=last)
+        last = count_from_survivor(case, last, "controller/pid",
+                                   r"DisturbanceEstimate of cycle (\d+) missing", "estimates")
         # Fresh means of k or k - 1: the loss shows one cycle later.
         periods, bound = int(sw[2]) - last, N + 3
         time.sleep(1.0)
@@ -427,6 +462,9 @@ def run(case, N, T, Q):
         if "commands lost" not in latch[6]:
             fail(f"safe stop reason: {latch[6]}")
         last = last_before(int(latch[2]), "C", seen=last)
+        if victim == "supervisor":
+            last = count_from_survivor(case, last, "rig", r"no DriveCommand for cycle (\d+) within",
+                                       "commands")
         periods, bound = int(latch[2]) - last, T + 2
         rows = case.wait_until(
             lambda r: any(int(x[2]) > int(latch[2]) + Q + 2 for x in r["R"]), 30,
