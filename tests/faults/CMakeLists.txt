@@ -21,14 +21,10 @@ foreach(mode realtime lockstep)
     set_tests_properties(faults.${victim}.${mode} PROPERTIES
       ENVIRONMENT "SERVO_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};SERVO_SOURCE=${SERVO_SOURCE_DIR};FAULT_PROBE=$<TARGET_FILE:fault_probe>;SERVO_DDS_DOMAIN=${domain}"
       TIMEOUT 240 LABELS faults RUN_SERIAL TRUE)
-    # Real time is not reliable here yet: after four supervisor fixes all
-    # nine passed in one round (2026-12-17 11:31-11:34 UTC), but per-process
-    # real time on this VM does not start reliably (a start ended in the hard
-    # overspeed before any injection; tools that join hold its loops, see
-    # bench/faults/readers_join.py). Run by hand:
-    # tests/faults/fault_case.py VICTIM realtime, as the README shows.
-    if(mode STREQUAL realtime)
-      set_tests_properties(faults.${victim}.${mode} PROPERTIES DISABLED TRUE)
-    endif()
+    # Real time was DISABLED until the start-up fix (the rig's 20 handshake
+    # cycles): a start now and then ended in the hard overspeed before any
+    # injection. After it, 45 of 45 real-time cases passed by hand (five
+    # rounds, one beside two busy loops; 2026-12-22) and 9 of 9 in a
+    # clean-clone CI run.
   endforeach()
 endforeach()

@@ -26,7 +26,6 @@ add_service_test(bad_config_stops_before_dds bad_config.sh 155 120)
 add_service_test(realtime_run_tracks realtime_run.sh 156 200)
 # Alone on the machine: its processes run SCHED_FIFO at 1 kHz.
 set_tests_properties(services.realtime_run_tracks PROPERTIES RUN_SERIAL TRUE)
-# Disabled: per-process real time regressed with the fail-safe wiring
-# (5c624ff; 2 of 7 runs here lost tracking, RMSE 0.90 deg, 975 late
-# commands); see tests/faults/CMakeLists.txt and the README.
-set_tests_properties(services.realtime_run_tracks PROPERTIES DISABLED TRUE)
+# Disabled once (per-process real time lost tracking in 2 of 7 runs at
+# start-up); with 20 handshake cycles, paced, 5 of 5 tracked without a switch
+# (RMSE 0.00885-0.00892 deg against 0.00892 in process).

@@ -9,6 +9,11 @@ source "$(dirname "$0")/common.sh"
   --controllers dsftsc_feso --quiet
 timeout 120 "$SERVO_BIN/servo-launch" --system config/system/sim_realtime.yaml \
   --experiment "$configs/sine_short.yaml" --out "$scratch/realtime" --controllers dsftsc_feso
+# No switch is scripted: one is a watchdog's, and the run scored would be the
+# fallback's under dsftsc_feso's name (a start whose handshake outran the
+# observer switched to pid at cycle 20 so, and passed on pid's RMSE).
+switches=$(json "$scratch/realtime/dsftsc_feso_status.json" 'd["switches"]')
+[ "$switches" = "[]" ] || fail "the supervisor switched: $switches"
 metrics="$scratch/realtime/metrics.json"
 timing="$scratch/realtime/timing.json"
 [ "$(json "$metrics" 'd["controllers"]["dsftsc_feso"]["fault_time_s"]')" = -1 ] || fail "fault"
