@@ -100,6 +100,10 @@ void write_metrics_json(const std::string& path, const std::string& experiment,
     nlohmann::ordered_json& figures = doc["controllers"][s.id];
     figures = nlohmann::ordered_json::object();
     for (const auto& [name, v] : s.values) figures[name] = json_figure(v);
+    if (s.driven_by.empty()) continue;
+    figures["driven_by"] = nlohmann::ordered_json::array();
+    for (const auto& [cycle, controller] : s.driven_by)
+      figures["driven_by"].push_back({{"from_cycle", cycle}, {"controller", controller}});
   }
   write_json_file(path, doc);
 }
@@ -124,6 +128,13 @@ std::string format_table(const std::string& experiment, const std::vector<Score>
       out << cell;
     }
     out << "\n";
+  }
+  for (const Score& s : scores) {
+    if (s.driven_by.empty()) continue;
+    out << s.id << "'s run was driven by";
+    for (const auto& [cycle, controller] : s.driven_by)
+      out << " " << controller << " from cycle " << cycle;
+    out << ": its figures are not " << s.id << "'s alone\n";
   }
   return out.str();
 }

@@ -1,4 +1,5 @@
 #pragma once
+#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
@@ -12,6 +13,9 @@ namespace servo::experiment {
 struct Score {
   std::string id;
   std::vector<std::pair<std::string, double>> values;
+  // Who drove the run, as (first cycle, controller), when it was not `id`
+  // alone (a switch): the figures are then partly another controller's.
+  std::vector<std::pair<std::uint64_t, std::string>> driven_by;
   double get(const std::string& name) const;  // NaN when absent
 };
 
@@ -22,7 +26,8 @@ Score score_tracking(const ExperimentConfig& e, const std::string& id, const Tra
 // and the final estimates.
 Score score_modeling(const ExperimentConfig& e, const std::string& id, const Trace& trace);
 
-// {"experiment": NAME, "controllers": {ID: {...}}}
+// {"experiment": NAME, "controllers": {ID: {...}}}; a run with driven_by
+// also has "driven_by": [{"from_cycle": K, "controller": ID}, ...].
 void write_metrics_json(const std::string& path, const std::string& experiment,
                         const std::vector<Score>& scores);
 // A fixed-width table for the terminal.

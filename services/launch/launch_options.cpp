@@ -33,7 +33,9 @@ LaunchOptions parse_launch_options(int argc, char** argv) {
       "DIR/metrics.json and DIR/<controller>.csv like servo-experiment, and stops every\n"
       "process it started. A process that dies or never becomes ready ends the run with a\n"
       "non-zero status and a message naming it. DIR/<controller>_status.json holds the last\n"
-      "SupervisorStatus and the switches; DIR/timing.json the loop's figures.",
+      "SupervisorStatus and the switches; DIR/timing.json the loop's figures. A run that\n"
+      "switched controllers keeps its starting controller's name in metrics.json, with\n"
+      "driven_by: who drove it from which cycle.",
       "servo-launch"};
   app.add_option("--system", o.system, "the system file (config/system/NAME.yaml)")
       ->type_name("FILE")

@@ -64,6 +64,12 @@ int run(int argc, char** argv) {
       if (!r.fault_reason.empty())
         spdlog::warn("servo-launch: {} ended in FAULT: {}", id, r.fault_reason);
       scores.push_back(experiment::score_tracking(e, id, r.trace));
+      scores.back().driven_by = driven_by(id, r.status);
+      if (!scores.back().driven_by.empty())
+        spdlog::warn(
+            "servo-launch: {}'s run switched controllers ({} switches): its figures "
+            "are partly another's (metrics.json: driven_by)",
+            id, scores.back().driven_by.size() - 1);
       if (!r.trace_file.empty()) {
         spdlog::info("servo-launch: trace {}", r.trace_file);
         traces.emplace_back(id, r.trace_file);

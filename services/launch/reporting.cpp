@@ -51,6 +51,17 @@ nlohmann::ordered_json status_document(const RunCollector& collector,
   return doc;
 }
 
+std::vector<std::pair<std::uint64_t, std::string>> driven_by(const std::string& active,
+                                                             const nlohmann::ordered_json& status) {
+  std::vector<std::pair<std::uint64_t, std::string>> spans;
+  const auto switches = status.find("switches");
+  if (switches == status.end() || switches->empty()) return spans;
+  spans.emplace_back(0, active);
+  for (const auto& sw : *switches)
+    spans.emplace_back(sw.at("cycle").get<std::uint64_t>(), sw.at("to").get<std::string>());
+  return spans;
+}
+
 TimingReport::TimingReport(bool realtime) {
   doc_["mode"] = realtime ? "realtime" : "lockstep";
   doc_["runs"] = nlohmann::ordered_json::object();

@@ -3,7 +3,9 @@
 // status file, the loop's timing figures, and the line it prints for a real-time run.
 #include <nlohmann/json.hpp>
 
+#include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "experiment/json_file.h"
@@ -24,6 +26,11 @@ LatencySummary summarize_latencies(const std::vector<double>& latencies_us);
 // each controller published.
 nlohmann::ordered_json status_document(const RunCollector& collector,
                                        const std::vector<std::string>& controllers);
+
+// Who drove a run started with `active`, as (first cycle, controller), from
+// its status document's switches; empty when `active` drove it alone.
+std::vector<std::pair<std::uint64_t, std::string>> driven_by(const std::string& active,
+                                                             const nlohmann::ordered_json& status);
 
 // One run's figures in DIR/timing.json.
 struct RunTiming {

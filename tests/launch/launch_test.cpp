@@ -2,11 +2,15 @@
 // a command line selects, the latency figures and JSON documents; and the table of enum names.
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <fstream>
 #include <iterator>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bridge/enum_names.h"
+#include "experiment/scores.h"
 #include "launch/launch_options.h"
 #include "launch/orchestration.h"
 #include "launch/reporting.h"
@@ -128,6 +132,35 @@ TEST(Timing, NamesNeedingEscapesStayValidJson) {
   report.add("a\"b\\c", RunTiming{});
   const auto back = nlohmann::json::parse(report.document().dump());
   EXPECT_TRUE(back["runs"].contains("a\"b\\c"));
+}
+
+TEST(Metrics, ARunThatSwitchedSaysWhoDroveIt) {
+  nlohmann::ordered_json status;
+  status["switches"] = nlohmann::ordered_json::array();
+  EXPECT_TRUE(driven_by("dsftsc_feso", status).empty());  // driven by itself alone
+  status["switches"].push_back({{"cycle", 20}, {"from", "dsftsc_feso"}, {"to", "pid"}});
+  const auto spans = driven_by("dsftsc_feso", status);
+  ASSERT_EQ(spans.size(), 2u);
+  EXPECT_EQ(spans[0], std::make_pair(std::uint64_t{0}, std::string("dsftsc_feso")));
+  EXPECT_EQ(spans[1], std::make_pair(std::uint64_t{20}, std::string("pid")));
+
+  experiment::Score score{"dsftsc_feso", {{"rmse_deg", 0.0044}}, spans};
+  const std::string table = experiment::format_table("sine", {score});
+  EXPECT_NE(table.find("dsftsc_feso's run was driven by dsftsc_feso from cycle 0 pid from cycle "
+                       "20: its figures are not dsftsc_feso's alone"),
+            std::string::npos)
+      << table;
+  const std::string file = ::testing::TempDir() + "/driven_metrics.json";
+  experiment::write_metrics_json(file, "sine", {score});
+  std::ifstream in(file);
+  const auto doc = nlohmann::json::parse(in);
+  EXPECT_EQ(doc["controllers"]["dsftsc_feso"]["rmse_deg"], 0.0044);
+  EXPECT_EQ(doc["controllers"]["dsftsc_feso"]["driven_by"][1]["controller"], "pid");
+  EXPECT_EQ(doc["controllers"]["dsftsc_feso"]["driven_by"][1]["from_cycle"], 20);
+  experiment::Score alone{"pid", {{"rmse_deg", 0.004}}, {}};
+  experiment::write_metrics_json(file, "sine", {alone});
+  std::ifstream again(file);
+  EXPECT_FALSE(nlohmann::json::parse(again)["controllers"]["pid"].contains("driven_by"));
 }
 
 TEST(EnumNames, EveryEnumeratorHasBothNamesAndParsesBack) {

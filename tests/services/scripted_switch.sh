@@ -14,6 +14,9 @@ echo "switches: $(json "$status" 'd["switches"]')"
 [ "$(json "$scratch/switched/metrics.json" 'd["controllers"]["dsftsc_feso"]["fault_time_s"]')" = -1 ] || fail "fault"
 [ "$(json "$status" '[(s["cycle"], s["to"]) for s in d["switches"]]')" = "[(3600, 'dsc'), (5000, 'dsftsc_feso')]" ] ||
   fail "switches not at the scripted cycles"
+# metrics.json says the figures under dsftsc_feso are three controllers' runs.
+[ "$(json "$scratch/switched/metrics.json" '[(s["from_cycle"], s["controller"]) for s in d["controllers"]["dsftsc_feso"]["driven_by"]]')" = "[(0, 'dsftsc_feso'), (3600, 'dsc'), (5000, 'dsftsc_feso')]" ] ||
+  fail "metrics.json does not say who drove the switched run"
 python3 -c "import sys; sys.exit(0 if float('$switched') <= 2 * float('$plain') else 1)" ||
   fail "switched max error $switched > 2 x $plain"
 echo "PASS"
