@@ -19,3 +19,4 @@ target_compile_definitions(servo_dds PRIVATE
 
 install(FILES ${SERVO_CONFIG_DIR}/dds/loopback_profile.xml DESTINATION share/servo/dds)
 install(FILES ${SERVO_CONFIG_DIR}/dds/lan_profile.xml DESTINATION share/servo/dds)
+install(FILES ${SERVO_CONFIG_DIR}/dds/tools_profile.xml DESTINATION share/servo/dds)

@@ -13,6 +13,7 @@ add_executable(servo_dds_tests
 target_link_libraries(servo_dds_tests PRIVATE servo_dds GTest::gtest_main servo_warnings)
 target_compile_definitions(servo_dds_tests PRIVATE
   SERVO_TEST_PROFILE="${SERVO_CONFIG_DIR}/dds/loopback_profile.xml"
+  SERVO_TOOLS_PROFILE="${SERVO_CONFIG_DIR}/dds/tools_profile.xml"
   SERVO_TEST_PEER="$<TARGET_FILE:servo-dds-test-peer>")
 add_dependencies(servo_dds_tests servo-dds-test-peer)
 gtest_discover_tests(servo_dds_tests PROPERTIES TIMEOUT 60 LABELS dds)

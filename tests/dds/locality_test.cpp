@@ -1,5 +1,6 @@
 #include <cstdint>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -106,6 +107,32 @@ TEST(Locality, ParticipantQosHoldsNoMulticast) {  // domain 121
   EXPECT_EQ(find_locality_violation(qos), "");
   EXPECT_TRUE(qos.wire_protocol().builtin.metatrafficMulticastLocatorList.empty());
   EXPECT_TRUE(qos.wire_protocol().default_multicast_locator_list.empty());
+}
+
+TEST(Locality, ToolsProfileIsTheDefaultAndListensOnLoopbackUdpOnly) {  // domain 122
+  // config/dds/tools_profile.xml, for other programs' participants beside the
+  // services: its default profile must keep them off shared memory (a normal
+  // reader holding a port's lock stalls the control path's writers).
+  const std::string file = SERVO_TOOLS_PROFILE;
+  std::ifstream in(file);
+  ASSERT_TRUE(in) << file;
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find(R"(profile_name="servo_tool" is_default_profile="true")"), std::string::npos)
+      << file << " does not make servo_tool the default participant profile";
+
+  auto options = options_for(122, "tool");
+  options.profile_file = file;
+  options.profile_name = "servo_tool";
+  Participant participant(options);  // refused unless every locator stays local
+  EXPECT_EQ(find_locality_violation(participant.native().get_qos()), "");
+  Reader<RigState> reader(participant, topics::kRigState);
+  eprosima::fastdds::rtps::LocatorList listening;
+  reader.native().get_listening_locators(listening);
+  ASSERT_FALSE(listening.empty());
+  for (const auto& locator : listening) {
+    EXPECT_EQ(locator.kind, LOCATOR_KIND_UDPv4) << locator;
+    EXPECT_TRUE(is_local_unicast(locator)) << locator;
+  }
 }
 
 }  // namespace
