@@ -7,14 +7,19 @@ the fault matrix runs it); past cycle 1500 a watcher (fault_probe) reads it
 for a window, then READERS more fault_probe subscribers join at once (each a
 new participant reading RigState, SupervisorStatus, DriveCommand, the
 estimate and every output) and the watcher reads a second window of the same
-length. Per window, from the RigStates the watcher received: how far the rig's
+length, and a third with the readers still reading (the join's cost or every
+cycle's). Per window, from the RigStates the watcher received: how far the rig's
 cycle advanced against the wall clock (1000 cycles a second when nothing
 stalls it), the rig's own count of late commands (RigState.deadline_misses),
 the worst release-to-command latency it reported, and the supervisor's state
-at the end of the window.
+at the end of the window; then what the path logged in the windows
+(switches, FAULTs, the drive's latched stops). The watcher runs at the
+shipped watcher_priority (SCHED_FIFO 10): on the normal scheduler it is
+starved by the readers, and its receipt times then measure it, not the rig.
 
   python3 bench/faults/readers_join.py [--readers N] [--window S] [--runs N]
-      [--build DIR] [--composition processes|node|both]
+      [--build DIR] [--composition processes|node|both] [--reader-fifo PRIO]
+      [--watcher-fifo PRIO] [--reader-transport shm|udp] [--system FILE]
 
 A benchmark, not a test: the figures are this machine's. Only processes it
 started are ended, by PID.
@@ -51,11 +56,12 @@ def read_rows(path):
 
 
 class Run:
-    def __init__(self, composition, build):
+    def __init__(self, composition, build, watcher_fifo, system=None):
         self.composition = composition
+        self.watcher_fifo = watcher_fifo
         self.bin = os.path.join(build, "bin")
         self.scratch = tempfile.mkdtemp(prefix=f"servo-readers-join-{composition}.")
-        self.system = NODE_SYSTEM if composition == "node" else PROCESS_SYSTEM
+        self.system = system or (NODE_SYSTEM if composition == "node" else PROCESS_SYSTEM)
         self.watcher_csv = os.path.join(self.scratch, "watcher.csv")
         self.procs = []
 
@@ -67,13 +73,18 @@ class Run:
         self.start(name, [os.path.join(self.bin, program), "--system", self.system,
                           "--experiment", EXPERIMENT, *extra])
 
-    def probe(self, name, csv):
-        self.start(name, [os.path.join(self.bin, "fault_probe"), self.system, csv])
+    def probe(self, name, csv, fifo=0, transport="shm"):
+        # fifo > 0: the probe under SCHED_FIFO at that priority (chrt), as a
+        # tool that is given a watcher's priority. transport "udp": the
+        # operator tools' profile (servoctl's), no shared memory.
+        prefix = ["chrt", "-f", str(fifo)] if fifo > 0 else []
+        self.start(name, prefix + [os.path.join(self.bin, "fault_probe"), self.system, csv,
+                                   "--transport", transport])
 
     def start_system(self):
         # The order of the fault matrix: listeners first, the rig (or the
         # node, whose clock is its own) last.
-        self.probe("watcher", self.watcher_csv)
+        self.probe("watcher", self.watcher_csv, self.watcher_fifo)
         if self.composition == "node":
             self.service("node", "servo-node", "--id", "dsftsc_feso")
             return
@@ -95,6 +106,27 @@ class Run:
                 return
             time.sleep(0.1)
         raise RuntimeError(f"not RUNNING past cycle 1500 within {seconds} s ({self.scratch})")
+
+    def events(self, until_ns):
+        """What the path logged before until_ns (not the shutdown's): the
+        supervisor's switches and FAULTs, the drive's latched stops (a stall
+        the rig's rate can hide)."""
+        found = []
+        for name in ("supervisor", "rig", "node"):
+            try:
+                with open(os.path.join(self.scratch, name + ".log")) as f:
+                    for line in f:
+                        if "switch at cycle" not in line and "FAULT at cycle" not in line and \
+                                "safe stop latched" not in line:
+                            continue
+                        # spdlog's "[YYYY-mm-dd HH:MM:SS.mmm]", local time.
+                        stamp = line[1:24]
+                        at = time.mktime(time.strptime(stamp[:19], "%Y-%m-%d %H:%M:%S"))
+                        if (at + float(stamp[19:])) * 1e9 < until_ns:
+                            found.append(line.split("] ", 2)[-1].strip())
+            except FileNotFoundError:
+                pass
+        return found
 
     def stop(self):
         for p in reversed(self.procs):
@@ -124,9 +156,9 @@ def window(rows, begin_ns, end_ns):
     }
 
 
-def measure(composition, readers, seconds, build):
-    run = Run(composition, build)
-    joiners = []
+def measure(composition, readers, seconds, build, reader_fifo, reader_transport, watcher_fifo,
+            system):
+    run = Run(composition, build, watcher_fifo, system)
     run.start_system()
     try:
         run.wait_running()
@@ -134,12 +166,16 @@ def measure(composition, readers, seconds, build):
         time.sleep(seconds)
         joined = time.time_ns()
         for i in range(readers):
-            run.probe(f"reader{i}", os.path.join(run.scratch, f"reader{i}.csv"))
-            joiners.append(run.procs[-1])
+            run.probe(f"reader{i}", os.path.join(run.scratch, f"reader{i}.csv"), reader_fifo,
+                      reader_transport)
         time.sleep(seconds)
         after = time.time_ns()
+        # The readers stay: is their cost the join's, or every cycle's?
+        time.sleep(seconds)
+        settled = time.time_ns()
         rows = read_rows(run.watcher_csv)
-        return window(rows, before, joined), window(rows, joined, after)
+        return (window(rows, before, joined), window(rows, joined, after),
+                window(rows, after, settled), run.events(settled))
     finally:
         run.stop()
 
@@ -159,12 +195,24 @@ def main():
     parser.add_argument("--runs", type=int, default=2)
     parser.add_argument("--build", default=os.path.join(ROOT, "build"))
     parser.add_argument("--composition", choices=["processes", "node", "both"], default="both")
+    parser.add_argument("--reader-fifo", type=int, default=0,
+                        help="SCHED_FIFO priority of the joining readers (0: normal scheduler)")
+    parser.add_argument("--watcher-fifo", type=int, default=10,
+                        help="SCHED_FIFO priority of the watcher that measures (the shipped "
+                        "watcher_priority; 0: normal scheduler, starved as the readers are)")
+    parser.add_argument("--system", help="the system file (default: the fault matrix's "
+                        "real-time one, or sim_node_realtime for the node)")
+    parser.add_argument("--reader-transport", choices=["shm", "udp"], default="shm",
+                        help="the joining readers' profile: the services' (shared memory) or "
+                        "the operator tools' (UDPv4 on loopback)")
     args = parser.parse_args()
     if not os.access(os.path.join(args.build, "bin", "fault_probe"), os.X_OK):
         sys.exit(f"no {args.build}/bin/fault_probe: build first")
     os.environ.setdefault("SERVO_DDS_DOMAIN", "225")
     compositions = ["processes", "node"] if args.composition == "both" else [args.composition]
-    print(f"{args.readers} readers joining a real-time run, {args.window:.0f} s windows, "
+    scheduler = f"SCHED_FIFO {args.reader_fifo}" if args.reader_fifo > 0 else "normal scheduler"
+    print(f"{args.readers} readers ({scheduler}, {args.reader_transport}) joining a real-time run, "
+          f"{args.window:.0f} s windows, "
           f"{time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}, load average "
           f"{os.getloadavg()[0]:.2f}")
     print()
@@ -174,13 +222,20 @@ def main():
     for n in range(args.runs):
         for composition in compositions:
             try:
-                quiet, joining = measure(composition, args.readers, args.window, args.build)
+                quiet, joining, joined, events = measure(composition, args.readers, args.window,
+                                                 args.build, args.reader_fifo,
+                                                 args.reader_transport, args.watcher_fifo,
+                                                 args.system)
             except RuntimeError as e:
                 print(f"| {composition} | run {n + 1} | {e} | | | | |", flush=True)
                 continue
             print(row(composition, f"run {n + 1}, before", quiet, args.window))
             print(row(composition, f"run {n + 1}, {args.readers} readers joining", joining,
+                      args.window))
+            print(row(composition, f"run {n + 1}, the {args.readers} readers joined", joined,
                       args.window), flush=True)
+            for event in events:
+                print(f"| | run {n + 1}: {event} | | | | | |", flush=True)
 
 
 if __name__ == "__main__":

@@ -64,6 +64,11 @@ int main(int argc, char** argv) {
                "fault_probe"};
   app.add_option("system", system_file, "the system file")->type_name("SYSTEM.yaml")->required();
   app.add_option("out", out_file, "the CSV written")->type_name("OUT.csv")->required();
+  std::string transport = "shm";
+  app.add_option("--transport", transport,
+                 "shm: the services' profile (shared memory, as servo-recorder); udp: the "
+                 "operator tools' profile (UDPv4 on loopback only, as servoctl)")
+      ->check(CLI::IsMember({"shm", "udp"}));
   service::parse_or_exit(app, argc, argv);
   runtime::install_stop_signal_handlers();
   const service::SystemConfig system = service::load_system(system_file);
@@ -76,7 +81,8 @@ int main(int argc, char** argv) {
   // does before a run (no peer of the case is alive then).
   if (const char* clean = std::getenv("FAULT_PROBE_CLEAN_SHM"); clean && *clean == '1')
     dds::clean_stale_shm_segments_once();
-  dds::Participant participant(service::participant_options(system, "recorder", "fault_probe"));
+  dds::Participant participant(service::participant_options(
+      system, transport == "udp" ? "operator" : "recorder", "fault_probe"));
   const dds::EndpointQos qos = service::bus_qos(system.mode, 64);
   dds::Reader<RigState> rig(participant, dds::topics::kRigState, qos);
   dds::Reader<SupervisorStatus> status(participant, dds::topics::kSupervisorStatus, qos);
