@@ -130,6 +130,9 @@ PY
 wait_exit "$node_pid" 60 || fail "the node did not finish the experiment"
 wait "$node_pid" || fail "servo-node exited non-zero"
 grep "deadline misses in" "$scratch/node.log"
+# What the publisher thread could not publish in time is dropped and counted,
+# never waited for: the count is part of the node's last word.
+grep "cycles dropped from the topics" "$scratch/node.log" || fail "the node reported no drop count"
 kill -TERM "$recorder"
 wait_exit "$recorder" 20 || fail "the recorder did not stop"
 wait "$recorder" || fail "servo-recorder exited non-zero"
