@@ -6,8 +6,7 @@
 //
 //   const service::ServiceFiles<service::ObserverServiceConfig> kFiles{
 //       "servo-observer", kAbout, false,
-//       [](const service::SystemConfig& s, const service::ServiceArgs&) {
-//         return s.observer_config; },
+//       service::system_file<&service::SystemConfig::observer_config>,
 //       service::load_observer_service_config};
 //   return service::run_service_main(argc, argv, kFiles, service::derive_nothing,
 //       [](const service::ServiceArgs& args, const auto& config, service::Nothing) {...});
@@ -32,6 +31,13 @@ struct ServiceFiles {
   std::string (*own_file)(const SystemConfig&, const ServiceArgs&);
   OwnConfig (*load_own)(const std::string&);
 };
+
+// own_file of a service whose file is one field of the system file, e.g.
+// system_file<&SystemConfig::observer_config>.
+template <std::string SystemConfig::*Field>
+std::string system_file(const SystemConfig& system, const ServiceArgs&) {
+  return system.*Field;
+}
 
 // For a service that derives nothing from its configuration.
 struct Nothing {};

@@ -25,16 +25,18 @@
 
 namespace {
 
+// The --help text.
+constexpr const char* kAbout =
+    R"(usage: servo-controller --system SYSTEM.yaml --experiment EXPERIMENT.yaml --id ID
+                        [--config CONTROLLER.yaml]
+One controller instance of the experiment's controller set (dsftsc_feso, dsftsc, dsc,
+pid, ...). Reads servo/rig/state, servo/reference, servo/observer/estimate (of the
+previous cycle) and servo/supervisor/status; publishes servo::ControllerOutput on
+servo/controller/ID/output every cycle. When the supervisor makes it the active
+controller it seeds itself from the measured state and the last applied current.
+)";
 const servo::service::ServiceFiles<servo::service::ControllerServiceConfig> kFiles{
-    "servo-controller",
-    "usage: servo-controller --system SYSTEM.yaml --experiment EXPERIMENT.yaml --id ID\n"
-    "                        [--config CONTROLLER.yaml]\n"
-    "One controller instance of the experiment's controller set (dsftsc_feso, dsftsc, dsc,\n"
-    "pid, ...). Reads servo/rig/state, servo/reference, servo/observer/estimate (of the\n"
-    "previous cycle) and servo/supervisor/status; publishes servo::ControllerOutput on\n"
-    "servo/controller/ID/output every cycle. When the supervisor makes it the active\n"
-    "controller it seeds itself from the measured state and the last applied current.\n",
-    true,
+    "servo-controller", kAbout, true,
     [](const servo::service::SystemConfig& s, const servo::service::ServiceArgs& args) {
       return s.controller_config_for(args.id);
     },

@@ -19,16 +19,15 @@
 namespace {
 
 constexpr const char* kProgram = "servo-observer";
+// The --help text.
+constexpr const char* kAbout =
+    R"(usage: servo-observer --system SYSTEM.yaml --experiment EXPERIMENT.yaml [--config OBSERVER.yaml]
+The FESO (eq. 8 of the paper) on servo/rig/state: publishes servo::DisturbanceEstimate
+(z1..z5 and the compensation current -z5/b0) on servo/observer/estimate every cycle.
+)";
 const servo::service::ServiceFiles<servo::service::ObserverServiceConfig> kFiles{
-    kProgram,
-    "usage: servo-observer --system SYSTEM.yaml --experiment EXPERIMENT.yaml [--config "
-    "OBSERVER.yaml]\n"
-    "The FESO (eq. 8 of the paper) on servo/rig/state: publishes servo::DisturbanceEstimate\n"
-    "(z1..z5 and the compensation current -z5/b0) on servo/observer/estimate every cycle.\n",
-    false,
-    [](const servo::service::SystemConfig& s, const servo::service::ServiceArgs&) {
-      return s.observer_config;
-    },
+    kProgram, kAbout, false,
+    servo::service::system_file<&servo::service::SystemConfig::observer_config>,
     servo::service::load_observer_service_config};
 
 }  // namespace

@@ -32,19 +32,19 @@
 namespace {
 
 constexpr const char* kProgram = "servo-supervisor";
+// The --help text.
+constexpr const char* kAbout =
+    R"(usage: servo-supervisor --system SYSTEM.yaml --experiment EXPERIMENT.yaml --id START_ID
+                        [--config SUPERVISOR.yaml]
+Publishes servo::Reference (from the experiment) on servo/reference, takes every
+controller's servo::ControllerOutput, applies the active one within the limits and
+publishes servo::DriveCommand on servo/rig/command and servo::SupervisorStatus on
+servo/supervisor/status every cycle. States IDLE, ARMED, RUNNING, FAULT; operator
+commands on servo/operator/command (servoctl). --id names the controller that starts.
+)";
 const servo::service::ServiceFiles<servo::service::SupervisorServiceConfig> kFiles{
-    kProgram,
-    "usage: servo-supervisor --system SYSTEM.yaml --experiment EXPERIMENT.yaml --id START_ID\n"
-    "                        [--config SUPERVISOR.yaml]\n"
-    "Publishes servo::Reference (from the experiment) on servo/reference, takes every\n"
-    "controller's servo::ControllerOutput, applies the active one within the limits and\n"
-    "publishes servo::DriveCommand on servo/rig/command and servo::SupervisorStatus on\n"
-    "servo/supervisor/status every cycle. States IDLE, ARMED, RUNNING, FAULT; operator\n"
-    "commands on servo/operator/command (servoctl). --id names the controller that starts.\n",
-    true,
-    [](const servo::service::SystemConfig& s, const servo::service::ServiceArgs&) {
-      return s.supervisor_config;
-    },
+    kProgram, kAbout, true,
+    servo::service::system_file<&servo::service::SystemConfig::supervisor_config>,
     servo::service::load_supervisor_service_config};
 
 // Refused while the configuration is still being loaded (exit 2).
