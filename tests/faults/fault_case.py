@@ -290,6 +290,9 @@ def check_shared_memory(case):
 # makes a live process lost: another outcome, from the transport. Such a
 # case is run once more, and says so; the configured waits never part two
 # statuses by more than 0.45 s (measured), so 0.9 s is unambiguous.
+# The matrix's lockstep system now runs on UDPv4 alone, as sim_lockstep does,
+# where no port is shared (no stall in 36 kills); the rerun stays for a
+# lockstep system on shared memory.
 STALL_MS = 900
 
 

@@ -46,6 +46,17 @@ TEST(SystemConfig, ShippedLockstepSystemLoads) {
   EXPECT_EQ(s.controllers.size(), 4u);
 }
 
+TEST(SystemConfig, ShippedPerProcessLockstepSystemsRunOnUdpAloneRealTimeOnSharedMemoryToo) {
+  // A kill inside a shared-memory port's lock stalls the survivors' writes
+  // 1-3 s, which lockstep's timeouts declare a loss (README, "A reader
+  // killed inside its port's lock").
+  for (const char* name :
+       {"sim_lockstep.yaml", "can_sim_lockstep.yaml", "sim_lockstep_secure.yaml"})
+    EXPECT_EQ(load_system(kSystems + name).dds_profile_name, "servo_loopback_udp") << name;
+  for (const char* name : {"sim_realtime.yaml", "can_sim_realtime.yaml"})
+    EXPECT_EQ(load_system(kSystems + name).dds_profile_name, "servo_loopback") << name;
+}
+
 void expect_refused(const std::string& block, const std::string& key) {
   const test_support::TempDir dir("servo-system-config");
   const std::string path = realtime_system_with(dir, block);

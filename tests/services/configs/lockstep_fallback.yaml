@@ -10,5 +10,7 @@ services:
   controller: ../../../config/services/controller.yaml
   supervisor: ../../../config/services/supervisor.yaml
 dds_profile: ../../../config/dds/loopback_profile.xml
+# As sim_lockstep: UDPv4 alone (a kill inside a shared-memory lock stalls peers).
+dds_profile_name: servo_loopback_udp
 startup_timeout_s: 20
 lockstep_timeout_s: 0.2

@@ -11,5 +11,7 @@ services:
   controller_overrides:
     dsftsc_feso: huge_current_controller.yaml
 dds_profile: ../../../config/dds/loopback_profile.xml
+# As sim_lockstep: UDPv4 alone (a kill inside a shared-memory lock stalls peers).
+dds_profile_name: servo_loopback_udp
 startup_timeout_s: 20
 lockstep_timeout_s: 5
