@@ -1,4 +1,5 @@
-# The fault matrix (issue 13): each victim, SIGKILLed or frozen 2 s, in real
+# The fault matrix (issue 13): each victim, SIGKILLed or frozen 2 s (and
+# "readers": 10 servoctl readers joining, nothing killed), in real
 # time and in lockstep; the declared outcome, the periods to it, the current,
 # the speed, and every survivor exiting 0 on SIGTERM. Domains 220-229 (one a
 # mode); the cases of a mode run one after another (RUN_SERIAL): they share
@@ -7,7 +8,7 @@ add_executable(fault_probe fault_probe.cpp)
 target_link_libraries(fault_probe PRIVATE servo_service servo_warnings)
 
 set(fault_victims observer supervisor rig active restart_active fallback recorder stop_supervisor
-    stop_rig)
+    stop_rig readers)
 foreach(mode realtime lockstep)
   if(mode STREQUAL realtime)
     set(domain 220)

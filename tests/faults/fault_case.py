@@ -7,6 +7,7 @@ the motor went; then SIGTERM every survivor and check each exits 0.
     fault_case.py VICTIM MODE      VICTIM: observer supervisor rig active
                                    fallback recorder stop_supervisor stop_rig
                                    restart_active (SIGKILL, started again at once)
+                                   readers (no fault: 10 servoctl echo readers join)
                                    MODE: realtime lockstep
 
 Bounds come from the configuration (watchdog_periods, command_timeout_periods,
@@ -198,6 +199,58 @@ def rejoin(case, column, what):
     return f"; restarted, {what} again at cycle {back[2]}"
 
 
+READERS = 10
+
+
+def join_readers(case):
+    """READERS `servoctl echo servo/rig/state` at once, each a new participant
+    on the operator tools' profile (UDPv4 on loopback), as people watching a
+    run start them; each must receive, then they read 2 s more and are
+    stopped (exit 0). Issue 13: a reader that joins never stalls a control
+    thread."""
+    # Each reader's samples go to its log (start() sends stdout there).
+    outs = [os.path.join(case.scratch, f"reader{i}.log") for i in range(READERS)]
+    for i in range(READERS):
+        case.start(f"reader{i}", [os.path.join(BIN, "servoctl"), "--system", case.system,
+                                  "--discovery-timeout", "15", "echo", "servo/rig/state"])
+
+    def received():
+        got = 0
+        for o in outs:
+            with open(o) as f:
+                got += any(line.startswith("cycle=") for line in f)
+        return got
+
+    deadline = time.monotonic() + 30
+    while received() < READERS:
+        if time.monotonic() > deadline:
+            fail(f"not every reader received within 30 s: {received()} of {READERS}")
+        time.sleep(0.1)
+    time.sleep(2.0)
+    for i in range(READERS):
+        p = case.procs.pop(f"reader{i}")
+        p.terminate()
+        try:
+            rc = p.wait(timeout=20)
+        except subprocess.TimeoutExpired:
+            p.kill()
+            p.wait()
+            fail(f"reader{i} hung after SIGTERM")
+        if rc != 0:
+            fail(f"reader{i} exited {rc} on SIGTERM")
+    return f"{READERS} servoctl echo readers joined, read 2 s, stopped"
+
+
+def logged_events(case):
+    """The path's switches, FAULTs and the drive's latched stops, as logged."""
+    found = []
+    for name in ("supervisor", "rig"):
+        with open(os.path.join(case.scratch, name + ".log")) as f:
+            found += [line.strip() for line in f if "switch at cycle" in line
+                      or "FAULT at cycle" in line or "safe stop latched" in line]
+    return found
+
+
 def switch_cause(case):
     """The cause the supervisor logged for its first switch ("switch at
     cycle K: A -> B (CAUSE)")."""
@@ -344,9 +397,12 @@ def run(case, N, T, Q):
         lambda r: any(int(s[3]) == RUNNING and int(s[2]) >= 1500 for s in r["S"]), 90,
         "RUNNING past cycle 1500")
     name = case.victim_name()
-    proc = case.procs[name]
+    proc = case.procs.get(name)
     case.injected_at = max(int(s[2]) for s in case.read()["S"])
-    if victim.startswith("stop_"):
+    if victim == "readers":
+        injected = case.read()
+        action = join_readers(case)
+    elif victim.startswith("stop_"):
         proc.send_signal(signal.SIGSTOP)
         time.sleep(2.0)
         injected = case.read()
@@ -456,6 +512,25 @@ def run(case, N, T, Q):
         if any(int(s[3]) != RUNNING or s[4] != "dsftsc_feso" for s in after):
             fail("the recorder's death changed the state or the controller")
         outcome, periods, bound = "no effect, RUNNING", 0, 0
+    elif victim == "readers":
+        # A control thread held for the watchdog's periods would show as a
+        # switch or a FAULT (the supervisor's own cycle gap, a lost rig, a
+        # lost controller or observer), a drive's stop as its latch.
+        last = last_cycle(injected, "S")
+        rows = case.read()
+        after = [s for s in rows["S"] if int(s[2]) > last]
+        if len(after) < 100:
+            fail(f"only {len(after)} statuses after the readers joined")
+        held = [s for s in after if int(s[3]) != RUNNING or s[4] != "dsftsc_feso"]
+        if held:
+            fail(f"the readers' join changed the state or the controller: {held[0]}")
+        logged = logged_events(case)
+        if logged:
+            fail(f"the path logged while the readers joined: {logged[0]}")
+        r = [x for x in rows["R"] if int(x[2]) > last]
+        late = int(r[-1][7]) - int(r[0][7]) if len(r) > 1 else 0
+        outcome, periods, bound = (f"no effect, RUNNING ({late} late commands in cycles "
+                                   f"{r[0][2] if r else '-'}-{r[-1][2] if r else '-'})"), 0, 0
     elif victim in ("supervisor", "stop_supervisor"):
         last = last_cycle(injected, "C")
         rows = case.wait_until(
@@ -532,6 +607,8 @@ def run(case, N, T, Q):
 
 
 def action_of(victim):
+    if victim == "readers":
+        return f"{READERS} readers join"
     if victim == "restart_active":
         return "SIGKILL, started again at once"
     return "SIGSTOP 2 s" if victim.startswith("stop_") else "SIGKILL"

@@ -61,9 +61,8 @@ ctl status > "$scratch/after" || fail "status after the stall"
 after_s=$(date +%s.%N)
 # Ten readers joining at once, each a new participant (issue 13: a tool that
 # joins never stalls a control thread): the cycle writes to no DDS entity,
-# so their discovery and matching cannot hold it. The same join holds the
-# per-process composition's loops for two thirds of the time
-# (bench/faults/readers_join.py).
+# so their discovery and matching cannot hold it. For the per-process
+# composition see faults.readers.realtime and bench/faults/readers_join.py.
 joiners=()
 for _ in $(seq 1 10); do
   "$SERVO_BIN/servoctl" --system "$system" --discovery-timeout 15 echo servo/rig/state \
