@@ -247,9 +247,10 @@ int run_supervisor(int argc, char** argv) {
           }
           process.heartbeat().note_waiting();
           // Before the rig's clock runs there is no cycle to miss: real time
-          // shakes hands on cycle 0, then the rig's periodic loop starts (slowly,
-          // the first time). After the experiment's last cycle the rig has
-          // stopped: silence is the end of the run, not a fault for the watchdog.
+          // shakes hands on cycle 0 (and on the handshake cycles after it,
+          // each within a period or so), then the rig's periodic loop starts.
+          // After the experiment's last cycle the rig has stopped: silence is
+          // the end of the run, not a fault for the watchdog.
           const bool clock_running = sequence.started() && (lockstep || sequence.last() >= 1);
           if (!clock_running || sequence.on_silence() >= last_cycle) continue;
           if (steady_clock::now() - silent_since < budget) continue;
