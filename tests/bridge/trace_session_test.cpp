@@ -225,9 +225,9 @@ TEST(TraceSession, RecordAllocatesNothing) {
   ASSERT_TRUE(recorder.start());
   record_cycle(session, 0);  // warm up: the codecs' PubSubType instances
   recorder.pump();
-  const long before = testing::allocations();
+  const long before = servo::test::allocations();
   for (std::uint64_t k = 1; k < 200; ++k) record_cycle(session, k);
-  const long allocations = testing::allocations() - before;
+  const long allocations = servo::test::allocations() - before;
   EXPECT_EQ(allocations, 0);
   EXPECT_TRUE(recorder.close());
   EXPECT_EQ(recorder.counters().droppedTotal(), 0u);

@@ -1,10 +1,8 @@
 # The components each service runs a cycle with, alone and composed as
 # servo-node composes them: cycle inputs in, outputs checked, no DDS.
 file(GLOB component_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-add_executable(component_tests ${component_tests}
-  ${CMAKE_CURRENT_SOURCE_DIR}/../supervision/allocation_counter.cpp)
-target_include_directories(component_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../supervision)
+add_executable(component_tests ${component_tests})
 target_link_libraries(component_tests PRIVATE servo_components servo_service servo_experiment
-  GTest::gtest_main servo_warnings)
+  servo_allocation_counter GTest::gtest_main servo_warnings)
 target_compile_definitions(component_tests PRIVATE SERVO_CONFIG_DIR="${SERVO_CONFIG_DIR}")
 gtest_discover_tests(component_tests DISCOVERY_TIMEOUT 30 PROPERTIES LABELS components)

@@ -2,37 +2,15 @@
 // steps of the loop (drake's LimitMalloc pattern).
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
+#include "allocation_counter.h"
 #include "control/quick_stop.h"
 #include "experiment/closed_loop_run.h"
 #include "experiment/experiment_config.h"
 
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-
 namespace servo::experiment {
 namespace {
 
-class AllocationCount {
- public:
-  AllocationCount() : start_(g_allocations.load()) {}
-  long count() const { return g_allocations.load() - start_; }
-
- private:
-  long start_;
-};
+using test::AllocationCount;
 
 TEST(NoAllocation, EveryStepOfEveryControllerAllocatesNothing) {
   const ExperimentConfig e =

@@ -1,5 +1,6 @@
-// Replaces the global operator new/delete in its own translation unit, where no inlined
-// standard-library code sees both the replacement and malloc/free (-Wmismatched-new-delete).
+// The one operator new counter of the no-allocation tests. It replaces the global
+// operator new/delete in its own translation unit, where no inlined standard-library code
+// sees both the replacement and malloc/free (-Wmismatched-new-delete).
 #include "allocation_counter.h"
 
 #include <atomic>
@@ -18,8 +19,8 @@ void* operator new(std::size_t n) {
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
-namespace servo::bridge::testing {
+namespace servo::test {
 
 long allocations() { return g_allocations.load(); }
 
-}  // namespace servo::bridge::testing
+}  // namespace servo::test
