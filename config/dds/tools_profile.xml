@@ -9,11 +9,14 @@
   Not shared memory, on purpose. A writer pushing to a reader's shared-memory
   port takes that port's interprocess lock; a reader on the normal scheduler
   can be preempted holding it while the SCHED_FIFO control threads run on
-  both cores, and the per-process control path then waits for the tool. With
-  10 such readers joining a real-time run (bench/faults/readers_join.py) a
-  control thread was held 20-314 periods (a switch or a FAULT) in 4 of 14
-  runs; over UDPv4, in 0 of 11. A tool that must use shared memory runs at the
-  system's watcher_priority (SCHED_FIFO), as servo-recorder does.
+  both cores, and the writers then wait for the tool. With 10 such readers
+  joining a real-time run of a per-process system on shared memory
+  (bench/faults/readers_join.py) a control thread was held 20-314 periods (a
+  switch or a FAULT) in 4 of 14 runs; over UDPv4, in 0 of 11. The shipped
+  per-process systems now run on UDPv4 alone; servo-node's publisher thread
+  still uses shared memory, where a held write costs dropped samples. A tool
+  that must use shared memory runs at the system's watcher_priority
+  (SCHED_FIFO), as servo-recorder does.
 
   The profile names differ from loopback_profile.xml's, so a service started
   with this variable set still runs on its own named profile.

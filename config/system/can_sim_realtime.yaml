@@ -12,6 +12,15 @@ services:
   controller: ../services/controller.yaml
   supervisor: ../services/supervisor_realtime.yaml
 dds_profile: ../dds/loopback_profile.xml
+# UDPv4 alone (loopback_profile.xml's servo_loopback_udp), as the lockstep
+# systems. With shared memory a writer pushing into a reader's port takes
+# that port's interprocess lock: a reader preempted (a tool on the normal
+# scheduler) or killed while it holds it holds the control threads' writes,
+# for as long as it is off the CPU or for 1 s. A switch or FAULT in 4 of 14
+# runs with 10 shared-memory readers joining, 0 of 5 with the path on UDPv4;
+# the 10 s sine: 0 misses on both, the same latencies (README, "Monitoring
+# readers joining").
+dds_profile_name: servo_loopback_udp
 startup_timeout_s: 20
 lockstep_timeout_s: 5
 realtime:

@@ -96,9 +96,10 @@ class Case:
     def start_system(self):
         probe = [PROBE, self.system, self.csv]
         if self.mode == "realtime":
-            # As servo-recorder reads, at watcher_priority: a shared-memory
-            # reader on the normal scheduler can hold the control threads'
-            # writes to its port (README, "Is it the join, or the readers?").
+            # As servo-recorder reads, at watcher_priority: on a system with
+            # shared memory a reader on the normal scheduler can hold the
+            # control threads' writes to its port (README, "Is it the join,
+            # or the readers?").
             probe = ["chrt", "-f", str(int(yaml_value(self.system, "watcher_priority")))] + probe
         self.start("probe", probe)
         self.service("supervisor", "servo-supervisor", "--id", "dsftsc_feso")
@@ -343,9 +344,9 @@ def check_shared_memory(case):
 # makes a live process lost: another outcome, from the transport. Such a
 # case is run once more, and says so; the configured waits never part two
 # statuses by more than 0.45 s (measured), so 0.9 s is unambiguous.
-# The matrix's lockstep system now runs on UDPv4 alone, as sim_lockstep does,
-# where no port is shared (no stall in 36 kills); the rerun stays for a
-# lockstep system on shared memory.
+# The matrix's systems now run on UDPv4 alone, as the shipped per-process
+# ones do, where no port is shared (no stall in 36 lockstep kills); the rerun
+# stays for a lockstep system on shared memory.
 STALL_MS = 900
 
 

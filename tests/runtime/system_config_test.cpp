@@ -46,14 +46,15 @@ TEST(SystemConfig, ShippedLockstepSystemLoads) {
   EXPECT_EQ(s.controllers.size(), 4u);
 }
 
-TEST(SystemConfig, ShippedPerProcessLockstepSystemsRunOnUdpAloneRealTimeOnSharedMemoryToo) {
-  // A kill inside a shared-memory port's lock stalls the survivors' writes
-  // 1-3 s, which lockstep's timeouts declare a loss (README, "A reader
-  // killed inside its port's lock").
-  for (const char* name :
-       {"sim_lockstep.yaml", "can_sim_lockstep.yaml", "sim_lockstep_secure.yaml"})
+TEST(SystemConfig, ShippedPerProcessSystemsRunOnUdpAloneTheNodesOnSharedMemoryToo) {
+  // A reader killed or preempted inside a shared-memory port's lock holds
+  // the writers to that port: on a per-process system those are the control
+  // threads (README, "A reader killed inside its port's lock"); servo-node's
+  // cycle writes to no DDS entity.
+  for (const char* name : {"sim_lockstep.yaml", "can_sim_lockstep.yaml", "sim_lockstep_secure.yaml",
+                           "sim_realtime.yaml", "can_sim_realtime.yaml"})
     EXPECT_EQ(load_system(kSystems + name).dds_profile_name, "servo_loopback_udp") << name;
-  for (const char* name : {"sim_realtime.yaml", "can_sim_realtime.yaml"})
+  for (const char* name : {"sim_node_lockstep.yaml", "sim_node_realtime.yaml"})
     EXPECT_EQ(load_system(kSystems + name).dds_profile_name, "servo_loopback") << name;
 }
 

@@ -11,6 +11,8 @@ services:
   controller: ../../../config/services/controller.yaml
   supervisor: supervisor_realtime.yaml
 dds_profile: ../../../config/dds/loopback_profile.xml
+# As sim_realtime: UDPv4 alone (a reader inside a shared-memory lock holds writers).
+dds_profile_name: servo_loopback_udp
 startup_timeout_s: 20
 lockstep_timeout_s: 5
 realtime:
