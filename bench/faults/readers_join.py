@@ -19,7 +19,7 @@ starved by the readers, and its receipt times then measure it, not the rig.
 
   python3 bench/faults/readers_join.py [--readers N] [--window S] [--runs N]
       [--build DIR] [--composition processes|node|both] [--reader-fifo PRIO]
-      [--watcher-fifo PRIO] [--reader-transport shm|udp] [--system FILE]
+      [--watcher-fifo PRIO] [--reader-transport shm|udp|system] [--system FILE]
 
 A benchmark, not a test: the figures are this machine's. Only processes it
 started are ended, by PID.
@@ -73,10 +73,12 @@ class Run:
         self.start(name, [os.path.join(self.bin, program), "--system", self.system,
                           "--experiment", EXPERIMENT, *extra])
 
-    def probe(self, name, csv, fifo=0, transport="shm"):
+    def probe(self, name, csv, fifo=0, transport="system"):
         # fifo > 0: the probe under SCHED_FIFO at that priority (chrt), as a
-        # tool that is given a watcher's priority. transport "udp": the
-        # operator tools' profile (servoctl's), no shared memory.
+        # tool that is given a watcher's priority. transport (fault_probe's
+        # --transport): "system" the system file's profile, as servo-recorder;
+        # "shm" the default profile with shared memory, whatever the system
+        # runs on; "udp" the operator tools' profile (servoctl's).
         prefix = ["chrt", "-f", str(fifo)] if fifo > 0 else []
         self.start(name, prefix + [os.path.join(self.bin, "fault_probe"), self.system, csv,
                                    "--transport", transport])
@@ -202,9 +204,10 @@ def main():
                         "watcher_priority; 0: normal scheduler, starved as the readers are)")
     parser.add_argument("--system", help="the system file (default: the fault matrix's "
                         "real-time one, or sim_node_realtime for the node)")
-    parser.add_argument("--reader-transport", choices=["shm", "udp"], default="shm",
-                        help="the joining readers' profile: the services' (shared memory) or "
-                        "the operator tools' (UDPv4 on loopback)")
+    parser.add_argument("--reader-transport", choices=["shm", "udp", "system"], default="shm",
+                        help="the joining readers' profile: the default one with shared "
+                        "memory (shm), the operator tools' (udp: UDPv4 on loopback), or the "
+                        "system file's (system)")
     args = parser.parse_args()
     if not os.access(os.path.join(args.build, "bin", "fault_probe"), os.X_OK):
         sys.exit(f"no {args.build}/bin/fault_probe: build first")

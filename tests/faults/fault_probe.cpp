@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "dds/participant.h"
+#include "dds/profile.h"
 #include "dds/reader.h"
 #include "dds/shm_cleanup.h"
 #include "dds/topics.h"
@@ -64,11 +65,13 @@ int main(int argc, char** argv) {
                "fault_probe"};
   app.add_option("system", system_file, "the system file")->type_name("SYSTEM.yaml")->required();
   app.add_option("out", out_file, "the CSV written")->type_name("OUT.csv")->required();
-  std::string transport = "shm";
+  std::string transport = "system";
   app.add_option("--transport", transport,
-                 "shm: the services' profile (shared memory, as servo-recorder); udp: the "
-                 "operator tools' profile (UDPv4 on loopback only, as servoctl)")
-      ->check(CLI::IsMember({"shm", "udp"}));
+                 "system (default): the system file's profile, as servo-recorder; shm: the "
+                 "default profile (shared memory and UDPv4), as a tool on it whatever the "
+                 "system runs on; udp: the operator tools' profile (UDPv4 on loopback only, as "
+                 "servoctl)")
+      ->check(CLI::IsMember({"system", "shm", "udp"}));
   service::parse_or_exit(app, argc, argv);
   runtime::install_stop_signal_handlers();
   const service::SystemConfig system = service::load_system(system_file);
@@ -81,8 +84,10 @@ int main(int argc, char** argv) {
   // does before a run (no peer of the case is alive then).
   if (const char* clean = std::getenv("FAULT_PROBE_CLEAN_SHM"); clean && *clean == '1')
     dds::clean_stale_shm_segments_once();
-  dds::Participant participant(service::participant_options(
-      system, transport == "udp" ? "operator" : "recorder", "fault_probe"));
+  dds::ParticipantOptions options = service::participant_options(
+      system, transport == "udp" ? "operator" : "recorder", "fault_probe");
+  if (transport == "shm") options.profile_name = dds::kDefaultProfileName;
+  dds::Participant participant(options);
   const dds::EndpointQos qos = service::bus_qos(system.mode, 64);
   dds::Reader<RigState> rig(participant, dds::topics::kRigState, qos);
   dds::Reader<SupervisorStatus> status(participant, dds::topics::kSupervisorStatus, qos);
