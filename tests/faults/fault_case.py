@@ -166,9 +166,11 @@ class Case:
         if fault:
             print(f"--- first FAULT status: {fault}", file=sys.stderr)
 
-    def stop_survivors(self):
-        """SIGTERM every process still alive; each must exit 0 within 20 s."""
-        survivors = {n: p for n, p in self.procs.items() if p.poll() is None}
+    def stop_survivors(self, names=None):
+        """SIGTERM every process still alive (of NAMES, when given); each must
+        exit 0 within 20 s."""
+        survivors = {n: p for n, p in self.procs.items()
+                     if p.poll() is None and (names is None or n in names)}
         for p in survivors.values():
             p.send_signal(signal.SIGTERM)
         bad = []
@@ -228,17 +230,16 @@ def join_readers(case):
             fail(f"not every reader received within 30 s: {received()} of {READERS}")
         time.sleep(0.1)
     time.sleep(2.0)
-    for i in range(READERS):
-        p = case.procs.pop(f"reader{i}")
-        p.terminate()
-        try:
-            rc = p.wait(timeout=20)
-        except subprocess.TimeoutExpired:
-            p.kill()
-            p.wait()
-            fail(f"reader{i} hung after SIGTERM")
-        if rc != 0:
-            fail(f"reader{i} exited {rc} on SIGTERM")
+    names = [f"reader{i}" for i in range(READERS)]
+    # stop_survivors passes over the dead: a reader gone by itself must have
+    # exited 0, as one stopped must.
+    bad = [f"{n} exited {case.procs[n].returncode} by itself" for n in names
+           if case.procs[n].poll() not in (None, 0)]
+    bad += case.stop_survivors(names)[1]
+    if bad:
+        fail("; ".join(bad))
+    for name in names:
+        del case.procs[name]
     return f"{READERS} servoctl echo readers joined, read 2 s, stopped"
 
 
@@ -250,6 +251,19 @@ def logged_events(case):
             found += [line.strip() for line in f if "switch at cycle" in line
                       or "FAULT at cycle" in line or "safe stop latched" in line]
     return found
+
+
+def unchanged_after(case, last, what):
+    """The statuses after cycle LAST, read now: at least 100, every one
+    RUNNING on dsftsc_feso (WHAT changed nothing)."""
+    rows = case.read()
+    after = [s for s in rows["S"] if int(s[2]) > last]
+    if len(after) < 100:
+        fail(f"only {len(after)} statuses after {what}")
+    changed = [s for s in after if int(s[3]) != RUNNING or s[4] != "dsftsc_feso"]
+    if changed:
+        fail(f"{what} changed the state or the controller: {changed[0]}")
+    return rows
 
 
 def switch_cause(case):
@@ -506,25 +520,14 @@ def run(case, N, T, Q):
     elif victim == "recorder":
         last = last_cycle(injected, "S")
         time.sleep(2.0)
-        rows = case.read()
-        after = [s for s in rows["S"] if int(s[2]) > last]
-        if len(after) < 100:
-            fail(f"only {len(after)} statuses after the recorder's death")
-        if any(int(s[3]) != RUNNING or s[4] != "dsftsc_feso" for s in after):
-            fail("the recorder's death changed the state or the controller")
+        unchanged_after(case, last, "the recorder's death")
         outcome, periods, bound = "no effect, RUNNING", 0, 0
     elif victim == "readers":
         # A control thread held for the watchdog's periods would show as a
         # switch or a FAULT (the supervisor's own cycle gap, a lost rig, a
         # lost controller or observer), a drive's stop as its latch.
         last = last_cycle(injected, "S")
-        rows = case.read()
-        after = [s for s in rows["S"] if int(s[2]) > last]
-        if len(after) < 100:
-            fail(f"only {len(after)} statuses after the readers joined")
-        held = [s for s in after if int(s[3]) != RUNNING or s[4] != "dsftsc_feso"]
-        if held:
-            fail(f"the readers' join changed the state or the controller: {held[0]}")
+        rows = unchanged_after(case, last, "the readers' join")
         logged = logged_events(case)
         if logged:
             fail(f"the path logged while the readers joined: {logged[0]}")
