@@ -232,16 +232,17 @@ int run_supervisor(int argc, char** argv) {
               std::min<steady_clock::duration>(budget, milliseconds(50)), milliseconds(1));
           if (state_reader.wait_take(state, slice)) {
             rig_lost = false;
-            silent_since = steady_clock::now();
             const auto plan = sequence.on_sample(state.cycle());
-            if (plan.drop) continue;
-            for (auto k = plan.missing_from; k < plan.cycle; ++k) step_cycle(k, false);
-            step_cycle(plan.cycle, true);
-            // The rig's next sample answers this command: its silence counts
-            // from here. Counted from its sample, a lockstep wait for a dead
-            // controller's output used up the rig's whole budget, and the rig
-            // was lost 50 ms after that step (faults.restart_active.lockstep:
-            // FAULT "rig sample missing" in the cycle of the fallback).
+            if (!plan.drop) {
+              for (auto k = plan.missing_from; k < plan.cycle; ++k) step_cycle(k, false);
+              step_cycle(plan.cycle, true);
+            }
+            // The rig is alive (a dropped, repeated sample says so too) and its
+            // next sample answers this command: its silence counts from here.
+            // Counted from its sample, a lockstep wait for a dead controller's
+            // output used up the rig's whole budget, and the rig was lost 50 ms
+            // after that step (faults.restart_active.lockstep: FAULT "rig
+            // sample missing" in the cycle of the fallback).
             silent_since = steady_clock::now();
             continue;
           }
