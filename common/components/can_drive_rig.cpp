@@ -256,10 +256,13 @@ RigSample CanDriveRig::begin_cycle() {
               : std::string()));
   // What came while this thread was not running (descheduled, or the whole
   // process frozen) is read before the heartbeat is judged: a master that
-  // stalled must not take its own silence for the drive's.
-  while (bus_->receive(f, std::chrono::nanoseconds(0))) dispatch(f, now());
+  // stalled must not take its own silence for the drive's. The time is taken
+  // before that last read, so a stall inside it (a SIGSTOP lands in a
+  // syscall, and receive sleeps for a frame still on the wire) is after the
+  // moment judged: every frame delivered by then has been read.
   const double t = now();
-  heartbeat_silence_ = t - heartbeat_.last_heartbeat();
+  while (bus_->receive(f, std::chrono::nanoseconds(0))) dispatch(f, now());
+  heartbeat_silence_ = std::max(0.0, t - heartbeat_.last_heartbeat());
   heartbeat_lost_ = heartbeat_.lost(t);
   if (heartbeat_lost_)
     trip("drive node " + std::to_string(o_.drive.node_id) + " heartbeat lost: none for " +

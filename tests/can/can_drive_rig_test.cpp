@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <thread>
 
 #include "../support/temp_dir.h"
@@ -64,6 +65,7 @@ struct Bench {
     if (!log.empty())
       bus =
           std::make_unique<can::LoggingBus>(std::move(bus), std::make_shared<can::CandumpLog>(log));
+    if (wrap_bus) bus = wrap_bus(std::move(bus));
     CanDriveRigOptions o;
     o.drive = drive_file;
     o.drive.bitrate = bitrate;
@@ -86,6 +88,37 @@ struct Bench {
   std::unique_ptr<can::VirtualBus> drive_bus;
   std::atomic<bool> stop{false};
   std::thread thread;
+  // Set before make_rig: puts a decorator between the rig and its bus.
+  std::function<std::unique_ptr<can::Bus>(std::unique_ptr<can::Bus>)> wrap_bus;
+};
+
+// The master's own stall where a SIGSTOP lands in a drain: a receive that
+// found the bus empty is frozen for `stall` before it returns, and what the
+// drive sends meanwhile stays unread. Armed for one cycle at a time.
+class StallingBus : public can::Bus {
+ public:
+  StallingBus(std::unique_ptr<can::Bus> inner, milliseconds stall)
+      : inner_(std::move(inner)), stall_(stall) {}
+  void send(const can::Frame& frame) override { inner_->send(frame); }
+  bool receive(can::Frame& frame, nanoseconds timeout) override {
+    if (inner_->receive(frame, timeout)) return true;
+    if (armed_ && timeout == nanoseconds(0)) {
+      std::this_thread::sleep_for(stall_);
+      ++stalls_;
+    }
+    return false;
+  }
+  void set_filters(const std::vector<can::Filter>& filters) override {
+    inner_->set_filters(filters);
+  }
+  const std::string& interface_name() const override { return inner_->interface_name(); }
+  can::BusCounters counters() const override { return inner_->counters(); }
+  bool armed_ = false;
+  int stalls_ = 0;
+
+ private:
+  std::unique_ptr<can::Bus> inner_;
+  milliseconds stall_;
 };
 
 DriveCommandSample command(std::uint64_t k, double current, bool enable = true) {
@@ -323,6 +356,39 @@ TEST(CanDriveRig, LostHeartbeatTripsWithinConsumerTimePlusACycle) {
   // In cycles at 1 ms: at most a producer period (10 ms) before the stop,
   // the consumer time (50 ms), and one cycle.
   EXPECT_LE(detect_cycle - stop_cycle, 10 + 50 + 1);
+}
+
+// servo-node frozen by SIGSTOP while the bridge read the bus (CI,
+// can.node_lost_is_the_drives_safe_stop): on SIGCONT the bridge judged the
+// heartbeat by the time after the freeze against frames it had not read yet,
+// and tripped "heartbeat lost" for a drive that had sent one every 10 ms.
+TEST(CanDriveRig, TheMastersOwnStallIsNotTheDrivesHeartbeatLoss) {
+  Bench bench("stall");
+  StallingBus* stalling = nullptr;
+  bench.wrap_bus = [&](std::unique_ptr<can::Bus> inner) {
+    auto b = std::make_unique<StallingBus>(std::move(inner), milliseconds(200));
+    stalling = b.get();
+    return std::unique_ptr<can::Bus>(std::move(b));
+  };
+  // A 50 ms consumer time against the 200 ms stall; no RPDO deadline, so the
+  // drive itself stays enabled through it.
+  auto rig = bench.make_rig("", 1000000, 0.0, 0.050, 0);
+  int k = 0;
+  run_cycles(*rig, k, 50, 0.5);
+  DriveStatusSample st;
+  ASSERT_TRUE(rig->drive_state(st));
+  ASSERT_TRUE(st.heartbeat_ok) << st.reason;
+  for (int stall = 0; stall < 3; ++stall) {
+    stalling->armed_ = true;
+    run_cycles(*rig, k, 1, 0.5);
+    stalling->armed_ = false;
+    run_cycles(*rig, k, 20, 0.5);
+    ASSERT_TRUE(rig->drive_state(st));
+    EXPECT_TRUE(st.heartbeat_ok) << "stall " << stall << ": " << st.reason;
+    EXPECT_FALSE(st.fault) << "stall " << stall << ": " << st.reason;
+  }
+  EXPECT_GE(stalling->stalls_, 3);
+  EXPECT_EQ(rig->cia402_state(), canopen::cia402::State::kOperationEnabled);
 }
 
 TEST(CanDriveRig, SdoAbortDuringConfigurationStopsStartUpNamingObjectAndCode) {
