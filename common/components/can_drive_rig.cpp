@@ -228,8 +228,14 @@ RigSample CanDriveRig::begin_cycle() {
   const auto deadline = Clock::now() + o_.tpdo_timeout;
   std::size_t seen = 0;
   while (seen < tpdo_seen_.size()) {
-    const auto left = deadline - Clock::now();
-    if (left <= Clock::duration::zero() || !bus_->receive(f, left)) break;
+    // When the wait runs out, one more look without waiting: a master
+    // preempted in it reads the TPDOs that came meanwhile rather than
+    // building the sample from the last cycle's values.
+    const auto left = std::max(deadline - Clock::now(), Clock::duration::zero());
+    if (!bus_->receive(f, left)) {
+      if (left == Clock::duration::zero()) break;
+      continue;
+    }
     if (dispatch(f, now())) {
       seen = 0;
       for (bool s : tpdo_seen_) seen += s ? 1 : 0;

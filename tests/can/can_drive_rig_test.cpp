@@ -92,15 +92,23 @@ struct Bench {
   std::function<std::unique_ptr<can::Bus>(std::unique_ptr<can::Bus>)> wrap_bus;
 };
 
-// The master's own stall where a SIGSTOP lands in a drain: a receive that
-// found the bus empty is frozen for `stall` before it returns, and what the
-// drive sends meanwhile stays unread. Armed for one cycle at a time.
+// The master's own stalls, armed for one cycle at a time:
+// - in a drain (where a SIGSTOP lands): a receive that found the bus empty
+//   is frozen for `stall` before it returns, and what the drive sends
+//   meanwhile stays unread;
+// - in a wait (preempted): a receive with a timeout sleeps past it and
+//   returns nothing, whatever came.
 class StallingBus : public can::Bus {
  public:
   StallingBus(std::unique_ptr<can::Bus> inner, milliseconds stall)
       : inner_(std::move(inner)), stall_(stall) {}
   void send(const can::Frame& frame) override { inner_->send(frame); }
   bool receive(can::Frame& frame, nanoseconds timeout) override {
+    if (stall_waits_ && timeout > nanoseconds(0)) {
+      std::this_thread::sleep_for(timeout + milliseconds(2));
+      ++stalls_;
+      return false;
+    }
     if (inner_->receive(frame, timeout)) return true;
     if (armed_ && timeout == nanoseconds(0)) {
       std::this_thread::sleep_for(stall_);
@@ -114,6 +122,7 @@ class StallingBus : public can::Bus {
   const std::string& interface_name() const override { return inner_->interface_name(); }
   can::BusCounters counters() const override { return inner_->counters(); }
   bool armed_ = false;
+  bool stall_waits_ = false;
   int stalls_ = 0;
 
  private:
@@ -389,6 +398,39 @@ TEST(CanDriveRig, TheMastersOwnStallIsNotTheDrivesHeartbeatLoss) {
   }
   EXPECT_GE(stalling->stalls_, 3);
   EXPECT_EQ(rig->cia402_state(), canopen::cia402::State::kOperationEnabled);
+}
+
+// A master preempted past its TPDO timeout still builds the sample from the
+// TPDOs that came meanwhile, not from the cycle before.
+TEST(CanDriveRig, AMasterPreemptedInTheTpdoWaitReadsWhatCame) {
+  Bench bench("preempted");
+  StallingBus* stalling = nullptr;
+  bench.wrap_bus = [&](std::unique_ptr<can::Bus> inner) {
+    auto b = std::make_unique<StallingBus>(std::move(inner), milliseconds(0));
+    stalling = b.get();
+    return std::unique_ptr<can::Bus>(std::move(b));
+  };
+  auto rig = bench.make_rig();
+  int k = 0;
+  run_cycles(*rig, k, 50, 3.0);
+  DriveStatusSample st;
+  ASSERT_TRUE(rig->drive_state(st));
+  const auto missing_before = st.missing_tpdos;
+  for (int n = 0; n < 5; ++n) {
+    const double before = rig->begin_cycle().measured.motor_position;
+    DriveCommandSample c = command(static_cast<std::uint64_t>(k++), 3.0);
+    rig->end_cycle(&c);
+    stalling->stall_waits_ = true;
+    const double after = rig->begin_cycle().measured.motor_position;
+    stalling->stall_waits_ = false;
+    c = command(static_cast<std::uint64_t>(k++), 3.0);
+    rig->end_cycle(&c);
+    EXPECT_NE(after, before) << "stall " << n << ": the sample repeats the last cycle's position";
+  }
+  EXPECT_GE(stalling->stalls_, 5);
+  ASSERT_TRUE(rig->drive_state(st));
+  EXPECT_EQ(st.missing_tpdos, missing_before);
+  EXPECT_FALSE(st.fault) << st.reason;
 }
 
 TEST(CanDriveRig, SdoAbortDuringConfigurationStopsStartUpNamingObjectAndCode) {
