@@ -375,13 +375,14 @@ TEST(CanDriveRig, TheMastersOwnStallIsNotTheDrivesHeartbeatLoss) {
   Bench bench("stall");
   StallingBus* stalling = nullptr;
   bench.wrap_bus = [&](std::unique_ptr<can::Bus> inner) {
-    auto b = std::make_unique<StallingBus>(std::move(inner), milliseconds(200));
+    auto b = std::make_unique<StallingBus>(std::move(inner), milliseconds(1500));
     stalling = b.get();
     return std::unique_ptr<can::Bus>(std::move(b));
   };
-  // A 50 ms consumer time against the 200 ms stall; no RPDO deadline, so the
-  // drive itself stays enabled through it.
-  auto rig = bench.make_rig("", 1000000, 0.0, 0.050, 0);
+  // A 0.5 s consumer time against the 1.5 s stall: room for a loaded
+  // machine's scheduling of the drive thread, none for the stall. No RPDO
+  // deadline, so the drive itself stays enabled through it.
+  auto rig = bench.make_rig("", 1000000, 0.0, 0.5, 0);
   int k = 0;
   run_cycles(*rig, k, 50, 0.5);
   DriveStatusSample st;
