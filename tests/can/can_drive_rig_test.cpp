@@ -130,6 +130,16 @@ class StallingBus : public can::Bus {
   milliseconds stall_;
 };
 
+// Puts a StallingBus between the bench's next rig and its bus; `out` points
+// at it once make_rig has run.
+void stall_next_rig(Bench& bench, milliseconds stall, StallingBus*& out) {
+  bench.wrap_bus = [stall, &out](std::unique_ptr<can::Bus> inner) {
+    auto b = std::make_unique<StallingBus>(std::move(inner), stall);
+    out = b.get();
+    return std::unique_ptr<can::Bus>(std::move(b));
+  };
+}
+
 DriveCommandSample command(std::uint64_t k, double current, bool enable = true) {
   DriveCommandSample c;
   c.cycle = k;
@@ -374,11 +384,7 @@ TEST(CanDriveRig, LostHeartbeatTripsWithinConsumerTimePlusACycle) {
 TEST(CanDriveRig, TheMastersOwnStallIsNotTheDrivesHeartbeatLoss) {
   Bench bench("stall");
   StallingBus* stalling = nullptr;
-  bench.wrap_bus = [&](std::unique_ptr<can::Bus> inner) {
-    auto b = std::make_unique<StallingBus>(std::move(inner), milliseconds(1500));
-    stalling = b.get();
-    return std::unique_ptr<can::Bus>(std::move(b));
-  };
+  stall_next_rig(bench, milliseconds(1500), stalling);
   // A 0.5 s consumer time against the 1.5 s stall: room for a loaded
   // machine's scheduling of the drive thread, none for the stall. No RPDO
   // deadline, so the drive itself stays enabled through it.
@@ -406,11 +412,7 @@ TEST(CanDriveRig, TheMastersOwnStallIsNotTheDrivesHeartbeatLoss) {
 TEST(CanDriveRig, AMasterPreemptedInTheTpdoWaitReadsWhatCame) {
   Bench bench("preempted");
   StallingBus* stalling = nullptr;
-  bench.wrap_bus = [&](std::unique_ptr<can::Bus> inner) {
-    auto b = std::make_unique<StallingBus>(std::move(inner), milliseconds(0));
-    stalling = b.get();
-    return std::unique_ptr<can::Bus>(std::move(b));
-  };
+  stall_next_rig(bench, milliseconds(0), stalling);
   auto rig = bench.make_rig();
   int k = 0;
   run_cycles(*rig, k, 50, 3.0);
