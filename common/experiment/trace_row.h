@@ -32,6 +32,8 @@ struct TraceRow {
 
 using Trace = std::vector<TraceRow>;
 
+// One row a cycle under a header of the field names: t with 6 decimals (printf's %.6f), every
+// other double in the shortest text that reads back as the same double (std::to_chars).
 void write_csv(const std::string& path, const Trace& trace);
 
 }  // namespace servo::experiment

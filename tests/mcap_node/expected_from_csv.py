@@ -2,7 +2,7 @@
 
   python3 expected_from_csv.py RUN.csv EXPECTED.csv COUNTS.json ACTIVE [--reference-ahead]
 
-Writes topic,sequence,field,value rows (values copied verbatim: %.17g in the CSV, exact doubles)
+Writes topic,sequence,field,value rows (values copied verbatim: shortest round-trip text, exact doubles)
 for every cycle, and the message count of every topic. The driving controller's output is what
 the CSV's controller columns hold. --reference-ahead: Reference(k + 1) goes out with the decision
 of cycle k (the per-process supervisor), so the last cycle's is one more.
