@@ -1,7 +1,7 @@
 // servo-experiment: runs every controller of an experiment file in one
-// process and writes DIR/metrics.json and DIR/<id>.csv; --trace records each closed-loop run to
-// MCAP, --plots draws the traces with servo-plot's library; --sweep runs a grid of the file's
-// keys on a thread pool and writes DIR/sweep.csv and one heat map a controller.
+// process and writes DIR/metrics.json and DIR/<id>.csv (no CSV with --no-csv); --trace records
+// each closed-loop run to MCAP, --plots draws the traces with servo-plot's library; --sweep runs a
+// grid of the file's keys on a thread pool and writes DIR/sweep.csv and one heat map a controller.
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
@@ -38,6 +38,7 @@ struct Options {
   std::optional<double> speed_ki;
   bool quiet = false;
   bool compare = false;
+  bool no_csv = false;
   std::vector<std::string> sweeps;
   unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
   std::string map_metric;
@@ -80,6 +81,10 @@ Options parse(int argc, char** argv) {
       ->type_name("KEY=V1,V2,...")
       ->excludes(trace)
       ->excludes("--compare");
+  app.add_flag("--no-csv", o.no_csv,
+               "writes no DIR/<controller>.csv, only metrics.json (the runs and the scores are "
+               "the same; bench/experiment/experiment_speed.sh times the CSV's cost with it)")
+      ->excludes("--sweep");
   app.add_option("--jobs", o.jobs, "sweep cells run at once (default: the machine's cores)")
       ->type_name("N")
       ->check(CLI::PositiveNumber);
@@ -227,19 +232,19 @@ int main(int argc, char** argv) {
           traces.push_back(servo::bridge::controller_trace_path(opt.trace, c.id));
           trace = run_traced(e, c, traces.back());
         }
-        write_csv(opt.out + "/" + c.id + ".csv", trace);
+        if (!opt.no_csv) write_csv(opt.out + "/" + c.id + ".csv", trace);
         scores.push_back(score_tracking(e, c.id, trace));
       }
     } else if (e.kind == ExperimentConfig::Kind::kModeling) {
       for (const bool compensate : {false, true}) {
         const std::string id = compensate ? "cm_feso" : "cm";
         const Trace trace = run_modeling(e, compensate);
-        write_csv(opt.out + "/" + id + ".csv", trace);
+        if (!opt.no_csv) write_csv(opt.out + "/" + id + ".csv", trace);
         scores.push_back(score_modeling(e, id, trace));
       }
     } else {
       const Trace trace = run_open_loop_current(e);
-      write_csv(opt.out + "/open_loop.csv", trace);
+      if (!opt.no_csv) write_csv(opt.out + "/open_loop.csv", trace);
     }
     write_metrics_json(opt.out + "/metrics.json", e.name, scores);
     if (!opt.quiet) std::fputs(format_table(e.name, scores).c_str(), stdout);

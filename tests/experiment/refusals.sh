@@ -30,6 +30,7 @@ expect_refusal "--speed-ki: needs a number >= 0, not 'inf'" --config "$sine" --s
 expect_refusal "--speed-ki: needs a number >= 0, not 'nan'" --config "$sine" --speed-ki nan
 expect_refusal "--position-period: needs a positive number, not '0'" --config "$sine" \
   --position-period 0
+expect_refusal "--sweep excludes --no-csv" --config "$sine" --no-csv --sweep rig_factors.load_inertia=1,2
 expect_refusal "--position-period 0.0155: not a whole number of the experiment's 0.001 s cycles (15.5 cycles)" \
   --config "$sine" --position-period 0.0155
 
@@ -37,4 +38,9 @@ expect_refusal "--position-period 0.0155: not a whole number of the experiment's
 "$SERVO_BIN/servo-experiment" --config "$sine" --out "$scratch/ok" --controllers dsftsc \
   --position-period 0.02 --speed-ki 0 --quiet
 [ -s "$scratch/ok/dsftsc.csv" ] || fail "the good command line wrote no dsftsc.csv"
+# --no-csv: the same run and metrics, no CSV.
+"$SERVO_BIN/servo-experiment" --config "$sine" --out "$scratch/no_csv" --controllers dsftsc \
+  --position-period 0.02 --speed-ki 0 --quiet --no-csv
+cmp -s "$scratch/ok/metrics.json" "$scratch/no_csv/metrics.json" || fail "--no-csv changed metrics.json"
+[ ! -e "$scratch/no_csv/dsftsc.csv" ] || fail "--no-csv wrote dsftsc.csv"
 echo "PASS"
