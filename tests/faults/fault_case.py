@@ -166,6 +166,11 @@ class Case:
         fault = first(statuses, lambda s: int(s[3]) == FAULT)
         if fault:
             print(f"--- first FAULT status: {fault}", file=sys.stderr)
+        stall = None if self.victim.startswith("stop_") else self.transport_stall()
+        if stall:
+            print(f"--- the survivors stalled {stall[0]:.0f} ms at cycle {stall[1]} after the "
+                  f"injection (over {STALL_MS} ms: the transport, not a configured wait)",
+                  file=sys.stderr)
 
     def stop_survivors(self, names=None):
         """SIGTERM every process still alive (of NAMES, when given); each must
@@ -350,23 +355,20 @@ def check_shared_memory(case):
           "left (not removable as root here)")
 
 
-# A SIGKILL that lands while the victim holds its shared-memory port's lock
-# leaves the lock held: every survivor's write to that port then waits 1 s
-# for it (Fast DDS 2.9's interprocess lock timeout, not configurable; seen
-# with strace: a shared futex, FUTEX_WAIT_BITSET, timed out after 1.000 s),
-# until Fast DDS replaces the port. Seen in 1 of 12-14 kills, survivors'
-# statuses 1.0-3.1 s apart. Longer than the matrix's 0.4 s lockstep waits, it
-# makes a live process lost: another outcome, from the transport. Such a
-# case is run once more, and says so; the configured waits never part two
-# statuses by more than 0.45 s (measured), so 0.9 s is unambiguous.
-# The matrix's systems now run on UDPv4 alone, as the shipped per-process
-# ones do, where no port is shared (no stall in 36 lockstep kills); the rerun
-# stays for a lockstep system on shared memory.
+# Each case runs once: a second try that passes would hide what made the first
+# fail. The rerun this replaced was for Fast DDS 2.9's shared-memory port lock:
+# a victim SIGKILLed holding it stalled every survivor's write 1 s a try (its
+# interprocess lock timeout), 1.0-3.1 s between statuses in 1 of 12-14 kills,
+# which lockstep's waits declare a loss. Both systems of the matrix now run on
+# UDPv4 alone (configs/*.yaml: servo_loopback_udp), where no port is shared. A
+# failure still names such a stall: statuses further apart than STALL_MS after
+# the injection (the configured waits never part two by more than 0.45 s).
 STALL_MS = 900
 
 
-def attempt(victim, mode):
+def main():
     global CURRENT
+    victim, mode = sys.argv[1], sys.argv[2]
     case = CURRENT = Case(victim, mode)
     N, T, Q = case.watchdog, case.command_timeout, case.stop_periods
     case.start_system()
@@ -388,23 +390,7 @@ def attempt(victim, mode):
                 p.kill()
                 p.wait()
     check_shared_memory(case)
-
-
-def main():
-    victim, mode = sys.argv[1], sys.argv[2]
-    for tries in (1, 2):
-        try:
-            attempt(victim, mode)
-            print("PASS")
-            return
-        except SystemExit as failed:
-            stall = CURRENT.transport_stall()
-            if failed.code == 0 or tries == 2 or mode != "lockstep" or victim.startswith(
-                    "stop_") or stall is None:
-                raise
-            print(f"the survivors stalled {stall[0]:.0f} ms at cycle {stall[1]} after the kill "
-                  "(as when the victim dies holding its shared-memory port's lock); the case runs once "
-                  "more", flush=True)
+    print("PASS")
 
 
 def run(case, N, T, Q):
