@@ -17,9 +17,9 @@ namespace {
 // specified as printf's conversion).
 
 // The longest row: t in fixed notation with 6 decimals (309 digits, sign and ".dddddd" at most),
-// 20 doubles and one more of at most 24 characters each ("-2.2250738585072014e-308"), the int,
-// 21 commas and the newline.
-constexpr std::size_t kMaxRowChars = 316 + 21 * 24 + 11 + 22;
+// the 20 other doubles of at most 24 characters each ("-2.2250738585072014e-308"), the int
+// ("-2147483648"), 21 commas and the newline.
+constexpr std::size_t kMaxRowChars = 316 + 20 * 24 + 11 + 22;
 constexpr std::size_t kBufferChars = std::size_t{1} << 20;
 
 class CsvFile {
