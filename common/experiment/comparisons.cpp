@@ -48,7 +48,7 @@ ExperimentConfig with_observer(const ExperimentConfig& e, const Timing& t, doubl
 
 const CascadeParameters* find_dsftsc(const ExperimentConfig& e, bool feso) {
   for (const auto& c : e.controllers)
-    if (c.law == PositionLaw::kDsftsc && c.feso_compensation == feso) return &c;
+    if (c.law == "dsftsc" && c.feso_compensation == feso) return &c;
   return nullptr;
 }
 
@@ -135,7 +135,7 @@ double matched_b0(const ExperimentConfig& e) { return e.nominal.b(); }
 
 double comparison_speed_ki(const ExperimentConfig& e) {
   for (const auto& c : e.controllers)
-    if (c.law == PositionLaw::kProportional && c.speed_loop.ki > 0.0) return c.speed_loop.ki;
+    if (c.law == "proportional" && c.speed_loop.ki > 0.0) return c.speed_loop.ki;
   return 1.6;
 }
 

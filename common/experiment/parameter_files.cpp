@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "config/closest_name.h"
+#include "control/law_registry.h"
 #include "control/units.h"
 
 namespace servo::experiment {
@@ -257,6 +259,16 @@ DsftscParameters read_dsftsc(const ConfigNode& n) {
   return p;
 }
 
+// A registered law's own numbers, from the set's block named after it.
+LawSettings read_law_settings(const ConfigNode& block, const LawEntry& law) {
+  LawSettings settings;
+  for (const LawKey& key : law.keys)
+    settings.set(key.name, key.required
+                               ? block.number_in(key.name, key.min, key.max)
+                               : block.number_in(key.name, key.min, key.max, key.fallback));
+  return settings;
+}
+
 }  // namespace
 
 ModelUnits read_model_units(const ConfigNode& n) {
@@ -318,23 +330,27 @@ ControllerSet read_controller_set(const ConfigNode& root, const RigParameters& n
     c.id = entry.text("id");
     if (c.id.empty() || c.id.size() > 31) entry.fail("id", "must have 1 to 31 characters");
     if (set.find(c.id)) entry.fail("id", "'" + c.id + "' is listed twice");
-    const std::string law = entry.choice("law", {"dsftsc", "dsc", "proportional"});
-    c.law = law == "dsftsc" ? PositionLaw::kDsftsc
-                            : (law == "dsc" ? PositionLaw::kDsc : PositionLaw::kProportional);
+    c.law = entry.text("law");
+    const LawEntry* found = find_law(c.law);
+    if (!found)
+      entry.fail("law", "no control law '" + c.law + "' is registered (known: " + known_laws() +
+                            ")" + config::did_you_mean(c.law, law_names()));
+    const LawEntry& law = *found;
     c.feso_compensation = entry.flag("feso_compensation", false);
     const double period = entry.positive("position_period_s", default_period);
     const double cycles = period / base_period;
     if (std::fabs(cycles - std::round(cycles)) > 1e-6 || std::round(cycles) < 1)
       entry.fail("position_period_s", "must be a whole number of base periods");
     c.position_period_cycles = static_cast<int>(std::round(cycles));
-    if (c.law == PositionLaw::kProportional || c.law == PositionLaw::kDsc)
+    if (law.default_period == LawPeriod::kBasePeriod)
       c.position_period_cycles = entry.has("position_period_s") ? c.position_period_cycles : 1;
     if (entry.has("speed_loop"))
       c.speed_loop = read_speed_loop(entry.child("speed_loop"), c.speed_loop);
     // The interval depends on the period of the law that uses the model.
     const double model_period =
-        (c.law == PositionLaw::kDsftsc ? c.position_period_cycles * base_period : default_period);
+        (law.uses_characteristic_model ? c.position_period_cycles * base_period : default_period);
     c.model = read_characteristic_model(model_node, model_period);
+    if (!law.keys.empty()) c.settings = read_law_settings(root.child(law.name), law);
     set.controllers.push_back(c);
   }
   return set;

@@ -217,8 +217,7 @@ int main(int argc, char** argv) {
                                       ? position_period_cycles(opt.position_period, e.base_period)
                                       : 0;
       for (servo::CascadeParameters c : chosen_controllers(e, opt.only)) {
-        if (position_cycles > 0 && c.law == servo::PositionLaw::kDsftsc)
-          c.position_period_cycles = position_cycles;
+        if (position_cycles > 0 && c.law == "dsftsc") c.position_period_cycles = position_cycles;
         if (opt.speed_ki) c.speed_loop.ki = *opt.speed_ki;
         Trace trace;
         if (opt.trace.empty()) {
