@@ -11,7 +11,8 @@ namespace servo {
 #define SERVO_REGISTERED_LAWS(LAW) \
   LAW(dsftsc_law_entry)            \
   LAW(dsc_law_entry)               \
-  LAW(proportional_law_entry)
+  LAW(proportional_law_entry)      \
+  LAW(pd_law_entry)
 
 #define SERVO_DECLARE_LAW(entry) LawEntry entry();
 SERVO_REGISTERED_LAWS(SERVO_DECLARE_LAW)

@@ -56,6 +56,12 @@ dsc:
 proportional:
   position_gain_per_s: 20
   velocity_feedforward: 1.0
+# The registry's example law (docs/design.md, "Adding a control law"): PD on
+# the tracking error at the base rate, w_md = N (kp e + kd de/dt). It has no
+# separate feed-forward: kd de/dt = kd (x_d' - x') carries the reference rate.
+pd:
+  kp_per_s: 40
+  kd: 0.5
 controllers:
   - {id: dsc, law: dsc}
   - {id: dsftsc, law: dsftsc, feso_compensation: false}
@@ -65,3 +71,4 @@ controllers:
   - id: pid
     law: proportional
     speed_loop: {kp_a_per_rad_s: 0.08, ki_a_per_rad: 1.6}
+  - {id: pd, law: pd}

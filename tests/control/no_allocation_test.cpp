@@ -6,6 +6,7 @@
 #include "control/quick_stop.h"
 #include "experiment/closed_loop_run.h"
 #include "experiment/experiment_config.h"
+#include "experiment/parameter_files.h"
 
 namespace servo::experiment {
 namespace {
@@ -23,6 +24,21 @@ TEST(NoAllocation, EveryStepOfEveryControllerAllocatesNothing) {
     for (int k = 0; k < 4000 && !run.done(); ++k) run.step();  // slew, settle, disturbance
     EXPECT_EQ(counter.count(), 0) << c.id;
   }
+}
+
+// A law added through the registry (control/pd_law.cpp) runs behind the same
+// virtual step as the paper's laws: it allocates nothing either.
+TEST(NoAllocation, TheRegistrysExampleLawAllocatesNothing) {
+  const ExperimentConfig e =
+      load_experiment(std::string(SERVO_CONFIG_DIR) + "/experiments/step_disturbance.yaml");
+  const ControllerSet set = load_controller_set(e.controller_set_file, e.nominal, e.base_period);
+  const CascadeParameters* pd = set.find("pd");
+  ASSERT_NE(pd, nullptr);
+  ClosedLoopRun run(e, *pd);
+  for (int k = 0; k < 10; ++k) run.step();  // warm up
+  const AllocationCount counter;
+  for (int k = 0; k < 4000 && !run.done(); ++k) run.step();
+  EXPECT_EQ(counter.count(), 0);
 }
 
 // The drive's quick stop: triggers, ramps, disables, releases, asked stops.

@@ -18,6 +18,10 @@ endfunction()
 add_service_test(lockstep_reproduces_in_process lockstep_equivalence.sh 150 600)
 add_service_test(node_lockstep_reproduces_in_process lockstep_equivalence.sh 157 300
                  config/system/sim_node_lockstep.yaml)
+add_service_test(node_runs_a_registered_law_as_in_process new_law_equivalence.sh 158 300
+                 config/system/sim_node_lockstep.yaml)
+add_service_test(processes_run_a_registered_law_as_in_process new_law_equivalence.sh 159 400
+                 config/system/sim_lockstep.yaml)
 add_service_test(scripted_switch_is_bumpless scripted_switch.sh 151 300)
 add_service_test(bad_controller_is_clamped_then_trips bad_controller.sh 152 300)
 add_service_test(killed_controller_falls_back killed_controller.sh 153 300)
