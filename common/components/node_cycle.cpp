@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "components/supervisor_cycle_inputs.h"
+
 namespace servo::components {
 
 NodeCycle::NodeCycle(Rig& rig, ObserverComponent observer,
@@ -52,27 +54,20 @@ const NodeCycleRecord& NodeCycle::step(const supervision::OperatorRequest& reque
     in.estimate = have_previous_ ? &previous_estimate_ : nullptr;
   }
   in.status = have_previous_ ? &previous_status_ : nullptr;
-  SupervisorCycleInputs s;
-  s.cycle = k;
-  s.rig_present = true;
-  s.motor_speed = r.rig.measured.motor_speed;
-  s.load_position = r.rig.measured.load_position;
-  s.rig_deadline_misses = deadline_misses_;
-  s.command_latency_us = command_latency_us_;
+  SupervisorSamples held;
+  held.cycle = k;
   for (std::size_t i = 0; i < controllers_.size(); ++i) {
     r.output_present[i] = controllers_[i].step(in, r.outputs[i]);
-    s.outputs[i] = r.output_present[i] ? &r.outputs[i] : nullptr;
+    held.outputs[i] = r.output_present[i] ? &r.outputs[i] : nullptr;
   }
   if (!estimate_first_) r.estimate = observer_.step(r.rig);
-  // In one process the observer never goes missing: its estimate is of k.
-  s.observer_present = true;
-  s.observer_cycle = r.estimate.cycle;
-  s.drive.present = true;
-  s.drive.safe_stop_latched = r.drive.safe_stop_latched;
-  s.drive.fault = r.drive.drive_fault;
-  s.drive.error_code = r.drive.drive_error_code;
-  s.drive.reason = r.drive.fault_reason;
-  s.request = request;
+  // In one process the rig and the observer never go missing: RigState(k)
+  // and the estimate of k.
+  const RigReport rig = rig_report(r.rig, r.drive, deadline_misses_, command_latency_us_);
+  held.rig = &rig;
+  held.observer_cycle = &r.estimate.cycle;
+  held.request = request;
+  const SupervisorCycleInputs s = supervisor_cycle_inputs(held);
 
   SupervisorCycleOutputs out;
   supervisor_.step(s, out);

@@ -9,6 +9,7 @@
 
 #include "bridge/component_conversions.h"
 #include "components/supervisor_component.h"
+#include "components/supervisor_cycle_inputs.h"
 #include "components/supervisor_cycle_sequence.h"
 #include "dds/reader.h"
 #include "dds/topics.h"
@@ -57,6 +58,21 @@ servo::supervision::SupervisorConfig core_config_of(
   // sequence is the supervisor's own freeze or a restarted rig.
   c.cycle_gap_is_fault = true;
   return c;
+}
+
+// What RigState tells the supervisor; `reason` holds the drive's words.
+servo::components::RigReport report_of(const servo::RigState& state, std::string& reason) {
+  reason = state.drive_fault_reason().to_string();
+  servo::components::RigReport r;
+  r.motor_speed = state.motor_speed();
+  r.load_position = state.load_position();
+  r.deadline_misses = state.deadline_misses();
+  r.command_latency_us = state.command_latency_us();
+  r.safe_stop_latched = state.safe_stop_latched();
+  r.drive_fault = state.drive_fault();
+  r.drive_error_code = state.drive_error_code();
+  r.drive_fault_reason = reason;
+  return r;
 }
 
 }  // namespace
@@ -138,13 +154,8 @@ int run_supervisor(int argc, char** argv) {
         auto step_cycle = [&](unsigned long long cycle, bool rig_present) {
           if (rig_present && supervisor.reference_due(cycle, reference))
             reference_writer.write(bridge::to_idl(reference));
-          components::SupervisorCycleInputs in;
-          in.cycle = cycle;
-          in.rig_present = rig_present;
-          in.motor_speed = state.motor_speed();
-          in.load_position = state.load_position();
-          in.rig_deadline_misses = state.deadline_misses();
-          in.command_latency_us = state.command_latency_us();
+          components::SupervisorSamples held;
+          held.cycle = cycle;
           // Every controller's output for this cycle, until the deadline.
           const auto deadline = steady_clock::now() + wait;
           for (size_t i = 0; i < outputs.size(); ++i) {
@@ -163,10 +174,10 @@ int run_supervisor(int argc, char** argv) {
             const bool present =
                 service::collect_output(*outputs[i], slots[i], cycle, deadline,
                                         rig_present && needed, lockstep ? own.watchdog_periods : 1);
-            in.outputs[i] = slots[i].has_latest() ? &slots[i].latest : nullptr;
+            held.outputs[i] = slots[i].has_latest() ? &slots[i].latest : nullptr;
             // The core is told once, with the restarted process's output of k.
             if (present && slots[i].restarted) {
-              in.restarted[i] = true;
+              held.restarted[i] = true;
               slots[i].restarted = false;
               spdlog::warn("{}: {} restarted (its outputs come from a new process) at cycle {}",
                            kProgram, system.controllers[i], cycle);
@@ -199,25 +210,17 @@ int run_supervisor(int argc, char** argv) {
           }
           DisturbanceEstimate newest;
           while (estimate_reader.take(newest)) estimate = newest;
-          const bool have_estimate = estimate.cycle() != kNoEstimate;
-          in.observer_present = have_estimate;
-          in.observer_cycle = have_estimate ? estimate.cycle() : 0;
-          // The drive's own latch, as the rig reports it.
-          in.drive.present = rig_present;
-          if (rig_present) {
-            in.drive.safe_stop_latched = state.safe_stop_latched();
-            in.drive.fault = state.drive_fault();
-            in.drive.error_code = state.drive_error_code();
-            drive_reason = state.drive_fault_reason().to_string();
-            in.drive.reason = drive_reason;
-          }
+          const std::uint64_t estimate_cycle = estimate.cycle();
+          if (estimate_cycle != kNoEstimate) held.observer_cycle = &estimate_cycle;
+          const components::RigReport rig = report_of(state, drive_reason);
+          if (rig_present) held.rig = &rig;
           if (operator_reader.take(op)) {
-            in.request.action = bridge::from_idl(op.action());
+            held.request.action = bridge::from_idl(op.action());
             op_controller = op.controller_id().to_string();
-            in.request.controller_id = op_controller;
+            held.request.controller_id = op_controller;
             log.operator_command(op, cycle);
           }
-          supervisor.step(in, out);
+          supervisor.step(components::supervisor_cycle_inputs(held), out);
           sequence.stepped(cycle);
           command_writer.write(bridge::to_idl(out.command));
           reference_writer.write(bridge::to_idl(out.next_reference));
