@@ -73,12 +73,7 @@ const NodeCycleRecord& NodeCycle::step(const supervision::OperatorRequest& reque
   supervisor_.step(s, out);
   r.command = out.command;
   r.status = out.status;
-  r.fault_entered = out.decision.fault_entered;
-  r.run_ended = out.decision.run_ended;
-  r.stop_started = out.decision.stop_started;
-  r.stop_ended = out.decision.stop_ended;
-  r.stop_stood_still = out.decision.stop_stood_still;
-  r.operator_outcome = out.decision.operator_outcome;
+  r.events = out.events;
   next_reference_ = out.next_reference;
   rig_.end_cycle(&r.command);
 

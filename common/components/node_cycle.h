@@ -25,12 +25,7 @@ struct NodeCycleRecord {
   int controller_count = 0;
   DriveCommandSample command;
   SupervisorStatusSample status;
-  bool fault_entered = false;
-  bool run_ended = false;
-  bool stop_started = false;  // the supervisor's controlled stop began at this cycle
-  bool stop_ended = false;    // it ended: the drive disabled from here
-  bool stop_stood_still = false;
-  supervision::OperatorOutcome operator_outcome = supervision::OperatorOutcome::kNone;
+  SupervisorEvents events;  // what the supervisor decided, for the log
 };
 
 // The cycle of servo-node: the components of every service called in the

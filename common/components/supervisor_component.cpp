@@ -59,6 +59,7 @@ void SupervisorComponent::step(const SupervisorCycleInputs& in, SupervisorCycleO
   out.decision = core_.step(s);
   const supervision::SupervisorDecision& d = out.decision;
   driving_ = d.next_controller;
+  out.events = events_of(d, core_.switch_log());
 
   out.command.cycle = k;
   out.command.time_s = t;

@@ -3,6 +3,7 @@
 
 #include "components/cycle_samples.h"
 #include "components/rig.h"
+#include "components/supervisor_events.h"
 #include "control/reference.h"
 #include "runtime/latency_statistics.h"
 #include "supervision/supervisor_core.h"
@@ -38,6 +39,7 @@ struct SupervisorCycleOutputs {
   SupervisorStatusSample status;
   ReferenceMessage next_reference;  // Reference(k + 1), out with the decision
   supervision::SupervisorDecision decision;
+  SupervisorEvents events;  // what the decision did, for the log
 };
 
 // servo-supervisor's cycle: the reference (a function of time, so

@@ -6,30 +6,44 @@
 
 namespace servo::service {
 
+SupervisorLog::SupervisorLog(std::string program, const supervision::SupervisorCore& core)
+    : program_(std::move(program)) {
+  for (int i = 0; i < core.controller_count(); ++i) ids_.push_back(core.controller_id(i));
+}
+
+const char* SupervisorLog::id_of(int controller) const {
+  return controller >= 0 && controller < static_cast<int>(ids_.size())
+             ? ids_[static_cast<std::size_t>(controller)].c_str()
+             : "?";
+}
+
 void SupervisorLog::operator_command(const servo::OperatorCommand& op, unsigned long long cycle) {
   const std::string controller = op.controller_id().to_string();
   spdlog::info("{}: operator {}{}{} at cycle {}", program_, bridge::name_of(op.action()),
                controller.empty() ? "" : " ", controller, cycle);
 }
 
-void SupervisorLog::decision(const supervision::SupervisorDecision& d, unsigned long long cycle) {
-  const auto& log = core_.switch_log();
-  for (; switches_logged_ < log.total(); ++switches_logged_) {
-    const auto& rec = log[log.size() - static_cast<int>(log.total() - switches_logged_)];
-    spdlog::info("{}: switch at cycle {}: {} -> {} ({})", program_, rec.cycle,
-                 core_.controller_id(rec.from).c_str(), core_.controller_id(rec.to).c_str(),
-                 supervision::to_string(rec.cause));
+void SupervisorLog::decision(const components::SupervisorEvents& e,
+                             const supervision::SupervisorStatusSnapshot& status,
+                             unsigned long long cycle) {
+  if (e.switch_scheduled) {
+    const supervision::SwitchRecord& s = e.switch_record;
+    spdlog::info("{}: switch at cycle {}: {} -> {} ({})", program_, s.cycle, id_of(s.from),
+                 id_of(s.to), supervision::to_string(s.cause));
   }
-  if (d.fault_entered)
-    spdlog::error("{}: FAULT at cycle {}: {}", program_, cycle, d.status.fault_reason);
-  if (d.run_ended) spdlog::info("{}: run ended at cycle {}: stopping", program_, cycle);
-  if (d.stop_started)
+  if (e.fault_entered)
+    spdlog::error("{}: FAULT at cycle {}: {}", program_, cycle, status.fault_reason);
+  if (e.run_ended) spdlog::info("{}: run ended at cycle {}: stopping", program_, cycle);
+  if (e.stop_started)
     spdlog::info("{}: controlled stop at cycle {}: {} from {:.1f} rad/s", program_, cycle,
-                 supervision::to_string(d.status.state), d.status.stop_ramp_speed);
-  if (d.stop_ended)
+                 supervision::to_string(status.state), status.stop_ramp_speed);
+  if (e.stop_ended)
     spdlog::info("{}: stop ended at cycle {}: {}, drive disabled{}", program_, cycle,
-                 supervision::to_string(d.status.state),
-                 d.stop_stood_still ? " at standstill" : " on the stop's time bound");
+                 supervision::to_string(status.state),
+                 e.stop_stood_still ? " at standstill" : " on the stop's time bound");
+  if (e.operator_outcome != supervision::OperatorOutcome::kNone)
+    spdlog::info("{}: operator request at cycle {}: {}", program_, cycle,
+                 supervision::to_string(e.operator_outcome));
 }
 
 }  // namespace servo::service

@@ -100,42 +100,6 @@ NodeConfiguration load(const servo::service::ServiceArgs& args) {
   return c;
 }
 
-// What the publisher thread says of the cycles: switches and faults, as
-// servo-supervisor logs them (the control thread never logs).
-class CycleEventLog {
- public:
-  void on(const servo::components::NodeCycleRecord& r) {
-    const auto& announced = r.status.announced_controller;
-    if (!started_) {
-      driving_ = announced;
-      started_ = true;
-    } else if (!(announced == driving_)) {
-      spdlog::info("{}: switch at cycle {}: {} -> {}", kProgram, r.rig.cycle + 1, driving_.c_str(),
-                   announced.c_str());
-      driving_ = announced;
-    }
-    if (r.fault_entered)
-      spdlog::error("{}: FAULT at cycle {}: {}", kProgram, r.rig.cycle,
-                    r.status.snapshot.fault_reason);
-    if (r.run_ended) spdlog::info("{}: run ended at cycle {}: stopping", kProgram, r.rig.cycle);
-    if (r.stop_started)
-      spdlog::info("{}: controlled stop at cycle {}: {} from {:.1f} rad/s", kProgram, r.rig.cycle,
-                   servo::supervision::to_string(r.status.snapshot.state),
-                   r.status.snapshot.stop_ramp_speed);
-    if (r.stop_ended)
-      spdlog::info("{}: stop ended at cycle {}: {}, drive disabled{}", kProgram, r.rig.cycle,
-                   servo::supervision::to_string(r.status.snapshot.state),
-                   r.stop_stood_still ? " at standstill" : " on the stop's time bound");
-    if (r.operator_outcome != servo::supervision::OperatorOutcome::kNone)
-      spdlog::info("{}: operator request at cycle {}: {}", kProgram, r.rig.cycle,
-                   servo::supervision::to_string(r.operator_outcome));
-  }
-
- private:
-  bool started_ = false;
-  servo::supervision::ControllerId driving_;
-};
-
 }  // namespace
 
 namespace servo {
@@ -245,6 +209,9 @@ int run_node(int argc, char** argv) {
     std::atomic<unsigned long> dropped{0};
     const long cycles = e.cycles();
 
+    // The control thread never logs: what its supervisor decided is logged
+    // by the publisher thread from the records, as servo-supervisor logs it.
+    service::SupervisorLog log(kProgram, cycle.supervisor().core());
     std::thread publisher_thread([&] {
       // Below every control thread; above the machine's normal load when
       // the system names a watcher priority.
@@ -256,8 +223,6 @@ int run_node(int argc, char** argv) {
       } else {
         runtime::make_current_thread_normal();
       }
-      service::SupervisorLog operator_log(kProgram, cycle.supervisor().core());
-      CycleEventLog events;
       components::NodeCycleRecord r;
       OperatorCommand op;
       unsigned long published = 0;
@@ -272,7 +237,7 @@ int run_node(int argc, char** argv) {
           while (lockstep && trace && trace->room() < kTraceRoomForACycle)
             std::this_thread::sleep_for(microseconds(100));
           publisher.publish(r);
-          events.on(r);
+          log.decision(r.events, r.status.snapshot, r.rig.cycle);
           last_cycle = r.rig.cycle;
           ++published;
           // Pace lockstep by the readers: never more unacknowledged samples
@@ -282,7 +247,7 @@ int run_node(int argc, char** argv) {
           process.heartbeat().set_cycle(last_cycle);
         }
         while (operator_reader.take(op)) {
-          operator_log.operator_command(op, last_cycle);
+          log.operator_command(op, last_cycle);
           OperatorMail mail;
           mail.action = bridge::from_idl(op.action());
           mail.controller = supervision::ControllerId(

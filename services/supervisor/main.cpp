@@ -224,7 +224,7 @@ int run_supervisor(int argc, char** argv) {
           sequence.stepped(cycle);
           command_writer.write(bridge::to_idl(out.command));
           reference_writer.write(bridge::to_idl(out.next_reference));
-          log.decision(out.decision, cycle);
+          log.decision(out.events, out.status.snapshot, cycle);
           status_writer.write(bridge::to_idl(out.status));
           process.heartbeat().set_cycle(cycle);
         };

@@ -56,7 +56,7 @@ StopOutcome follow(test::Node& n, NodeCycleRecord r) {
     const bool below = std::fabs(r.rig.measured.motor_speed) < 0.01 * limit;
     if (below && o.periods_below < 0) o.periods_below = o.periods_enabled;
     if (!below) o.periods_below = -1;
-    if (r.stop_ended) o.stood_still = r.stop_stood_still;
+    if (r.events.stop_ended) o.stood_still = r.events.stop_stood_still;
   }
   o.end_state = r.status.snapshot.state;
   for (int i = 0; i < 1000; ++i) r = n.cycle->step({});
@@ -101,7 +101,7 @@ TEST(NodeControlledStop, DisarmAtOver2000RpmRampsToStandstillWithinTheCurrentLim
   r = n.cycle->step(disarm);
   ASSERT_EQ(r.status.snapshot.state, supervision::SupervisorState::kStopping);
   ASSERT_TRUE(r.command.enable) << "a disarm at speed must not let the motor coast";
-  ASSERT_TRUE(r.stop_started);
+  ASSERT_TRUE(r.events.stop_started);
   expect_within_bounds(follow(n, r), n, "disarm");
 }
 
@@ -112,8 +112,8 @@ TEST(NodeControlledStop, TheEndOfARunStopsAlike) {
   test::Node n = stop_node(e, true);
   ASSERT_EQ(n.core.run_cycles, static_cast<unsigned long long>(e.cycles()));
   NodeCycleRecord r;
-  for (long k = 0; k <= e.cycles() && !r.run_ended; ++k) r = n.cycle->step({});
-  ASSERT_TRUE(r.run_ended);
+  for (long k = 0; k <= e.cycles() && !r.events.run_ended; ++k) r = n.cycle->step({});
+  ASSERT_TRUE(r.events.run_ended);
   ASSERT_EQ(r.status.snapshot.state, supervision::SupervisorState::kStopping);
   ASSERT_TRUE(r.command.enable);
   expect_within_bounds(follow(n, r), n, "end of run");
@@ -142,7 +142,7 @@ TEST(NodeControlledStop, SigtermStopsTheMotorBeforeTheNodeLetsGo) {
   EXPECT_TRUE(exit.stopping());
   EXPECT_FALSE(r.command.enable);
   EXPECT_EQ(r.status.snapshot.state, supervision::SupervisorState::kIdle);
-  EXPECT_TRUE(r.stop_ended && r.stop_stood_still);
+  EXPECT_TRUE(r.events.stop_ended && r.events.stop_stood_still);
   EXPECT_LT(std::fabs(r.rig.measured.motor_speed), 0.01 * n.e.limits.speed_limit);
   EXPECT_LE(static_cast<double>(cycles), 1.2 * std::fabs(w0) / n.core.stop.deceleration / 1e-3 + 5);
   EXPECT_LT(cycles, exit.bound_cycles());
