@@ -3,8 +3,7 @@
 #include <memory>
 #include <vector>
 
-#include "components/controller_component.h"
-#include "components/observer_component.h"
+#include "components/control_cycle.h"
 #include "components/rig.h"
 #include "components/supervisor_component.h"
 
@@ -18,10 +17,8 @@ struct NodeCycleRecord {
   DriveSideStatus drive;
   std::uint32_t deadline_misses = 0;  // the real-time loop's, up to this cycle
   double command_latency_us = 0.0;    // of the previous cycle, 0 in lockstep
-  EstimateSample estimate;            // the observer's, on RigState(k)
   ReferenceMessage reference;         // Reference(k)
-  std::array<ControllerOutputSample, supervision::kMaxControllers> outputs{};
-  std::array<bool, supervision::kMaxControllers> output_present{};
+  ControlCycleOutputs control;        // the observer's estimate of k, every controller's output
   int controller_count = 0;
   DriveCommandSample command;
   SupervisorStatusSample status;
@@ -30,8 +27,9 @@ struct NodeCycleRecord {
 
 // The cycle of servo-node: the components of every service called in the
 // order the services run over DDS, with no DDS in between:
-//   rig sample k -> every controller (Reference(k), the estimate of k - 1,
-//   the status after k - 1) -> observer on sample k -> supervisor -> rig
+//   rig sample k -> ControlCycle (every controller on Reference(k), the
+//   estimate of k - 1 and the status after k - 1; the observer on sample k)
+//   -> supervisor -> rig
 // (with a compensation delay of 0 the observer runs before the controllers).
 // Every sample a controller gets is the one its service would wait for, so
 // a lockstep run over DDS and this cycle compute the same numbers. Pure:
@@ -56,18 +54,15 @@ class NodeCycle {
 
  private:
   Rig& rig_;
-  ObserverComponent observer_;
-  std::vector<ControllerComponent> controllers_;
+  ControlCycle control_;
   SupervisorComponent supervisor_;
   NodeCycleRecord record_;
   bool have_previous_ = false;
-  EstimateSample previous_estimate_;
   SupervisorStatusSample previous_status_;
   ReferenceMessage next_reference_;
   bool have_next_reference_ = false;
   std::uint32_t deadline_misses_ = 0;
   double command_latency_us_ = 0.0;
-  bool estimate_first_ = false;
 };
 
 }  // namespace servo::components

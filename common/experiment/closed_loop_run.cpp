@@ -13,56 +13,51 @@ PlantState initial_state(const ExperimentConfig& e) {
   return s;
 }
 
+namespace {
+
+// The in-process run steps every cycle in order: the observer never sees a
+// gap to restart on.
+constexpr long kNoGapReset = 1;
+
+std::vector<components::ControllerComponent> one_controller(const CascadeParameters& controller,
+                                                            double period) {
+  std::vector<components::ControllerComponent> controllers;
+  controllers.emplace_back(controller, period);
+  return controllers;
+}
+
+}  // namespace
+
 ClosedLoopRun::ClosedLoopRun(const ExperimentConfig& e, const CascadeParameters& controller)
     : e_(e),
       rig_(e.truth, e.disturbances, e.base_period, e.observer.b0),
-      observer_(e.observer),
-      controller_(controller, e.base_period),
+      control_(components::ObserverComponent(e.observer, e.base_period, kNoGapReset),
+               one_controller(controller, e.base_period), e.observer.compensation_delay_cycles),
       limiter_(e.limits),
-      cycles_(e.cycles()),
-      lookahead_cycles_(controller.position_period_cycles) {
-  const PlantState start = initial_state(e);
-  rig_.reset(start);
-  // Seeded from what the rig measures at cycle 0, as the services are: the
-  // same as `start` unless the rig quantizes or delays its measurement.
-  const PlantState measured = rig_.sample().measured;
-  observer_.reset(measured.load_position);
-  ControlInputs in;
-  in.measured = measured;
-  const ReferenceSample r = e.reference.at(0.0);
-  in.reference = r.position;
-  in.reference_rate = r.velocity;
-  in.reference_acceleration = r.acceleration;
-  controller_.seed(in, 0.0);
+      cycles_(e.cycles()) {
+  // The observer and the controller seed themselves from what the rig
+  // measures at cycle 0, as the services do: the same as `start` unless the
+  // rig quantizes or delays its measurement.
+  rig_.reset(initial_state(e));
 }
 
 TraceRow ClosedLoopRun::step() {
   const RigSample s = rig_.sample();
-  // With a compensation delay of 1 (the services' timing) the controller of
-  // cycle k compensates with the estimate of cycle k - 1: over DDS the
-  // observer then runs beside the controllers instead of before them, off
-  // the cycle's critical path (see servo-observer). With 0 it uses z(k).
-  const double compensation = observer_.on_sample(s.measured.load_position, s.measured_current,
-                                                  e_.base_period, s.cycle > 0);
-
-  ControlInputs in;
-  in.cycle = s.cycle;
-  in.measured = s.measured;
-  const ReferenceSample r = e_.reference.at(s.time);
-  in.reference = r.position;
-  in.reference_rate = r.velocity;
-  in.reference_next = preview_position(r, lookahead_cycles_ * e_.base_period);
-  in.reference_acceleration = r.acceleration;
-  in.compensation_current = compensation;
-  const ControlOutputs out = controller_.step(in);
+  // The reference is a function of the rig's time, as the supervisor's is.
+  const components::ReferenceMessage reference{s.cycle, s.time, e_.reference.at(s.time)};
+  // No supervisor: the one controller drives every cycle.
+  control_.step(s, reference, nullptr, control_out_);
+  const ReferenceSample& r = reference.value;
+  const ControlOutputs& out = control_out_.outputs[0].outputs;
+  const components::EstimateSample& estimate = control_out_.estimate;
 
   double current = limiter_.limit(out.current_command, s.measured.motor_speed, e_.base_period);
   if (limiter_.overspeed_time() > e_.overspeed_trip_time) tripped_ = true;
   if (tripped_) current = 0.0;
   rig_.apply(current);
   last_.rig = s;
-  last_.estimate = observer_.observer().estimate();
-  last_.compensation_current = observer_.observer().compensation_current();
+  last_.estimate = estimate.z;
+  last_.compensation_current = estimate.compensation_current;
   last_.reference = r;
   last_.controller = out;
   last_.drive_current = current;
@@ -78,7 +73,7 @@ TraceRow ClosedLoopRun::step() {
   row.speed_command = out.speed_command;
   row.current_command = current;
   row.error = out.position_error;
-  row.disturbance_estimate = observer_.observer().disturbance();
+  row.disturbance_estimate = estimate.z[4];  // z5, the lumped disturbance
   row.lumped_disturbance = s.lumped_disturbance;
   row.compensation_current = out.compensation_current;
   row.controller_current = out.current_command;

@@ -1,9 +1,9 @@
 #pragma once
 #include <array>
 
+#include "components/control_cycle.h"
 #include "control/cascade_controller.h"
 #include "control/drive_limiter.h"
-#include "control/feso_compensation.h"
 #include "control/rig_simulator.h"
 #include "experiment/experiment_config.h"
 #include "experiment/trace_row.h"
@@ -23,11 +23,12 @@ struct CycleSamples {
 };
 
 // The whole closed loop composed in one process, one cycle at a time, in the
-// order the services run it over DDS: the rig samples, the observer updates
-// on that sample and the current applied during the last cycle, the
-// controller computes (with the estimate of this cycle or of the last one,
-// as the observer's compensation_delay_cycles says), the limiter (supervisor
-// side) bounds the command, and the rig applies it for one period.
+// order the services run it over DDS: the rig samples, the controller and
+// the observer compute as servo-node's cycle does (components::ControlCycle,
+// the one definition of that order: the estimate of this cycle or of the
+// last one, as the observer's compensation_delay_cycles says), the limiter
+// (the supervisor's stand-in: no states, no watchdog) bounds the command
+// and trips on sustained overspeed, and the rig applies it for one period.
 class ClosedLoopRun {
  public:
   ClosedLoopRun(const ExperimentConfig& e, const CascadeParameters& controller);
@@ -42,11 +43,10 @@ class ClosedLoopRun {
  private:
   const ExperimentConfig& e_;
   RigSimulator rig_;
-  FesoCompensation observer_;
-  CascadeController controller_;
+  components::ControlCycle control_;
+  components::ControlCycleOutputs control_out_;
   DriveLimiter limiter_;
   long cycles_;
-  int lookahead_cycles_;
   bool tripped_ = false;
   CycleSamples last_;
 };

@@ -24,7 +24,7 @@ void NodePublisher::publish(const components::NodeCycleRecord& r) {
   rig_state_.write(state);
   const Reference reference = bridge::to_idl(r.reference);
   reference_.write(reference);
-  const DisturbanceEstimate estimate = bridge::to_idl(r.estimate);
+  const DisturbanceEstimate estimate = bridge::to_idl(r.control.estimate);
   estimate_.write(estimate);
   if (trace_) {
     trace_->record(state, t);
@@ -32,8 +32,8 @@ void NodePublisher::publish(const components::NodeCycleRecord& r) {
     trace_->record(estimate, t);
   }
   for (int i = 0; i < r.controller_count; ++i) {
-    if (!r.output_present[static_cast<std::size_t>(i)]) continue;
-    const ControllerOutput output = bridge::to_idl(r.outputs[static_cast<std::size_t>(i)]);
+    if (!r.control.output_present[static_cast<std::size_t>(i)]) continue;
+    const ControllerOutput output = bridge::to_idl(r.control.outputs[static_cast<std::size_t>(i)]);
     outputs_[static_cast<std::size_t>(i)]->write(output);
     if (trace_) trace_->record(output, t);
   }
