@@ -229,11 +229,20 @@ TEST(SupervisorComponent, SendsTheReferenceAheadAndAnnouncesWhoDrives) {
   ControllerOutputSample pid;
   pid.controller_id = supervision::ControllerId("pid");
   in.outputs[static_cast<std::size_t>(supervisor.fallback())] = &pid;
+  int switches = 0;
   for (std::uint64_t k = 1; k < 10; ++k) {
     in.cycle = k;
     pid.cycle = k;
     supervisor.step(in, out);
+    if (!out.events.switch_scheduled) continue;
+    // What the log says of it (SupervisorEvents), with its cause: no
+    // estimate ever came, and dsftsc_feso compensates with it.
+    ++switches;
+    EXPECT_EQ(out.events.switch_record.cycle, k + 1);
+    EXPECT_EQ(out.events.switch_record.to, supervisor.fallback());
+    EXPECT_EQ(out.events.switch_record.cause, supervision::SwitchCause::kObserverLost);
   }
+  EXPECT_EQ(switches, 1);
   EXPECT_EQ(supervisor.driving(), supervisor.fallback());
   EXPECT_EQ(out.status.announced_controller.view(), "pid");
 }
