@@ -1,6 +1,6 @@
 #include "components/node_cycle.h"
 
-#include <stdexcept>
+#include "components/supervisor_cycle_inputs.h"
 
 namespace servo::components {
 
@@ -8,16 +8,9 @@ NodeCycle::NodeCycle(Rig& rig, ObserverComponent observer,
                      std::vector<ControllerComponent> controllers, SupervisorComponent supervisor,
                      int compensation_delay_cycles)
     : rig_(rig),
-      observer_(std::move(observer)),
-      controllers_(std::move(controllers)),
+      control_(std::move(observer), std::move(controllers), compensation_delay_cycles),
       supervisor_(std::move(supervisor)) {
-  if (controllers_.empty() ||
-      controllers_.size() > static_cast<std::size_t>(supervision::kMaxControllers))
-    throw std::invalid_argument("servo-node hosts 1 to 8 controllers");
-  record_.controller_count = static_cast<int>(controllers_.size());
-  if (compensation_delay_cycles != 0 && compensation_delay_cycles != 1)
-    throw std::invalid_argument("the compensation delay is 0 or 1 cycles");
-  estimate_first_ = compensation_delay_cycles == 0;
+  record_.controller_count = control_.controller_count();
 }
 
 void NodeCycle::set_timing(std::uint32_t deadline_misses, double command_latency_us) {
@@ -40,54 +33,28 @@ const NodeCycleRecord& NodeCycle::step(const supervision::OperatorRequest& reque
   }
   r.reference = next_reference_;
 
-  ControllerCycleInputs in;
-  in.rig = r.rig;
-  in.reference = &r.reference;
-  // The estimate of this cycle (delay 0) or of the previous one, and the
-  // status after the previous cycle, as the services use them.
-  if (estimate_first_) {
-    r.estimate = observer_.step(r.rig);
-    in.estimate = &r.estimate;
-  } else {
-    in.estimate = have_previous_ ? &previous_estimate_ : nullptr;
-  }
-  in.status = have_previous_ ? &previous_status_ : nullptr;
-  SupervisorCycleInputs s;
-  s.cycle = k;
-  s.rig_present = true;
-  s.motor_speed = r.rig.measured.motor_speed;
-  s.load_position = r.rig.measured.load_position;
-  s.rig_deadline_misses = deadline_misses_;
-  s.command_latency_us = command_latency_us_;
-  for (std::size_t i = 0; i < controllers_.size(); ++i) {
-    r.output_present[i] = controllers_[i].step(in, r.outputs[i]);
-    s.outputs[i] = r.output_present[i] ? &r.outputs[i] : nullptr;
-  }
-  if (!estimate_first_) r.estimate = observer_.step(r.rig);
-  // In one process the observer never goes missing: its estimate is of k.
-  s.observer_present = true;
-  s.observer_cycle = r.estimate.cycle;
-  s.drive.present = true;
-  s.drive.safe_stop_latched = r.drive.safe_stop_latched;
-  s.drive.fault = r.drive.drive_fault;
-  s.drive.error_code = r.drive.drive_error_code;
-  s.drive.reason = r.drive.fault_reason;
-  s.request = request;
+  // The status after the previous cycle, as the services use it.
+  control_.step(r.rig, r.reference, have_previous_ ? &previous_status_ : nullptr, r.control);
+  SupervisorSamples held;
+  held.cycle = k;
+  for (std::size_t i = 0; i < static_cast<std::size_t>(r.controller_count); ++i)
+    held.outputs[i] = r.control.output_present[i] ? &r.control.outputs[i] : nullptr;
+  // In one process the rig and the observer never go missing: RigState(k)
+  // and the estimate of k.
+  const RigReport rig = rig_report(r.rig, r.drive, deadline_misses_, command_latency_us_);
+  held.rig = &rig;
+  held.observer_cycle = &r.control.estimate.cycle;
+  held.request = request;
+  const SupervisorCycleInputs s = supervisor_cycle_inputs(held);
 
   SupervisorCycleOutputs out;
   supervisor_.step(s, out);
   r.command = out.command;
   r.status = out.status;
-  r.fault_entered = out.decision.fault_entered;
-  r.run_ended = out.decision.run_ended;
-  r.stop_started = out.decision.stop_started;
-  r.stop_ended = out.decision.stop_ended;
-  r.stop_stood_still = out.decision.stop_stood_still;
-  r.operator_outcome = out.decision.operator_outcome;
+  r.events = out.events;
   next_reference_ = out.next_reference;
   rig_.end_cycle(&r.command);
 
-  previous_estimate_ = r.estimate;
   previous_status_ = r.status;
   have_previous_ = true;
   return r;
