@@ -1,4 +1,5 @@
-# MCAP trace writing: record format, compression, the real-time sample queue and the recorder.
+# MCAP trace writing: record format, compression and the recorder (its real-time queue is
+# runtime::SpscRing, a header of servo_runtime).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
@@ -10,12 +11,11 @@ add_library(servo_trace STATIC
   crc32.cpp
   mcap_records.cpp
   mcap_writer.cpp
-  sample_queue.cpp
   trace_recorder.cpp
 )
 target_include_directories(servo_trace PUBLIC ${SERVO_SOURCE_DIR}/common)
 target_link_libraries(servo_trace
-  PUBLIC Threads::Threads
+  PUBLIC servo_runtime Threads::Threads
   PRIVATE PkgConfig::ZSTD PkgConfig::LZ4 ZLIB::ZLIB spdlog::spdlog servo_warnings)
 
 # Reading traces back (servo-plot, tests).

@@ -5,6 +5,7 @@
 #include <time.h>
 
 #include <cstdio>
+#include <cstring>
 #include <utility>
 
 namespace servo::trace {
@@ -19,7 +20,9 @@ std::string filePathFor(const std::string& stem, std::uint32_t index) {
 }  // namespace
 
 TraceRecorder::TraceRecorder(TraceRecorderOptions options)
-    : options_(std::move(options)), queue_(options_.queue_capacity, options_.max_sample_bytes) {}
+    : options_(std::move(options)),
+      queue_(runtime::SpscRing<SampleHeader>::capacity_for(options_.queue_capacity)),
+      payloads_(new std::uint8_t[queue_.capacity() * options_.max_sample_bytes]()) {}
 
 TraceRecorder::~TraceRecorder() { close(); }
 
@@ -68,14 +71,18 @@ bool TraceRecorder::record(ChannelId channel_id, std::uint64_t log_time_ns,
     dropped_invalid_.fetch_add(1, std::memory_order_relaxed);
     return false;
   }
-  if (size > queue_.maxSampleBytes()) {
+  if (size > options_.max_sample_bytes) {
     dropped_oversize_.fetch_add(1, std::memory_order_relaxed);
     channel_drops_[channel_id].fetch_add(1, std::memory_order_relaxed);
     return false;
   }
   const SampleHeader header{channel_id, sequence, log_time_ns, publish_time_ns,
                             static_cast<std::uint32_t>(size)};
-  if (!queue_.tryPush(header, bytes)) {
+  const bool queued = queue_.try_push_in_place([&](SampleHeader& slot, std::size_t index) {
+    slot = header;
+    if (size > 0) std::memcpy(payloads_.get() + index * options_.max_sample_bytes, bytes, size);
+  });
+  if (!queued) {
     dropped_queue_full_.fetch_add(1, std::memory_order_relaxed);
     channel_drops_[channel_id].fetch_add(1, std::memory_order_relaxed);
     return false;
@@ -130,8 +137,8 @@ std::size_t TraceRecorder::drainQueue() {
   // caller's other duties (metadata, chunk flushing, stop requests).
   const std::size_t limit = queue_.capacity();
   while (written < limit &&
-         queue_.tryPop([this](const SampleHeader& header, const std::uint8_t* payload) {
-           writeSample(header, payload);
+         queue_.try_pop_in_place([this](const SampleHeader& header, std::size_t index) {
+           writeSample(header, payloads_.get() + index * options_.max_sample_bytes);
          })) {
     ++written;
   }
@@ -238,7 +245,7 @@ KeyValueMap TraceRecorder::dropsMetadata() const {
       {"write_error", std::to_string(now.dropped_write_error)},
       {"written_total", std::to_string(now.written)},
       {"queue_capacity", std::to_string(queue_.capacity())},
-      {"max_sample_bytes", std::to_string(queue_.maxSampleBytes())},
+      {"max_sample_bytes", std::to_string(options_.max_sample_bytes)},
   };
   for (std::size_t index = 0; index < channels_.size(); ++index) {
     drops["channel:" + channels_[index].topic] =

@@ -11,11 +11,12 @@
 //   ... on normal end or SIGTERM (from a normal thread, not the signal handler):
 //   recorder.close();                                     // every file complete and indexed
 //
-// record() copies the sample into a preallocated slot of a bounded queue and returns; a writer
-// thread moves samples into the file. When the queue is full or the sample exceeds the slot size
-// the sample is dropped and counted, and the counts are stored in each file as Metadata
-// "servo.drops". Files rotate by size or by the log-time span they cover; each rotated file is
-// finished (summary, footer) and the next one repeats schemas, channels and metadata.
+// record() copies the sample into a preallocated slot of a bounded single-producer queue and
+// returns; a writer thread moves samples into the file. One thread records (the control or
+// publisher thread); another recorder serves another thread. When the queue is full or the sample
+// exceeds the slot size the sample is dropped and counted, and the counts are stored in each file
+// as Metadata "servo.drops". Files rotate by size or by the log-time span they cover; each rotated
+// file is finished (summary, footer) and the next one repeats schemas, channels and metadata.
 #pragma once
 
 #include <atomic>
@@ -29,8 +30,8 @@
 #include <thread>
 #include <vector>
 
+#include "runtime/spsc_ring.h"
 #include "trace/mcap_writer.h"
-#include "trace/sample_queue.h"
 
 namespace servo::trace {
 
@@ -100,8 +101,9 @@ class TraceRecorder {
   // Opens the first file and, in kBackgroundThread mode, starts the writer thread.
   bool start();
 
-  // Real-time safe: no locks, no allocation, no system calls. `bytes` is the serialized CDR
-  // message, encapsulation header included. False when the sample was dropped.
+  // Real-time safe: no locks, no allocation, no system calls. One producer thread only (the
+  // queue is single-producer). `bytes` is the serialized CDR message, encapsulation header
+  // included. False when the sample was dropped.
   bool record(ChannelId channel_id, std::uint64_t log_time_ns, std::uint64_t publish_time_ns,
               std::uint32_t sequence, const void* bytes, std::size_t size) noexcept;
 
@@ -117,10 +119,19 @@ class TraceRecorder {
   // Paths of every file opened so far, oldest first.
   std::vector<std::string> files() const;
   std::size_t queueCapacity() const { return queue_.capacity(); }
-  std::size_t queuedSamplesApprox() const { return queue_.sizeApprox(); }
+  std::size_t queuedSamplesApprox() const { return queue_.size(); }
 
  private:
   enum class State { kRegistering, kRunning, kClosed };
+
+  // A queued sample; its payload bytes sit in payloads_ at its slot's index.
+  struct SampleHeader {
+    std::uint16_t channel_id = 0;
+    std::uint32_t sequence = 0;
+    std::uint64_t log_time_ns = 0;
+    std::uint64_t publish_time_ns = 0;
+    std::uint32_t size = 0;
+  };
 
   struct SchemaDefinition {
     std::string name;
@@ -148,7 +159,10 @@ class TraceRecorder {
   void recordError(const std::string& error);
 
   TraceRecorderOptions options_;
-  SampleQueue queue_;
+  runtime::SpscRing<SampleHeader> queue_;
+  // queue_.capacity() payloads of options_.max_sample_bytes each, allocated and touched in the
+  // constructor so the first pushes do not page-fault.
+  std::unique_ptr<std::uint8_t[]> payloads_;
   std::atomic<State> state_{State::kRegistering};
   std::atomic<bool> stop_requested_{false};
   std::thread writer_thread_;

@@ -4,6 +4,7 @@ add_executable(servo_runtime_tests
   latency_statistics_test.cpp
   periodic_loop_test.cpp
   realtime_test.cpp
+  spsc_ring_test.cpp
   stop_signals_test.cpp
   system_config_test.cpp
   systemd_notify_test.cpp)

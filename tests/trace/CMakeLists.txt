@@ -10,7 +10,6 @@ target_link_libraries(servo_trace_test_reader PRIVATE PkgConfig::ZSTD PkgConfig:
 add_executable(servo_trace_tests
   crc32_test.cpp
   mcap_writer_test.cpp
-  sample_queue_test.cpp
   trace_recorder_test.cpp
 )
 target_link_libraries(servo_trace_tests

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "mcap_test_reader.h"
@@ -132,6 +133,16 @@ TEST(TraceRecorder, CountsQueueOverflowDropsAndStoresThemInTheFile) {
   // Cycles 8..19 were dropped; 11, 15 and 19 were on the other channel.
   EXPECT_EQ(drops->metadata.at("channel:/servo/sample"), "9");
   EXPECT_EQ(drops->metadata.at("channel:/servo/other"), "3");
+}
+
+TEST(TraceRecorder, RoundsTheQueueCapacityUpToAPowerOfTwo) {
+  TempDir dir;
+  for (const auto& [requested, expected] :
+       std::vector<std::pair<std::size_t, std::size_t>>{{5, 8}, {8, 8}, {0, 2}, {4097, 8192}}) {
+    TraceRecorderOptions options = callerDrivenOptions(dir);
+    options.queue_capacity = requested;
+    EXPECT_EQ(TraceRecorder(options).queueCapacity(), expected) << "requested " << requested;
+  }
 }
 
 TEST(TraceRecorder, DropsOversizedAndInvalidSamples) {
