@@ -11,6 +11,6 @@ add_library(servo_bridge STATIC
 )
 target_include_directories(servo_bridge PUBLIC ${SERVO_SOURCE_DIR}/common)
 target_link_libraries(servo_bridge
-  PUBLIC servo_idl servo_trace servo_experiment servo_control servo_components
+  PUBLIC servo_idl servo_cdr servo_trace servo_experiment servo_control servo_components
   PRIVATE servo_warnings)
 target_compile_definitions(servo_bridge PRIVATE SERVO_VERSION="${PROJECT_VERSION}")

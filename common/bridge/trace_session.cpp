@@ -12,12 +12,14 @@
 #include <stdexcept>
 #include <utility>
 
-#include "bridge/cdr_codec.h"
 #include "bridge/topic_names.h"
+#include "dds/cdr.h"
 #include "idl/pubsub_traits.h"
 #include "idl/schema_text.h"
 
 namespace servo::bridge {
+
+using dds::CdrCodec;
 namespace {
 
 // The IDL's string<32>.

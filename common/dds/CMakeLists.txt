@@ -7,11 +7,17 @@ find_package(tinyxml2 REQUIRED)
 # Checks the DDS Security files before Fast DDS's plugins read them (libssl-dev).
 find_package(OpenSSL REQUIRED)
 
+# CdrCodec (cdr.h), header-only over the generated types: what common/bridge may use of this
+# folder without linking a participant's worth of DDS.
+add_library(servo_cdr INTERFACE)
+target_include_directories(servo_cdr INTERFACE ${SERVO_SOURCE_DIR}/common)
+target_link_libraries(servo_cdr INTERFACE servo_idl)
+
 file(GLOB servo_dds_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(servo_dds STATIC ${servo_dds_sources})
 target_include_directories(servo_dds PUBLIC ${SERVO_SOURCE_DIR}/common)
 target_link_libraries(servo_dds
-  PUBLIC servo_idl fastrtps fastcdr spdlog::spdlog Threads::Threads
+  PUBLIC servo_cdr servo_idl fastrtps fastcdr spdlog::spdlog Threads::Threads
   PRIVATE tinyxml2::tinyxml2 OpenSSL::Crypto servo_warnings)
 # Last resort when neither $SERVO_DDS_PROFILE nor an installed copy exists.
 target_compile_definitions(servo_dds PRIVATE

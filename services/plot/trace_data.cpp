@@ -6,10 +6,10 @@
 #include <stdexcept>
 #include <string_view>
 
-#include "bridge/cdr_codec.h"
 #include "bridge/topic_names.h"
 #include "bridge/trace_session.h"
 #include "config/config_node.h"
+#include "dds/cdr.h"
 #include "idl/ControllerOutput.h"
 #include "idl/DisturbanceEstimate.h"
 #include "idl/DriveCommand.h"
@@ -90,7 +90,7 @@ class Decoder {
  private:
   template <class T>
   bool decode_as(const trace::McapMessage& message, T& sample) {
-    if (bridge::CdrCodec<T>::decode(message.data, message.size, sample)) return true;
+    if (dds::CdrCodec<T>::decode(message.data, message.size, sample)) return true;
     ++data_.undecodable;
     return false;
   }

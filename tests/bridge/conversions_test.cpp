@@ -5,15 +5,17 @@
 #include <string>
 #include <vector>
 
-#include "bridge/cdr_codec.h"
 #include "bridge/control_conversions.h"
 #include "bridge/experiment_trace.h"
 #include "bridge/topic_names.h"
 #include "bridge/trace_session.h"
+#include "dds/cdr.h"
 #include "idl/pubsub_traits.h"
 
 namespace servo::bridge {
 namespace {
+
+using dds::CdrCodec;
 
 RigSample sample_rig() {
   RigSample s;
@@ -205,18 +207,6 @@ TEST(Conversions, FailSafeFieldsDefaultToNothingReportedAndTravel) {
   EXPECT_TRUE(status_back.observer_available());
   EXPECT_EQ(std::string(status_back.operator_result().c_str()),
             "start: refused: fault cause still present");
-}
-
-TEST(CdrCodec, RefusesShortBuffersAndBytes) {
-  const servo::RigState message = to_idl(sample_rig());
-  const std::vector<std::uint8_t> bytes = CdrCodec<servo::RigState>::to_bytes(message);
-  std::vector<std::uint8_t> small(bytes.size() - 1);
-  EXPECT_EQ(CdrCodec<servo::RigState>::encode(message, small.data(), small.size()), 0u);
-  EXPECT_EQ(CdrCodec<servo::RigState>::encode(message, nullptr, 100), 0u);
-  servo::RigState decoded;
-  EXPECT_FALSE(CdrCodec<servo::RigState>::decode(bytes.data(), bytes.size() - 4, decoded));
-  EXPECT_FALSE(CdrCodec<servo::RigState>::decode(bytes.data(), 2, decoded));
-  EXPECT_LE(bytes.size(), CdrCodec<servo::RigState>::max_size());
 }
 
 TEST(Topics, ControllerOutputTopicsRoundTrip) {

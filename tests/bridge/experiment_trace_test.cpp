@@ -3,16 +3,18 @@
 
 #include <filesystem>
 
-#include "bridge/cdr_codec.h"
 #include "bridge/control_conversions.h"
 #include "bridge/experiment_trace.h"
 #include "bridge/topic_names.h"
 #include "bridge_test_support.h"
+#include "dds/cdr.h"
 #include "experiment/closed_loop_run.h"
 #include "experiment/experiment_config.h"
 
 namespace servo::bridge {
 namespace {
+
+using dds::CdrCodec;
 
 using testing::read_back;
 using testing::TempDir;

@@ -9,16 +9,18 @@
 #include <thread>
 
 #include "allocation_counter.h"
-#include "bridge/cdr_codec.h"
 #include "bridge/control_conversions.h"
 #include "bridge/topic_names.h"
 #include "bridge/trace_session.h"
 #include "bridge_test_support.h"
+#include "dds/cdr.h"
 #include "idl/OperatorCommand.h"
 #include "idl/schema_text.h"
 
 namespace servo::bridge {
 namespace {
+
+using dds::CdrCodec;
 
 using testing::read_back;
 using testing::ReadBack;

@@ -1,11 +1,12 @@
+#include "dds/cdr.h"
+
+#include <gtest/gtest.h>
+
 #include <cstdint>
 #include <cstring>
 #include <string>
 #include <vector>
 
-#include <gtest/gtest.h>
-
-#include "dds/cdr.h"
 #include "idl/ControllerOutputPubSubTypes.h"
 #include "idl/ReferencePubSubTypes.h"
 #include "idl/RigStatePubSubTypes.h"
@@ -19,7 +20,7 @@ TEST(Cdr, RigStateBytesStartWithLittleEndianEncapsulation) {
   state.motor_speed(2.5);
   state.truth_valid(true);
   state.rejected_commands(7);
-  const std::vector<uint8_t> bytes = to_cdr_bytes(state);
+  const std::vector<uint8_t> bytes = CdrCodec<RigState>::to_bytes(state);
   ASSERT_GE(bytes.size(), 12u);
   EXPECT_EQ(bytes[0], 0x00);
   EXPECT_EQ(bytes[1], 0x01);
@@ -34,7 +35,7 @@ TEST(Cdr, ReferenceLayoutIsPlainLittleEndianCdr) {
   Reference reference;
   reference.cycle(3);
   reference.position(1.0);
-  const std::vector<uint8_t> bytes = to_cdr_bytes(reference);
+  const std::vector<uint8_t> bytes = CdrCodec<Reference>::to_bytes(reference);
   // Header, then a u64 and four doubles, no padding.
   ASSERT_EQ(bytes.size(), 4u + 5u * 8u);
   double position = 0.0;
@@ -48,37 +49,63 @@ TEST(Cdr, RoundTripRestoresTheSample) {
   output.controller_id("dsftsc");
   output.current_command(-0.5);
   output.valid(true);
-  CdrSerializer<ControllerOutput> serializer;
-  const CdrBytes bytes = serializer.serialize(output);
+  const std::vector<uint8_t> bytes = CdrCodec<ControllerOutput>::to_bytes(output);
   ControllerOutput decoded;
-  ASSERT_TRUE(from_cdr_bytes(bytes.data, bytes.size, decoded));
+  ASSERT_TRUE(CdrCodec<ControllerOutput>::decode(bytes.data(), bytes.size(), decoded));
   EXPECT_EQ(decoded, output);
 }
 
-TEST(Cdr, SerializerReusesItsBuffer) {
-  CdrSerializer<RigState> serializer;
+// encode() writes into the caller's buffer and nowhere past the size it returns. Fast CDR skips
+// alignment padding without writing it, so the padding keeps what the buffer held: a zeroed
+// buffer gives to_bytes' bytes exactly.
+TEST(Cdr, EncodesIntoTheCallersBuffer) {
   RigState state;
-  state.cycle(1);
-  const CdrBytes first = serializer.serialize(state);
   state.cycle(2);
-  const CdrBytes second = serializer.serialize(state);
-  EXPECT_EQ(first.data, second.data);
-  EXPECT_EQ(second.data[4], 2);
+  state.truth_valid(true);
+  state.motor_speed(-3.25);
+  const std::vector<uint8_t> expected = CdrCodec<RigState>::to_bytes(state);
+  std::vector<uint8_t> zeroed(CdrCodec<RigState>::max_size() + 8, 0);
+  ASSERT_EQ(CdrCodec<RigState>::encode(state, zeroed.data(), zeroed.size()), expected.size());
+  EXPECT_EQ(std::vector<uint8_t>(zeroed.begin(), zeroed.begin() + expected.size()), expected);
+
+  std::vector<uint8_t> used(zeroed.size(), 0xEE);
+  const std::size_t size = CdrCodec<RigState>::encode(state, used.data(), used.size());
+  ASSERT_EQ(size, expected.size());
+  for (std::size_t i = size; i < used.size(); ++i) EXPECT_EQ(used[i], 0xEE) << "byte " << i;
+  RigState decoded;
+  ASSERT_TRUE(CdrCodec<RigState>::decode(used.data(), size, decoded));
+  EXPECT_EQ(decoded, state);
+}
+
+TEST(Cdr, RefusesShortBuffersAndBytes) {
+  RigState message;
+  message.cycle(7);
+  message.motor_speed(1.5);
+  const std::vector<uint8_t> bytes = CdrCodec<RigState>::to_bytes(message);
+  ASSERT_GT(bytes.size(), 4u);
+  std::vector<uint8_t> small(bytes.size() - 1);
+  EXPECT_EQ(CdrCodec<RigState>::encode(message, small.data(), small.size()), 0u);
+  EXPECT_EQ(CdrCodec<RigState>::encode(message, nullptr, 100), 0u);
+  RigState decoded;
+  EXPECT_FALSE(CdrCodec<RigState>::decode(bytes.data(), bytes.size() - 4, decoded));
+  EXPECT_FALSE(CdrCodec<RigState>::decode(bytes.data(), 2, decoded));
+  EXPECT_FALSE(CdrCodec<RigState>::decode(nullptr, bytes.size(), decoded));
+  EXPECT_LE(bytes.size(), CdrCodec<RigState>::max_size());
 }
 
 TEST(Cdr, BoundedStringIsTruncatedAtItsBound) {
   ControllerOutput output;
   output.controller_id(std::string(40, 'x').c_str());
   ControllerOutput decoded;
-  const std::vector<uint8_t> bytes = to_cdr_bytes(output);
-  ASSERT_TRUE(from_cdr_bytes(bytes.data(), bytes.size(), decoded));
+  const std::vector<uint8_t> bytes = CdrCodec<ControllerOutput>::to_bytes(output);
+  ASSERT_TRUE(CdrCodec<ControllerOutput>::decode(bytes.data(), bytes.size(), decoded));
   EXPECT_EQ(decoded.controller_id().size(), 32u);
 }
 
 TEST(Cdr, GarbageDoesNotDecode) {
   const std::vector<uint8_t> garbage{0x00, 0x01, 0x00, 0x00, 0x01};
   ControllerOutput decoded;
-  EXPECT_FALSE(from_cdr_bytes(garbage.data(), garbage.size(), decoded));
+  EXPECT_FALSE(CdrCodec<ControllerOutput>::decode(garbage.data(), garbage.size(), decoded));
 }
 
 }  // namespace
