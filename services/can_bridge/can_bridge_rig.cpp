@@ -1,17 +1,12 @@
 #include "can_bridge_rig.h"
 
-#include <signal.h>
-#include <spawn.h>
 #include <spdlog/spdlog.h>
-#include <sys/wait.h>
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <chrono>
-#include <filesystem>
 #include <stdexcept>
-#include <thread>
 
 #include "can/candump_log.h"
 #include "can/open_bus.h"
@@ -19,46 +14,16 @@
 #include "canopen/eds.h"
 #include "canopen/eds_capabilities.h"
 #include "config/config_node.h"
-
-extern char** environ;
+#include "runtime/child_process.h"
 
 namespace servo::can_bridge {
 namespace {
-
-// The simulated drive as a child process, ended by its PID with the rig.
-class ChildProcess {
- public:
-  ChildProcess(const std::string& program, const std::vector<std::string>& args) {
-    std::vector<char*> argv;
-    argv.push_back(const_cast<char*>(program.c_str()));
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    const int r = ::posix_spawn(&pid_, program.c_str(), nullptr, nullptr, argv.data(), environ);
-    if (r != 0) throw std::runtime_error("cannot start " + program + ": " + std::strerror(r));
-  }
-  ~ChildProcess() {
-    if (pid_ <= 0) return;
-    ::kill(pid_, SIGTERM);
-    for (int i = 0; i < 200; ++i) {
-      if (::waitpid(pid_, nullptr, WNOHANG) == pid_) return;
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-    ::kill(pid_, SIGKILL);
-    ::waitpid(pid_, nullptr, 0);
-  }
-  ChildProcess(const ChildProcess&) = delete;
-  ChildProcess& operator=(const ChildProcess&) = delete;
-  pid_t pid() const { return pid_; }
-
- private:
-  pid_t pid_ = -1;
-};
 
 // The CAN drive rig with what it needs around it: the simulated drive's
 // process and the private bus, both gone with the rig.
 class BridgeRig : public components::Rig {
  public:
-  BridgeRig(std::unique_ptr<ChildProcess> child, std::string private_bus)
+  BridgeRig(std::unique_ptr<runtime::ChildProcess> child, std::string private_bus)
       : child_(std::move(child)), private_bus_(std::move(private_bus)) {}
   ~BridgeRig() override {
     release();
@@ -105,19 +70,12 @@ class BridgeRig : public components::Rig {
   }
 
  private:
-  std::unique_ptr<ChildProcess> child_;
+  std::unique_ptr<runtime::ChildProcess> child_;
   std::string private_bus_;
   std::unique_ptr<components::CanDriveRig> rig_;
   bool released_ = false;
   int node_ = 0;
 };
-
-std::string sibling_program(const std::string& name) {
-  std::error_code ec;
-  const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (ec) return name;
-  return (self.parent_path() / name).string();
-}
 
 }  // namespace
 
@@ -181,7 +139,7 @@ std::unique_ptr<components::Rig> make_can_bridge_rig(const service::RigServiceCo
   if (!c.candump_log.empty())
     bus = std::make_unique<can::LoggingBus>(std::move(bus),
                                             std::make_shared<can::CandumpLog>(c.candump_log));
-  std::unique_ptr<ChildProcess> child;
+  std::unique_ptr<runtime::ChildProcess> child;
   if (c.simulate_drive && spec.kind == can::BusSpec::Kind::kVirtual) {
     std::vector<std::string> args = {
         "--bus",         "vbus:" + spec.name + "@" + std::to_string(spec.bitrate),
@@ -200,7 +158,8 @@ std::unique_ptr<components::Rig> make_can_bridge_rig(const service::RigServiceCo
       args.push_back("--inject");
       args.push_back(i);
     }
-    child = std::make_unique<ChildProcess>(sibling_program("servo-can-drive-sim"), args);
+    child = std::make_unique<runtime::ChildProcess>(
+        "the simulated drive", runtime::executable_dir() + "/servo-can-drive-sim", args);
     spdlog::info("servo-can-bridge: simulated drive pid {} on vbus:{}", child->pid(), spec.name);
   }
   auto holder = std::make_unique<BridgeRig>(std::move(child), private_bus ? spec.name : "");

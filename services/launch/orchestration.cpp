@@ -13,8 +13,8 @@
 #include "bridge/experiment_trace.h"
 #include "dds/participant.h"
 #include "dds/shm_cleanup.h"
-#include "launch/child_process.h"
 #include "launch/run_collector.h"
+#include "runtime/child_process.h"
 #include "runtime/progress_line.h"
 #include "runtime/realtime.h"
 #include "runtime/stop_signals.h"
@@ -24,6 +24,9 @@
 #include "service/service_roster.h"
 
 namespace servo::launch {
+
+using runtime::ChildProcess;
+using runtime::executable_dir;
 
 std::vector<ProcessPlan> service_processes(const service::SystemConfig& system,
                                            const std::string& experiment_file,

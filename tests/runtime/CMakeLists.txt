@@ -1,6 +1,7 @@
 # Real-time runtime tests and the system file: no DDS traffic, no wall-clock
 # speed assertions.
 add_executable(servo_runtime_tests
+  child_process_test.cpp
   latency_statistics_test.cpp
   periodic_loop_test.cpp
   realtime_test.cpp

@@ -1,16 +1,20 @@
+// A program this process started and alone signals, known by its PID: servo-launch's services
+// and the CAN bridge's simulated drive.
 #pragma once
 #include <sys/types.h>
 
 #include <string>
 #include <vector>
 
-namespace servo::launch {
+namespace servo::runtime {
 
-// A process this launcher started, known by its PID alone: it is the only
-// kind of process the launcher ever signals.
 class ChildProcess {
  public:
+  // Starts `program` (a path; PATH is not searched) with `args` and this process's environment.
+  // Throws std::runtime_error, naming `label` and the reason, when it cannot be started.
   ChildProcess(std::string label, const std::string& program, const std::vector<std::string>& args);
+  // Stops it (stop(2.0)) if it is still running: no child outlives its owner, none is left a
+  // zombie.
   ~ChildProcess();
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;
@@ -33,7 +37,7 @@ class ChildProcess {
   int code_ = 0;
 };
 
-// The directory of this executable: the services live beside it.
+// The directory of this executable: the programs a service starts live beside it.
 std::string executable_dir();
 
-}  // namespace servo::launch
+}  // namespace servo::runtime

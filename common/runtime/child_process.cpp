@@ -1,15 +1,20 @@
-#include "launch/child_process.h"
+#include "runtime/child_process.h"
 
 #include <signal.h>
+#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <stdexcept>
 #include <thread>
 
-namespace servo::launch {
+extern char** environ;
+
+namespace servo::runtime {
 
 ChildProcess::ChildProcess(std::string label, const std::string& program,
                            const std::vector<std::string>& args)
@@ -18,11 +23,14 @@ ChildProcess::ChildProcess(std::string label, const std::string& program,
   argv.push_back(const_cast<char*>(program.c_str()));
   for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
-  pid_ = ::fork();
-  if (pid_ < 0) throw std::runtime_error("cannot fork for " + label_);
-  if (pid_ == 0) {
-    ::execv(program.c_str(), argv.data());
-    ::_exit(127);
+  // posix_spawn, not fork: it neither copies a large (or memory-locked) parent's page tables
+  // nor runs anything but exec in the child, and it reports a failed exec here.
+  const int error = ::posix_spawn(&pid_, program.c_str(), nullptr, nullptr, argv.data(), environ);
+  if (error != 0) {
+    pid_ = -1;
+    ended_ = true;
+    throw std::runtime_error("cannot start " + label_ + " (" + program +
+                             "): " + std::strerror(error));
   }
 }
 
@@ -34,7 +42,7 @@ bool ChildProcess::running() {
   if (ended_) return false;
   int status = 0;
   const pid_t r = ::waitpid(pid_, &status, WNOHANG);
-  if (r == 0) return true;
+  if (r == 0 || (r < 0 && errno == EINTR)) return true;
   ended_ = true;
   if (r == pid_ && WIFEXITED(status)) {
     exited_ = true;
@@ -67,4 +75,4 @@ std::string executable_dir() {
   return std::filesystem::canonical("/proc/self/exe").parent_path().string();
 }
 
-}  // namespace servo::launch
+}  // namespace servo::runtime
