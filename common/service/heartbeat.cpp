@@ -6,19 +6,21 @@
 
 namespace servo::service {
 
-namespace {
-dds::EndpointQos heartbeat_qos() {
+dds::EndpointQos service_status_qos(int depth, dds::Reliability reliability) {
   dds::EndpointQos q;
-  q.depth = 4;
+  q.reliability = reliability;
+  q.depth = depth;
   return q;
 }
+
+namespace {
 constexpr auto kTick = std::chrono::milliseconds(10);
 constexpr int kTicksPerPublish = 20;    // 200 ms
 constexpr int kPublishesPerStatus = 5;  // STATUS= at most once a second
 }  // namespace
 
 Heartbeat::Heartbeat(dds::Participant& participant, const std::string& name)
-    : writer_(participant, kServiceStatusTopic, heartbeat_qos()), name_(name) {
+    : writer_(participant, kServiceStatusTopic, service_status_qos(4)), name_(name) {
   watchdog_enabled_ = runtime::watchdog_interval().count() > 0;
   thread_ = std::thread([this] { run(); });
 }

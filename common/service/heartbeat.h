@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "dds/participant.h"
+#include "dds/qos.h"
 #include "dds/topics.h"
 #include "dds/writer.h"
 #include "idl/ServiceStatus.h"
@@ -13,6 +14,10 @@
 namespace servo::service {
 
 inline constexpr const char* kServiceStatusTopic = dds::topics::kServiceStatus;
+
+// The QoS of the ServiceStatus topic, for the heartbeat's writer and the roster's readers.
+dds::EndpointQos service_status_qos(int depth,
+                                    dds::Reliability reliability = dds::Reliability::kReliable);
 
 // Publishes this process's ServiceStatus every 200 ms from its own thread,
 // so a service announces itself while it waits and while it runs. The

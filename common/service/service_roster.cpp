@@ -5,19 +5,23 @@
 namespace servo::service {
 
 namespace {
-dds::EndpointQos roster_qos() {
-  dds::EndpointQos q;
-  q.depth = 64;
-  return q;
-}
+// Room for a burst of every service's heartbeats between two polls.
+constexpr int kRosterDepth = 64;
 }  // namespace
 
-ServiceRoster::ServiceRoster(dds::Participant& participant)
-    : reader_(participant, kServiceStatusTopic, roster_qos()) {}
+ServiceRoster::ServiceRoster(dds::Participant& participant, dds::Reliability reliability)
+    : reader_(participant, kServiceStatusTopic, service_status_qos(kRosterDepth, reliability)) {}
 
 void ServiceRoster::poll() {
   ServiceStatus s;
   while (reader_.take(s)) latest_[s.name().to_string()] = s;
+}
+
+bool ServiceRoster::wait_for_heartbeat(std::chrono::nanoseconds timeout) {
+  ServiceStatus s;
+  if (!reader_.wait_take(s, timeout)) return false;
+  latest_[s.name().to_string()] = s;
+  return true;
 }
 
 bool ServiceRoster::wait_ready(const std::vector<std::string>& names,
@@ -28,15 +32,19 @@ bool ServiceRoster::wait_ready(const std::vector<std::string>& names,
     poll();
     std::vector<std::string> absent;
     for (const auto& n : names) {
-      const auto it = latest_.find(n);
-      if (it == latest_.end() || !it->second.ready()) absent.push_back(n);
+      const ServiceStatus* s = find(n);
+      if (!s || !s->ready()) absent.push_back(n);
     }
     if (missing) *missing = absent;
     if (absent.empty()) return true;
     if (std::chrono::steady_clock::now() >= deadline) return false;
-    ServiceStatus s;
-    if (reader_.wait_take(s, std::chrono::milliseconds(50))) latest_[s.name().to_string()] = s;
+    wait_for_heartbeat(std::chrono::milliseconds(50));
   }
+}
+
+const ServiceStatus* ServiceRoster::find(const std::string& name) const {
+  const auto it = latest_.find(name);
+  return it == latest_.end() ? nullptr : &it->second;
 }
 
 }  // namespace servo::service

@@ -21,6 +21,7 @@
 #include "runtime/stop_signals.h"
 #include "service/bus_qos.h"
 #include "service/default_system.h"
+#include "service/service_roster.h"
 #include "service/system_config.h"
 #include "servoctl/operator_rules.h"
 #include "servoctl/text_format.h"
@@ -91,38 +92,16 @@ struct Session {
   }
 };
 
-// The newest heartbeat of every service heard so far.
-class Heartbeats {
- public:
-  explicit Heartbeats(dds::Participant& p)
-      : reader_(p, dds::topics::kServiceStatus, monitor_qos(64)) {}
-
-  void poll() {
-    ServiceStatus s;
-    while (reader_.take(s)) latest_[s.name().to_string()] = s;
+// Waits up to `until` for heartbeats, keeping them; false when stopped.
+bool listen(service::ServiceRoster& heartbeats, Clock::time_point until) {
+  while (!stopped()) {
+    const auto now = Clock::now();
+    if (now >= until) break;
+    heartbeats.wait_for_heartbeat(std::min<Clock::duration>(kSlice, until - now));
   }
-  // Waits up to `until` for heartbeats, keeping them; false when stopped.
-  bool listen(Clock::time_point until) {
-    while (!stopped()) {
-      const auto now = Clock::now();
-      if (now >= until) break;
-      ServiceStatus s;
-      if (reader_.wait_take(s, std::min<Clock::duration>(kSlice, until - now)))
-        latest_[s.name().to_string()] = s;
-    }
-    poll();
-    return !stopped();
-  }
-  const ServiceStatus* find(const std::string& name) const {
-    const auto it = latest_.find(name);
-    return it == latest_.end() ? nullptr : &it->second;
-  }
-  const std::map<std::string, ServiceStatus>& latest() const { return latest_; }
-
- private:
-  dds::Reader<ServiceStatus> reader_;
-  std::map<std::string, ServiceStatus> latest_;
-};
+  heartbeats.poll();
+  return !stopped();
+}
 
 bool peer_known(const Session& s, const std::string& name) {
   return s.participant->discovery().wait_for_participants({name}, std::chrono::nanoseconds(0));
@@ -136,7 +115,7 @@ std::string peers_text(const Session& s) {
 }
 
 // Why no SupervisorStatus arrives, from what the heartbeats say.
-std::string explain_silence(const Session& s, Heartbeats& heartbeats) {
+std::string explain_silence(const Session& s, service::ServiceRoster& heartbeats) {
   heartbeats.poll();
   const ServiceStatus* sup = heartbeats.find("supervisor");
   const ServiceStatus* rig = heartbeats.find("rig");
@@ -174,8 +153,9 @@ bool next_status(dds::Reader<SupervisorStatus>& reader, SupervisorStatus& out,
 // The first status: up to `wait` once the supervisor's participant is
 // discovered, discovery itself bounded by --discovery-timeout. On failure,
 // `why` says what was found.
-bool first_status(const Session& s, dds::Reader<SupervisorStatus>& reader, Heartbeats& heartbeats,
-                  SupervisorStatus& out, double wait, std::string& why) {
+bool first_status(const Session& s, dds::Reader<SupervisorStatus>& reader,
+                  service::ServiceRoster& heartbeats, SupervisorStatus& out, double wait,
+                  std::string& why) {
   const auto data_wait =
       std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(wait));
   auto data_deadline = Clock::now() + data_wait;
@@ -206,7 +186,8 @@ bool first_status(const Session& s, dds::Reader<SupervisorStatus>& reader, Heart
   return false;
 }
 
-int status_watch(Session& s, dds::Reader<SupervisorStatus>& reader, Heartbeats& heartbeats) {
+int status_watch(Session& s, dds::Reader<SupervisorStatus>& reader,
+                 service::ServiceRoster& heartbeats) {
   SupervisorStatus status;
   bool printed = false;      // a block or line is out: separate the next by a blank line
   bool have_status = false;  // `status` holds one received
@@ -241,7 +222,7 @@ int status_watch(Session& s, dds::Reader<SupervisorStatus>& reader, Heartbeats& 
 int command_status(Session& s) {
   dds::Reader<SupervisorStatus> reader(*s.participant, dds::topics::kSupervisorStatus,
                                        monitor_qos(16));
-  Heartbeats heartbeats(*s.participant);
+  service::ServiceRoster heartbeats(*s.participant, dds::Reliability::kBestEffort);
   if (s.inv.watch) return status_watch(s, reader, heartbeats);
   SupervisorStatus status;
   std::string why;
@@ -275,7 +256,7 @@ int command_operator(Session& s) {
   }
   dds::Reader<SupervisorStatus> reader(*s.participant, dds::topics::kSupervisorStatus,
                                        monitor_qos(256));
-  Heartbeats heartbeats(*s.participant);
+  service::ServiceRoster heartbeats(*s.participant, dds::Reliability::kBestEffort);
   // The supervisor reads with the bus QoS: reliable in lockstep, best effort in real time.
   dds::Writer<OperatorCommand> writer(*s.participant, dds::topics::kOperatorCommand,
                                       service::bus_qos(s.system.mode));
@@ -414,7 +395,7 @@ int command_echo(Session& s) {
 }
 
 int command_list(Session& s) {
-  Heartbeats heartbeats(*s.participant);
+  service::ServiceRoster heartbeats(*s.participant, dds::Reliability::kBestEffort);
   const auto expected = s.system.service_names();
   const auto begin = Clock::now();
   // --timeout S: listen at least S; by default, only until every service the
@@ -443,7 +424,7 @@ int command_list(Session& s) {
   };
   std::optional<Clock::time_point> all_heard_at;
   while (true) {
-    if (!heartbeats.listen(Clock::now() + kSlice)) return interrupted_status();
+    if (!listen(heartbeats, Clock::now() + kSlice)) return interrupted_status();
     const auto now = Clock::now();
     const auto missing = unheard();
     if (missing.empty()) {
