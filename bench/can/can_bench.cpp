@@ -93,8 +93,8 @@ void BM_BridgeCycle(benchmark::State& state) {
     c.cycle = sample.cycle;
     rig.end_cycle(&c);
   }
-  components::DriveStatusSample st;
-  rig.drive_state(st);
+  components::DriveStatus st;
+  st = rig.drive_status();
   state.counters["missing_tpdos"] = st.missing_tpdos;
   state.counters["bus_load_pct"] = 100.0 * st.bus_load;
   stop = true;

@@ -7,13 +7,13 @@
 namespace servo::bridge {
 
 // The fixed storage of the components holds what the IDL's bounded strings do, no more.
-static_assert(sizeof(components::DriveSideStatus::fault_reason) - 1 ==
+static_assert(supervision::DriveStatus::kReasonCapacity - 1 ==
               std::remove_reference_t<decltype(servo::RigState().drive_fault_reason())>::max_size);
 static_assert(
     supervision::kFaultReasonCapacity - 1 ==
     std::remove_reference_t<decltype(servo::SupervisorStatus().fault_reason())>::max_size);
 
-servo::RigState to_idl(const RigSample& sample, const components::DriveSideStatus& drive,
+servo::RigState to_idl(const RigSample& sample, const supervision::DriveStatus& drive,
                        std::uint32_t deadline_misses, double command_latency_us) {
   servo::RigState m = to_idl(sample, drive.rejected_commands);
   m.truth_valid(drive.truth_valid);
@@ -24,10 +24,22 @@ servo::RigState to_idl(const RigSample& sample, const components::DriveSideStatu
   m.deadline_misses(deadline_misses);
   m.command_latency_us(command_latency_us);
   m.safe_stop_latched(drive.safe_stop_latched);
-  m.drive_fault_reason(drive.fault_reason);
-  m.drive_fault(drive.drive_fault);
-  m.drive_error_code(drive.drive_error_code);
+  m.drive_fault_reason(drive.reason);
+  m.drive_fault(drive.fault);
+  m.drive_error_code(drive.error_code);
   return m;
+}
+
+supervision::DriveStatus drive_status_of(const servo::RigState& m) {
+  supervision::DriveStatus d;
+  d.present = true;
+  d.rejected_commands = m.rejected_commands();
+  d.safe_stop_latched = m.safe_stop_latched();
+  d.truth_valid = m.truth_valid();
+  d.fault = m.drive_fault();
+  d.error_code = m.drive_error_code();
+  d.set_reason(std::string_view(m.drive_fault_reason().c_str(), m.drive_fault_reason().size()));
+  return d;
 }
 
 servo::DisturbanceEstimate to_idl(const components::EstimateSample& e) {

@@ -18,9 +18,13 @@
 namespace servo::bridge {
 
 // RigState: the sample, what the drive side reports, and the real-time
-// loop's timing (0 in lockstep).
-servo::RigState to_idl(const RigSample& sample, const components::DriveSideStatus& drive,
+// loop's timing (0 in lockstep). RigState carries the first part of
+// DriveStatus; the CiA 402 detail stays with the rig.
+servo::RigState to_idl(const RigSample& sample, const supervision::DriveStatus& drive,
                        std::uint32_t deadline_misses, double command_latency_us);
+// The drive side's status as a RigState carries it (present set; the CiA 402
+// detail unknown): what the per-process supervisor judges.
+supervision::DriveStatus drive_status_of(const servo::RigState& message);
 servo::DisturbanceEstimate to_idl(const components::EstimateSample& estimate);
 servo::Reference to_idl(const components::ReferenceMessage& reference);
 servo::ControllerOutput to_idl(const components::ControllerOutputSample& output);

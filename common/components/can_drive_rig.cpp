@@ -313,34 +313,25 @@ void CanDriveRig::release() {
   bus_->send(canopen::make_nmt(canopen::NmtCommand::kEnterPreOperational, o_.drive.node_id));
 }
 
-DriveSideStatus CanDriveRig::drive_status() const {
-  DriveSideStatus s;
+DriveStatus CanDriveRig::drive_status() const {
+  DriveStatus s;
+  s.present = true;
   s.rejected_commands = rejected_ + static_cast<std::uint32_t>(limiter_.counters().rejected);
   s.safe_stop_latched = safe_stop_;
   s.truth_valid = false;
   // The drive's fault trips the supervisor (its cause named); it clears
   // with the fault reset the next rising enable sends.
-  s.drive_fault = faulted_;
-  s.drive_error_code = faulted_ ? error_code_ : 0;
+  s.fault = faulted_;
+  s.error_code = faulted_ ? error_code_ : 0;
   if (faulted_) s.set_reason(reason_);
+  s.cia402_known = true;
+  s.cia402_state = static_cast<int>(state_);
+  s.statusword = statusword_;
+  s.error_register = error_register_;
+  s.bus_load = load_.load;
+  s.heartbeat_ok = !heartbeat_lost_;
+  s.missing_tpdos = missing_tpdos_;
   return s;
-}
-
-bool CanDriveRig::drive_state(DriveStatusSample& out) const {
-  out.cycle = sample_.cycle;
-  out.time_s = sample_.time;
-  out.state = static_cast<int>(state_);
-  out.statusword = statusword_;
-  out.error_code = error_code_;
-  out.error_register = error_register_;
-  out.bus_load = load_.load;
-  out.heartbeat_ok = !heartbeat_lost_;
-  out.fault = faulted_;
-  out.missing_tpdos = missing_tpdos_;
-  // Into the caller's capacity: no allocation once it holds a reason's
-  // length (QuickStop::kReasonCapacity).
-  out.reason.assign(reason_);
-  return true;
 }
 
 }  // namespace servo::components

@@ -91,9 +91,8 @@ class CanDriveRig : public Rig {
 
   RigSample begin_cycle() override;
   void end_cycle(const DriveCommandSample* command) override;
-  DriveSideStatus drive_status() const override;
+  DriveStatus drive_status() const override;
   std::uint64_t next_cycle() const override { return cycle_; }
-  bool drive_state(DriveStatusSample& out) const override;
   void release() override;
 
   // What the start-up found: the drive's identity and name, the objects

@@ -67,11 +67,7 @@ const NodeCycleRecord& NodeCycle::step(const supervision::OperatorRequest& reque
   // In one process the observer never goes missing: its estimate is of k.
   s.observer_present = true;
   s.observer_cycle = r.estimate.cycle;
-  s.drive.present = true;
-  s.drive.safe_stop_latched = r.drive.safe_stop_latched;
-  s.drive.fault = r.drive.drive_fault;
-  s.drive.error_code = r.drive.drive_error_code;
-  s.drive.reason = r.drive.fault_reason;
+  s.drive = r.drive;  // present: the rig reported it
   s.request = request;
 
   SupervisorCycleOutputs out;

@@ -15,7 +15,7 @@ namespace servo::components {
 // queue as a whole.
 struct NodeCycleRecord {
   RigSample rig;
-  DriveSideStatus drive;
+  DriveStatus drive;
   std::uint32_t deadline_misses = 0;  // the real-time loop's, up to this cycle
   double command_latency_us = 0.0;    // of the previous cycle, 0 in lockstep
   EstimateSample estimate;            // the observer's, on RigState(k)

@@ -55,8 +55,9 @@ void SimulatedRig::end_cycle(const DriveCommandSample* command) {
   held_ = quick_stop_.step(period_command, last_motor_speed_);
 }
 
-DriveSideStatus SimulatedRig::drive_status() const {
-  DriveSideStatus s;
+DriveStatus SimulatedRig::drive_status() const {
+  DriveStatus s;
+  s.present = true;
   s.rejected_commands = rejected_ + static_cast<std::uint32_t>(limiter_.counters().rejected);
   s.truth_valid = true;
   s.safe_stop_latched = quick_stop_.latched();

@@ -30,7 +30,7 @@ class SimulatedRig final : public Rig {
 
   RigSample begin_cycle() override;
   void end_cycle(const DriveCommandSample* command) override;
-  DriveSideStatus drive_status() const override;
+  DriveStatus drive_status() const override;
   std::uint64_t next_cycle() const override { return sampled_ ? rig_.cycle() + 1 : 0; }
 
   const RigSimulator& simulator() const { return rig_; }

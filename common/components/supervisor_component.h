@@ -28,8 +28,8 @@ struct SupervisorCycleInputs {
   bool observer_present = false;
   std::uint64_t observer_cycle = 0;
   // The drive's own report: the rig's quick stop (RigState), or a CAN
-  // drive's state (DriveStatus).
-  supervision::DriveStatusInput drive;
+  // drive's state.
+  supervision::DriveStatus drive;
   supervision::OperatorRequest request;
 };
 

@@ -158,12 +158,11 @@ int run_rig_service(int argc, char** argv, const char* program, const char* usag
     // The drive's own safe stop, logged as it latches and releases.
     bool stop_latched = false;
     auto note_drive = [&](std::uint64_t cycle) {
-      const components::DriveSideStatus d = rig->drive_status();
+      const components::DriveStatus d = rig->drive_status();
       if (d.safe_stop_latched == stop_latched) return;
       stop_latched = d.safe_stop_latched;
       if (stop_latched)
-        spdlog::error("{}: drive safe stop latched at cycle {}: {}", program, cycle,
-                      d.fault_reason);
+        spdlog::error("{}: drive safe stop latched at cycle {}: {}", program, cycle, d.reason);
       else
         spdlog::info("{}: drive safe stop released at cycle {}", program, cycle);
     };

@@ -50,8 +50,9 @@ SpeedRampConfig ramp_config(const SupervisorConfig& c, double deceleration) {
 }
 
 // The drive's reason, or a placeholder when it gave none.
-std::string_view drive_reason(const DriveStatusInput& drive) {
-  return drive.reason.empty() ? std::string_view("no reason given") : drive.reason;
+std::string_view drive_reason(const DriveStatus& drive) {
+  const std::string_view reason = drive.reason_text();
+  return reason.empty() ? std::string_view("no reason given") : reason;
 }
 
 }  // namespace
@@ -256,7 +257,7 @@ void SupervisorCore::track_availability(const SupervisorInputs& in, SupervisorDe
   d.observer_availability_changed = observer_before != observer_available();
 }
 
-void SupervisorCore::check_drive(const DriveStatusInput& drive) {
+void SupervisorCore::check_drive(const DriveStatus& drive) {
   if (!drive.present) return;
   const bool new_fault = drive.fault && !drive_fault_seen_;
   const bool new_latch = drive.safe_stop_latched && !drive_latch_seen_;

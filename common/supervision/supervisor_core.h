@@ -180,7 +180,7 @@ class SupervisorCore {
   }
   void track_availability(const SupervisorInputs& in, SupervisorDecision& d);
   void check_cycle_sequence(unsigned long long cycle);
-  void check_drive(const DriveStatusInput& drive);
+  void check_drive(const DriveStatus& drive);
   int observer_event();
   bool observer_available() const;
   bool controller_available(int controller) const;

@@ -2,6 +2,7 @@
 #include <array>
 #include <string_view>
 
+#include "supervision/drive_status.h"
 #include "supervision/supervisor_config.h"
 
 namespace servo::supervision {
@@ -55,24 +56,15 @@ struct ObserverSampleInput {
   unsigned long long cycle = 0;
 };
 
-// The drive's own report for this cycle: from RigState (the simulated rig's
-// quick stop) or, on real hardware, the CAN bridge's drive status. Not
-// present: nothing is known this cycle, and nothing is judged.
-struct DriveStatusInput {
-  bool present = false;
-  bool fault = false;              // the drive is in its fault state
-  unsigned int error_code = 0;     // the drive's error code (CiA 402 0x603F), 0 if none
-  bool safe_stop_latched = false;  // the drive's own quick stop is latched
-  std::string_view reason;         // what the drive says; must outlive step()
-};
-
 struct SupervisorInputs {
   unsigned long long cycle = 0;  // k, one more than the previous step's
   RigSampleInput rig;
   // Indexed like SupervisorConfig::controllers.
   std::array<ControllerSampleInput, kMaxControllers> controllers{};
   ObserverSampleInput observer;
-  DriveStatusInput drive;
+  // The drive's own report: the rig's safe stop (RigState) or, on real hardware, the CAN
+  // bridge's drive. Not present: nothing is known this cycle, and nothing is judged.
+  DriveStatus drive;
   OperatorRequest request;
 };
 

@@ -40,11 +40,8 @@ class BridgeRig : public components::Rig {
   // supervisor's FAULT, with the drive's reason ("drive fault 0x2310: ...").
   RigSample begin_cycle() override { return rig_->begin_cycle(); }
   void end_cycle(const components::DriveCommandSample* c) override { rig_->end_cycle(c); }
-  components::DriveSideStatus drive_status() const override { return rig_->drive_status(); }
+  components::DriveStatus drive_status() const override { return rig_->drive_status(); }
   std::uint64_t next_cycle() const override { return rig_->next_cycle(); }
-  bool drive_state(components::DriveStatusSample& out) const override {
-    return rig_->drive_state(out);
-  }
   // The motor stopped under control, the drive released, before the
   // simulated drive's process is ended.
   void release() override {

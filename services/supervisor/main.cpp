@@ -111,7 +111,6 @@ int run_supervisor(int argc, char** argv) {
         DisturbanceEstimate estimate;
         estimate.cycle(kNoEstimate);
         bool observer_lost = false;
-        std::string drive_reason;
         std::vector<service::OutputSlot> slots(outputs.size());
         components::SupervisorCycleOutputs out;
         const auto wait = lockstep
@@ -203,14 +202,7 @@ int run_supervisor(int argc, char** argv) {
           in.observer_present = have_estimate;
           in.observer_cycle = have_estimate ? estimate.cycle() : 0;
           // The drive's own latch, as the rig reports it.
-          in.drive.present = rig_present;
-          if (rig_present) {
-            in.drive.safe_stop_latched = state.safe_stop_latched();
-            in.drive.fault = state.drive_fault();
-            in.drive.error_code = state.drive_error_code();
-            drive_reason = state.drive_fault_reason().to_string();
-            in.drive.reason = drive_reason;
-          }
+          in.drive = rig_present ? bridge::drive_status_of(state) : supervision::DriveStatus{};
           if (operator_reader.take(op)) {
             in.request.action = bridge::from_idl(op.action());
             op_controller = op.controller_id().to_string();

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "bridge/component_conversions.h"
 #include "bridge/control_conversions.h"
 #include "bridge/experiment_trace.h"
 #include "bridge/topic_names.h"
@@ -88,6 +89,40 @@ TEST(Conversions, RigSampleRoundTripsThroughRigState) {
   const PlantState plant = to_plant_state(message);
   EXPECT_EQ(plant.load_position, s.measured.load_position);
   EXPECT_EQ(plant.motor_speed, s.measured.motor_speed);
+}
+
+// RigState's drive fields are DriveStatus's first part, both ways; the CiA 402 part stays behind.
+TEST(Conversions, DriveStatusTravelsInRigStateAndBack) {
+  supervision::DriveStatus drive;
+  drive.present = true;
+  drive.rejected_commands = 3;
+  drive.safe_stop_latched = true;
+  drive.truth_valid = true;
+  drive.fault = true;
+  drive.error_code = 0x2310;
+  const std::string reason(supervision::DriveStatus::kReasonCapacity - 1, 'r');
+  drive.set_reason(reason);
+  drive.cia402_known = true;
+  drive.statusword = 0x0237;
+  const servo::RigState message = through_cdr(to_idl(sample_rig(), drive, 5, 12.5));
+  EXPECT_EQ(message.rejected_commands(), 3u);
+  EXPECT_TRUE(message.safe_stop_latched());
+  EXPECT_TRUE(message.drive_fault());
+  EXPECT_EQ(message.drive_error_code(), 0x2310);
+  EXPECT_EQ(message.drive_fault_reason().to_string(), reason);  // the whole bound, not cut
+  EXPECT_EQ(message.deadline_misses(), 5u);
+  EXPECT_EQ(message.command_latency_us(), 12.5);
+
+  const supervision::DriveStatus back = drive_status_of(message);
+  EXPECT_TRUE(back.present);
+  EXPECT_EQ(back.rejected_commands, 3u);
+  EXPECT_TRUE(back.safe_stop_latched);
+  EXPECT_TRUE(back.truth_valid);
+  EXPECT_TRUE(back.fault);
+  EXPECT_EQ(back.error_code, 0x2310);
+  EXPECT_EQ(back.reason_text(), reason);
+  EXPECT_FALSE(back.cia402_known);
+  EXPECT_EQ(back.statusword, 0u);
 }
 
 TEST(Conversions, RigStateWithoutTruthGivesNoDisturbances) {

@@ -139,15 +139,16 @@ TEST(BadFrames, NoiseNotConcerningTheDriveIsCountedAndChangesNothing) {
     auto rig = bench.make_rig();
     quiet = run(bench, *rig);
     EXPECT_EQ(rig->ignored_frames(), 0u);
-    EXPECT_FALSE(rig->drive_status().drive_fault);
+    EXPECT_FALSE(rig->drive_status().fault);
   }
   Bench bench("noisy");
   auto rig = bench.make_rig();
   NoiseSource noise(bench.name);
   noisy = run(bench, *rig);
   noise.stop();
-  DriveStatusSample st;
-  ASSERT_TRUE(rig->drive_state(st));
+  DriveStatus st;
+  st = rig->drive_status();
+  ASSERT_TRUE(st.cia402_known);
   EXPECT_FALSE(st.fault) << st.reason;
   EXPECT_EQ(st.missing_tpdos, 0u);
   EXPECT_GT(noise.sent(), 500) << "too little noise to mean anything";
@@ -175,13 +176,13 @@ std::string fault_for(const char* what, const can::Frame& bad) {
   auto rig = bench.make_rig();
   int k = 0;
   run_cycles(*rig, k, 50, 0.5);
-  EXPECT_FALSE(rig->drive_status().drive_fault) << rig->drive_status().fault_reason;
+  EXPECT_FALSE(rig->drive_status().fault) << rig->drive_status().reason;
   can::VirtualBus other(can::VirtualBusOptions{bench.name, 1000000});
   other.send(bad);
   run_cycles(*rig, k, 10, 0.5);
-  const DriveSideStatus s = rig->drive_status();
-  EXPECT_TRUE(s.drive_fault) << what;
-  return s.fault_reason;
+  const DriveStatus s = rig->drive_status();
+  EXPECT_TRUE(s.fault) << what;
+  return s.reason;
 }
 
 can::Frame frame(std::uint32_t id, std::initializer_list<std::uint8_t> data) {

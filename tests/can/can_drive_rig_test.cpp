@@ -139,8 +139,9 @@ TEST(CanDriveRig, PlantTracksACurrentCommandThroughTheBus) {
   // Quantization only: one count of the 23-bit load encoder, a count/s of speed.
   EXPECT_LT(worst_load_error, 2 * 6.283185307179586 / 8388608);
   EXPECT_LT(worst_motor_speed_error, 2 * 6.283185307179586 / 131072);
-  DriveStatusSample st;
-  ASSERT_TRUE(rig->drive_state(st));
+  DriveStatus st;
+  st = rig->drive_status();
+  ASSERT_TRUE(st.cia402_known);
   EXPECT_FALSE(st.fault) << st.reason;
   EXPECT_TRUE(st.heartbeat_ok);
   EXPECT_EQ(st.missing_tpdos, 0u);
@@ -197,22 +198,18 @@ TEST(CanDriveRig, EmcyOvercurrentFaultsNamingTheCodeAndResetsOnlyOnEnable) {
   faults.overcurrent_at_sync = 30;
   Bench bench("emcy", faults);
   auto rig = bench.make_rig();
-  DriveStatusSample st;
+  DriveStatus st;
   int k = 0;
   run_cycles(*rig, k, 40, 1.0);
-  ASSERT_TRUE(rig->drive_state(st));
+  st = rig->drive_status();
+  ASSERT_TRUE(st.cia402_known);
   EXPECT_TRUE(st.fault);
   EXPECT_EQ(st.error_code, 0x2310);
-  EXPECT_NE(st.reason.find("0x2310"), std::string::npos) << st.reason;
+  EXPECT_NE(st.reason_text().find("0x2310"), std::string::npos) << st.reason;
   EXPECT_EQ(rig->cia402_state(), canopen::cia402::State::kFault);
-  // What reaches the supervisor (RigState): the fault, its code, its cause.
-  const DriveSideStatus side = rig->drive_status();
-  EXPECT_TRUE(side.drive_fault);
-  EXPECT_EQ(side.drive_error_code, 0x2310);
-  EXPECT_NE(std::string(side.fault_reason).find("0x2310"), std::string::npos) << side.fault_reason;
-  // Whole, not cut to the sample's storage (RigState.drive_fault_reason was 64 characters).
-  EXPECT_EQ(std::string(side.fault_reason), st.reason);
-  EXPECT_NE(st.reason.find("(continuous over current (device output side)), error register"),
+  // What reaches the supervisor (through RigState, bridge::to_idl): the fault, its code and its
+  // whole cause, not cut to the sample's storage (RigState.drive_fault_reason was 64 characters).
+  EXPECT_NE(st.reason_text().find("(continuous over current (device output side)), error register"),
             std::string::npos)
       << st.reason;
   // Still enabled by the supervisor: no reset by itself.
@@ -233,9 +230,10 @@ TEST(CanDriveRig, EmcyOvercurrentFaultsNamingTheCodeAndResetsOnlyOnEnable) {
   }
   EXPECT_TRUE(reset_sent);
   EXPECT_EQ(rig->cia402_state(), canopen::cia402::State::kOperationEnabled);
-  ASSERT_TRUE(rig->drive_state(st));
+  st = rig->drive_status();
+  ASSERT_TRUE(st.cia402_known);
   EXPECT_FALSE(st.fault) << st.reason;
-  EXPECT_FALSE(rig->drive_status().drive_fault);
+  EXPECT_FALSE(rig->drive_status().fault);
 }
 
 // The master (the bridge, or servo-node hosting it) dies or freezes: the
@@ -253,12 +251,13 @@ TEST(CanDriveRig, ALostMasterIsAQuickStopByTheDriveThenALatchedFault) {
   // The master is gone for 1.5 s: no SYNC, no RPDO.
   std::this_thread::sleep_for(milliseconds(1500));
   // It comes back: the drive reports the fault it latched, and gives no torque.
-  DriveStatusSample st;
+  DriveStatus st;
   run_cycles(*rig, k, 20, 3.0);
-  ASSERT_TRUE(rig->drive_state(st));
+  st = rig->drive_status();
+  ASSERT_TRUE(st.cia402_known);
   EXPECT_TRUE(st.fault);
   EXPECT_EQ(st.error_code, 0x8250);
-  EXPECT_NE(st.reason.find("RPDO timeout"), std::string::npos) << st.reason;
+  EXPECT_NE(st.reason_text().find("RPDO timeout"), std::string::npos) << st.reason;
   EXPECT_EQ(rig->cia402_state(), canopen::cia402::State::kFault);
   // Reset only on a rising enable, then operation enabled again.
   run_cycles(*rig, k, 5, 0.0, false);
@@ -289,7 +288,7 @@ TEST(CanDriveRig, LostHeartbeatTripsWithinConsumerTimePlusACycle) {
   faults.heartbeat_stop_at_sync = 20;
   Bench bench("heartbeat", faults);
   auto rig = bench.make_rig("", 1000000, 0.0, 0.050);
-  DriveStatusSample st;
+  DriveStatus st;
   auto release = steady_clock::now();
   int stop_cycle = -1, detect_cycle = -1;
   double silence_before = 0.0;
@@ -298,7 +297,7 @@ TEST(CanDriveRig, LostHeartbeatTripsWithinConsumerTimePlusACycle) {
     std::this_thread::sleep_until(release);
     rig->begin_cycle();
     if (k == 19) stop_cycle = k;  // SYNC 20 went out in this cycle
-    rig->drive_state(st);
+    st = rig->drive_status();
     if (!st.heartbeat_ok) {
       detect_cycle = k;
       break;
@@ -309,7 +308,7 @@ TEST(CanDriveRig, LostHeartbeatTripsWithinConsumerTimePlusACycle) {
   }
   ASSERT_FALSE(st.heartbeat_ok);
   EXPECT_TRUE(st.fault);
-  EXPECT_NE(st.reason.find("heartbeat lost"), std::string::npos) << st.reason;
+  EXPECT_NE(st.reason_text().find("heartbeat lost"), std::string::npos) << st.reason;
   EXPECT_GT(detect_cycle, stop_cycle);
   // Tripped at the first cycle after the consumer time ran out, not later:
   // the cycle before still saw a silence within it. Wall-clock delays of a
@@ -335,15 +334,17 @@ TEST(CanDriveRig, TheMastersOwnStallIsNotTheDrivesHeartbeatLoss) {
   auto rig = bench.make_rig("", 1000000, 0.0, 0.5, 0);
   int k = 0;
   run_cycles(*rig, k, 50, 0.5);
-  DriveStatusSample st;
-  ASSERT_TRUE(rig->drive_state(st));
+  DriveStatus st;
+  st = rig->drive_status();
+  ASSERT_TRUE(st.cia402_known);
   ASSERT_TRUE(st.heartbeat_ok) << st.reason;
   for (int stall = 0; stall < 3; ++stall) {
     stalling->armed_ = true;
     run_cycles(*rig, k, 1, 0.5);
     stalling->armed_ = false;
     run_cycles(*rig, k, 20, 0.5);
-    ASSERT_TRUE(rig->drive_state(st));
+    st = rig->drive_status();
+    ASSERT_TRUE(st.cia402_known);
     EXPECT_TRUE(st.heartbeat_ok) << "stall " << stall << ": " << st.reason;
     EXPECT_FALSE(st.fault) << "stall " << stall << ": " << st.reason;
   }
@@ -360,8 +361,9 @@ TEST(CanDriveRig, AMasterPreemptedInTheTpdoWaitReadsWhatCame) {
   auto rig = bench.make_rig();
   int k = 0;
   run_cycles(*rig, k, 50, 3.0);
-  DriveStatusSample st;
-  ASSERT_TRUE(rig->drive_state(st));
+  DriveStatus st;
+  st = rig->drive_status();
+  ASSERT_TRUE(st.cia402_known);
   const auto missing_before = st.missing_tpdos;
   for (int n = 0; n < 5; ++n) {
     const double before = rig->begin_cycle().measured.motor_position;
@@ -375,7 +377,8 @@ TEST(CanDriveRig, AMasterPreemptedInTheTpdoWaitReadsWhatCame) {
     EXPECT_NE(after, before) << "stall " << n << ": the sample repeats the last cycle's position";
   }
   EXPECT_GE(stalling->stalls_, 5);
-  ASSERT_TRUE(rig->drive_state(st));
+  st = rig->drive_status();
+  ASSERT_TRUE(st.cia402_known);
   EXPECT_EQ(st.missing_tpdos, missing_before);
   EXPECT_FALSE(st.fault) << st.reason;
 }

@@ -1,6 +1,6 @@
 // The bridge's rig against servo-can-drive-sim running as its own process
 // on a bit-timed virtual bus: faults injected in the drive process reach
-// the rig's DriveStatusSample with their reason. Bounded: every loop is
+// the rig's drive status with their reason. Bounded: every loop is
 // counted, the drive process is ended by its PID.
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -88,7 +88,7 @@ struct ProcessBench {
       release += milliseconds(1);
       std::this_thread::sleep_until(release);
       rig->begin_cycle();
-      rig->drive_state(status);
+      status = rig->drive_status();
       if (done()) return k + 1;
       DriveCommandSample c;
       c.cycle = rig->next_cycle() - 1;
@@ -103,7 +103,7 @@ struct ProcessBench {
   std::unique_ptr<can::Bus> bus;
   std::unique_ptr<DriveProcess> drive;
   std::unique_ptr<CanDriveRig> rig;
-  DriveStatusSample status;
+  DriveStatus status;
 };
 
 TEST(DriveProcess, EmcyOvercurrentFromTheDriveProcessFaultsNamingTheCode) {
@@ -115,7 +115,7 @@ TEST(DriveProcess, EmcyOvercurrentFromTheDriveProcessFaultsNamingTheCode) {
   EXPECT_TRUE(b.status.fault);
   EXPECT_EQ(b.status.error_code, 0x2310);
   EXPECT_EQ(b.status.error_register, 0x03);
-  EXPECT_NE(b.status.reason.find("EMCY 0x2310 (continuous over current"), std::string::npos)
+  EXPECT_NE(b.status.reason_text().find("EMCY 0x2310 (continuous over current"), std::string::npos)
       << b.status.reason;
   // Enabled again only after enable falls and rises (reset, arm, start).
   b.run(20, true, [] { return false; });
@@ -139,7 +139,7 @@ TEST(DriveProcess, SilentDriveProcessLosesItsHeartbeat) {
   EXPECT_LT(cycles, 1000);
   EXPECT_FALSE(b.status.heartbeat_ok);
   EXPECT_TRUE(b.status.fault);
-  EXPECT_NE(b.status.reason.find("heartbeat lost"), std::string::npos) << b.status.reason;
+  EXPECT_NE(b.status.reason_text().find("heartbeat lost"), std::string::npos) << b.status.reason;
   EXPECT_GT(b.status.missing_tpdos, 0u);
   // Tripped at the first cycle past the consumer time (50 ms).
   EXPECT_LE(silence_before, 0.050);

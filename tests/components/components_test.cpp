@@ -82,7 +82,7 @@ TEST(SimulatedRig, HoldsALateCommandThenStopsTheMotorByItself) {
   EXPECT_LT(applied[2], 0.0);
   ASSERT_GT(speed, drive.quick_stop.standstill_speed);
   EXPECT_TRUE(rig.drive_status().safe_stop_latched);
-  EXPECT_STREQ(rig.drive_status().fault_reason, "commands lost for 3 periods");
+  EXPECT_STREQ(rig.drive_status().reason, "commands lost for 3 periods");
   // Within the stop's time bound the drive is disabled; after that only the
   // shaft's free oscillation (a few rad/s) remains.
   const int bound = static_cast<int>(drive.quick_stop.max_time / e.base_period) + 1;
@@ -112,7 +112,7 @@ TEST(SimulatedRig, HoldsALateCommandThenStopsTheMotorByItself) {
   rig.end_cycle(&again);
   EXPECT_EQ(rig.begin_cycle().measured_current, 2.0);
   EXPECT_FALSE(rig.drive_status().safe_stop_latched);
-  EXPECT_STREQ(rig.drive_status().fault_reason, "");
+  EXPECT_STREQ(rig.drive_status().reason, "");
 }
 
 TEST(ObserverComponent, IntegratesContiguousSamplesAndRestartsAfterAGap) {

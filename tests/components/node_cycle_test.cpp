@@ -104,8 +104,9 @@ TEST(NodeCycle, AWholeCycleOverTheCanBridgeAllocatesNothing) {
   EXPECT_GE(cycle.last().status.snapshot.switches, 2u)
       << supervision::to_string(cycle.last().status.snapshot.state) << " "
       << cycle.last().status.snapshot.fault_reason;
-  DriveStatusSample drive;
-  ASSERT_TRUE(rig->drive_state(drive));
+  DriveStatus drive;
+  drive = rig->drive_status();
+  ASSERT_TRUE(drive.cia402_known);
   EXPECT_FALSE(drive.fault) << drive.reason;
   EXPECT_EQ(drive.missing_tpdos, 0u);
 }

@@ -238,7 +238,10 @@ TEST(SupervisorControlledStop, ADriveFaultWhileStoppingDisables) {
   StopBench b(test_config());
   ASSERT_EQ(b.step(OperatorAction::kDisarm).status.state, SupervisorState::kStopping);
   SupervisorInputs in = healthy(b.k++, b.speed());
-  in.drive = DriveStatusInput{true, true, 0x2310, false, "overcurrent"};
+  in.drive.present = true;
+  in.drive.fault = true;
+  in.drive.error_code = 0x2310;
+  in.drive.set_reason("overcurrent");
   const SupervisorDecision d = b.core.step(in);
   EXPECT_EQ(d.status.state, SupervisorState::kFault);
   EXPECT_FALSE(d.enable);

@@ -437,7 +437,11 @@ TEST(SupervisorFallbackAvailability, NoFallbackIsNeverAvailable) {
 SupervisorInputs with_drive(unsigned long long k, bool fault, bool latched,
                             std::string_view reason = {}, unsigned int code = 0) {
   SupervisorInputs in = healthy(k, 0.0, 2.0);
-  in.drive = DriveStatusInput{true, fault, code, latched, reason};
+  in.drive.present = true;
+  in.drive.fault = fault;
+  in.drive.error_code = static_cast<std::uint16_t>(code);
+  in.drive.safe_stop_latched = latched;
+  in.drive.set_reason(reason);
   return in;
 }
 

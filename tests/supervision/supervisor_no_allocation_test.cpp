@@ -46,8 +46,11 @@ TEST(SupervisorNoAllocation, TenThousandStepsAllocateNothing) {
     if (i == 7000) k += 100;  // a frozen supervisor
     SupervisorInputs in = healthy(k, (i % 500) < 100 ? 330.0 : 100.0, (i % 7) * 5.0 - 15.0);
     in.observer = ObserverSampleInput{(i % 1000) < 900, k - 1};
-    in.drive =
-        DriveStatusInput{true, i >= 7500 && i < 7510, 0x2310, i >= 8700 && i < 8720, drive_reason};
+    in.drive.present = true;
+    in.drive.fault = i >= 7500 && i < 7510;
+    in.drive.error_code = 0x2310;
+    in.drive.safe_stop_latched = i >= 8700 && i < 8720;
+    in.drive.set_reason(drive_reason);
     if (i >= 9000 && i < 9010) in.rig.motor_speed = 1000.0;  // hard overspeed
     if (i % 11 == 0)
       test::sample(in, kDsc).current_command = std::numeric_limits<double>::quiet_NaN();
