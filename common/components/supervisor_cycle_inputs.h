@@ -1,10 +1,10 @@
 #pragma once
 #include <array>
 #include <cstdint>
-#include <string_view>
 
 #include "components/cycle_samples.h"
 #include "components/supervisor_component.h"
+#include "supervision/drive_status.h"
 #include "supervision/supervisor_inputs.h"
 
 namespace servo::components {
@@ -17,15 +17,12 @@ struct RigReport {
   double load_position = 0.0;  // rad
   std::uint32_t deadline_misses = 0;
   double command_latency_us = 0.0;  // release to command, 0: none (lockstep)
-  bool safe_stop_latched = false;   // the drive's own quick stop
-  bool drive_fault = false;
-  unsigned int drive_error_code = 0;
-  std::string_view drive_fault_reason;  // must outlive the supervisor's step
+  supervision::DriveStatus drive;   // the drive's own report (present or not, it is this cycle's)
 };
 
 // RigReport of a rig in the same process: its sample, its drive side and
 // the real-time loop's timing.
-RigReport rig_report(const RigSample& sample, const DriveSideStatus& drive,
+RigReport rig_report(const RigSample& sample, const supervision::DriveStatus& drive,
                      std::uint32_t deadline_misses, double command_latency_us);
 
 // The samples the supervisor holds for cycle k, whoever gathered them.

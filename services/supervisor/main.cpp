@@ -60,18 +60,14 @@ servo::supervision::SupervisorConfig core_config_of(
   return c;
 }
 
-// What RigState tells the supervisor; `reason` holds the drive's words.
-servo::components::RigReport report_of(const servo::RigState& state, std::string& reason) {
-  reason = state.drive_fault_reason().to_string();
+// What RigState tells the supervisor.
+servo::components::RigReport report_of(const servo::RigState& state) {
   servo::components::RigReport r;
   r.motor_speed = state.motor_speed();
   r.load_position = state.load_position();
   r.deadline_misses = state.deadline_misses();
   r.command_latency_us = state.command_latency_us();
-  r.safe_stop_latched = state.safe_stop_latched();
-  r.drive_fault = state.drive_fault();
-  r.drive_error_code = state.drive_error_code();
-  r.drive_fault_reason = reason;
+  r.drive = servo::bridge::drive_status_of(state);
   return r;
 }
 
@@ -127,7 +123,6 @@ int run_supervisor(int argc, char** argv) {
         DisturbanceEstimate estimate;
         estimate.cycle(kNoEstimate);
         bool observer_lost = false;
-        std::string drive_reason;
         std::vector<service::OutputSlot> slots(outputs.size());
         components::SupervisorCycleOutputs out;
         const auto wait = lockstep
@@ -212,7 +207,7 @@ int run_supervisor(int argc, char** argv) {
           while (estimate_reader.take(newest)) estimate = newest;
           const std::uint64_t estimate_cycle = estimate.cycle();
           if (estimate_cycle != kNoEstimate) held.observer_cycle = &estimate_cycle;
-          const components::RigReport rig = report_of(state, drive_reason);
+          const components::RigReport rig = report_of(state);
           if (rig_present) held.rig = &rig;
           if (operator_reader.take(op)) {
             held.request.action = bridge::from_idl(op.action());

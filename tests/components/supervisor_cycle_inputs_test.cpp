@@ -13,10 +13,10 @@ TEST(SupervisorCycleInputs, CarriesRigStateTheDriveAndTheHeldSamples) {
   rig.load_position = -0.25;
   rig.deadline_misses = 3;
   rig.command_latency_us = 41.0;
-  rig.safe_stop_latched = true;
-  rig.drive_fault = true;
-  rig.drive_error_code = 0x2310;
-  rig.drive_fault_reason = "EMCY 0x2310";
+  rig.drive.safe_stop_latched = true;
+  rig.drive.fault = true;
+  rig.drive.error_code = 0x2310;
+  rig.drive.set_reason("EMCY 0x2310");
   ControllerOutputSample first, third;
   first.cycle = 7;
   third.cycle = 6;
@@ -42,7 +42,7 @@ TEST(SupervisorCycleInputs, CarriesRigStateTheDriveAndTheHeldSamples) {
   EXPECT_TRUE(in.drive.safe_stop_latched);
   EXPECT_TRUE(in.drive.fault);
   EXPECT_EQ(in.drive.error_code, 0x2310u);
-  EXPECT_EQ(in.drive.reason, "EMCY 0x2310");
+  EXPECT_EQ(in.drive.reason_text(), "EMCY 0x2310");
   EXPECT_EQ(in.outputs[0], &first);
   EXPECT_EQ(in.outputs[1], nullptr);
   EXPECT_EQ(in.outputs[2], &third);
@@ -69,20 +69,19 @@ TEST(SupervisorCycleInputs, ARigInTheSameProcessReportsItsSampleDriveAndTiming) 
   RigSample sample;
   sample.measured.motor_speed = 3.0;
   sample.measured.load_position = 0.5;
-  DriveSideStatus drive;
+  supervision::DriveStatus drive;
   drive.safe_stop_latched = true;
-  drive.drive_error_code = 0x1234;
+  drive.error_code = 0x1234;
   drive.set_reason("commands lost");
   const RigReport r = rig_report(sample, drive, 2, 17.5);
   EXPECT_EQ(r.motor_speed, 3.0);
   EXPECT_EQ(r.load_position, 0.5);
   EXPECT_EQ(r.deadline_misses, 2u);
   EXPECT_EQ(r.command_latency_us, 17.5);
-  EXPECT_TRUE(r.safe_stop_latched);
-  EXPECT_FALSE(r.drive_fault);
-  EXPECT_EQ(r.drive_error_code, 0x1234u);
-  EXPECT_EQ(r.drive_fault_reason, "commands lost");
-  EXPECT_EQ(r.drive_fault_reason.data(), drive.fault_reason);  // no copy of the words
+  EXPECT_TRUE(r.drive.safe_stop_latched);
+  EXPECT_FALSE(r.drive.fault);
+  EXPECT_EQ(r.drive.error_code, 0x1234u);
+  EXPECT_EQ(r.drive.reason_text(), "commands lost");
 }
 
 }  // namespace

@@ -1,9 +1,11 @@
 # Real-time runtime tests and the system file: no DDS traffic, no wall-clock
 # speed assertions.
 add_executable(servo_runtime_tests
+  child_process_test.cpp
   latency_statistics_test.cpp
   periodic_loop_test.cpp
   realtime_test.cpp
+  spsc_ring_test.cpp
   stop_signals_test.cpp
   system_config_test.cpp
   systemd_notify_test.cpp)
