@@ -7,7 +7,9 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
+#include <map>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
 #include "trace/crc32.h"
@@ -162,6 +164,13 @@ class Reader {
       readRecords();
     } catch (const Malformed& problem) {
       result_.error = path + " at byte " + std::to_string(record_offset_) + ": " + problem.what();
+      return std::move(result_);
+    }
+    if (options_.verify_index) {
+      checkIndex();
+      for (const std::string& problem : index_problems_) {
+        result_.error += (result_.error.empty() ? path + ": " : "; ") + problem;
+      }
     }
     return std::move(result_);
   }
@@ -201,32 +210,34 @@ class Reader {
         return;
       }
       const std::uint8_t opcode = prefix[0];
+      const McapRecordPlace place{opcode, record_offset_, kRecordPrefixBytes + length};
+      if (options_.verify_index) result_.records.push_back(place);
+      const bool follows_chunk = last_chunk_or_its_index_;
+      last_chunk_or_its_index_ = false;
       if (opcode == static_cast<std::uint8_t>(Opcode::kFooter)) {
         readFooter(prefix);
         return;
       }
       if (!in_summary_) {
         if (opcode == static_cast<std::uint8_t>(Opcode::kDataEnd)) {
+          result_.data_end_offset = record_offset_;
           readDataEnd();
           summary_begin_ = position_;
           continue;
         }
         data_crc_.update(prefix, sizeof(prefix));
         data_crc_.update(content_.data(), content_.size());
-        readDataRecord(opcode, Cursor(content_.data(), content_.size()));
+        readDataRecord(place, follows_chunk, Cursor(content_.data(), content_.size()));
       } else {
         summary_crc_.update(prefix, sizeof(prefix));
         summary_crc_.update(content_.data(), content_.size());
-        if (opcode == static_cast<std::uint8_t>(Opcode::kStatistics)) {
-          readStatistics(Cursor(content_.data(), content_.size()));
-        }
-        // Summary copies of schemas and channels, and the indexes, add nothing to a linear read.
+        readSummaryRecord(opcode, Cursor(content_.data(), content_.size()));
       }
     }
   }
 
-  void readDataRecord(std::uint8_t opcode, Cursor content) {
-    switch (static_cast<Opcode>(opcode)) {
+  void readDataRecord(const McapRecordPlace& place, bool follows_chunk, Cursor content) {
+    switch (static_cast<Opcode>(place.opcode)) {
       case Opcode::kHeader:
         result_.profile = content.string();
         result_.library = content.string();
@@ -241,17 +252,112 @@ class Reader {
         readMessage(content);
         break;
       case Opcode::kChunk:
-        readChunk(content);
+        readChunk(place, content);
+        last_chunk_or_its_index_ = true;
+        break;
+      case Opcode::kMessageIndex:
+        readMessageIndex(place, follows_chunk, content);
+        last_chunk_or_its_index_ = follows_chunk;
         break;
       case Opcode::kMetadata: {
         McapMetadataInfo metadata;
         metadata.name = content.string();
         metadata.metadata = content.stringMap();
         result_.metadata.push_back(std::move(metadata));
+        metadata_places_.push_back(place);
         break;
       }
+      case Opcode::kAttachment:
+        ++result_.attachment_count;
+        break;
       default:
-        break;  // indexes, attachments, and opcodes from a later specification
+        break;  // opcodes from a later specification
+    }
+  }
+
+  // A linear read needs only the summary's Statistics; the index check also counts its copies
+  // of schemas and channels and reads its indexes.
+  void readSummaryRecord(std::uint8_t opcode, Cursor content) {
+    switch (static_cast<Opcode>(opcode)) {
+      case Opcode::kStatistics:
+        ++statistics_records_;
+        readStatistics(content);
+        break;
+      case Opcode::kSchema:
+        ++summary_schemas_;
+        break;
+      case Opcode::kChannel:
+        ++summary_channels_;
+        break;
+      case Opcode::kChunkIndex:
+        if (options_.verify_index) readChunkIndex(content);
+        break;
+      case Opcode::kMetadataIndex:
+        if (options_.verify_index) {
+          MetadataIndexRecord index;
+          index.offset = content.u64();
+          index.length = content.u64();
+          index.name = content.string();
+          metadata_indexes_.push_back(std::move(index));
+        }
+        break;
+      case Opcode::kSummaryOffset:
+        if (options_.verify_index) {
+          SummaryOffsetRecord offset;
+          offset.group_opcode = static_cast<Opcode>(content.u8());
+          offset.group_start = content.u64();
+          offset.group_length = content.u64();
+          summary_offsets_.push_back(offset);
+        }
+        break;
+      default:
+        break;
+    }
+  }
+
+  void readChunkIndex(Cursor content) {
+    ChunkIndexRecord index;
+    index.message_start_time = content.u64();
+    index.message_end_time = content.u64();
+    index.chunk_start_offset = content.u64();
+    index.chunk_length = content.u64();
+    index.message_index_offsets = content.countMap();
+    index.message_index_length = content.u64();
+    index.compression = content.string();
+    index.compressed_size = content.u64();
+    index.uncompressed_size = content.u64();
+    chunk_indexes_.push_back(std::move(index));
+  }
+
+  // A chunk's MessageIndex records follow it directly. With verify_index, every message of the
+  // chunk must appear once, at its offset with its channel and log time.
+  void readMessageIndex(const McapRecordPlace& place, bool follows_chunk, Cursor content) {
+    const std::uint16_t channel_id = content.u16();
+    if (!follows_chunk) {
+      if (options_.verify_index) {
+        indexProblem("message index at " + std::to_string(place.offset) +
+                     " does not follow its chunk");
+      }
+      return;
+    }
+    McapChunkInfo& chunk = result_.chunks.back();
+    chunk.message_index_offsets[channel_id] = place.offset;
+    chunk.message_index_length += place.length;
+    if (!options_.verify_index) return;
+    const std::string where = "chunk at " + std::to_string(chunk.place.offset) + ": ";
+    Cursor entries = content.sub(content.u32());
+    while (!entries.empty()) {
+      const std::uint64_t log_time = entries.u64();
+      const std::uint64_t offset = entries.u64();
+      const auto message = chunk_messages_.find(offset);
+      if (message == chunk_messages_.end()) {
+        indexProblem(where + "index entry offset " + std::to_string(offset) + " is no message");
+        continue;
+      }
+      if (message->second.indexed) indexProblem(where + "message indexed twice");
+      message->second.indexed = true;
+      if (message->second.log_time != log_time) indexProblem(where + "index log time");
+      if (message->second.channel_id != channel_id) indexProblem(where + "index channel");
     }
   }
 
@@ -296,29 +402,41 @@ class Reader {
     }
     ++result_.message_count;
     ++result_.channel_message_counts[message.channel_id];
+    if (message_offset_in_chunk_) {
+      chunk_messages_[*message_offset_in_chunk_] = {message.channel_id, message.log_time, false};
+    }
     if (on_message_) on_message_(channel->second, message);
   }
 
-  void readChunk(Cursor content) {
-    content.u64();  // message_start_time
-    content.u64();  // message_end_time
-    const std::uint64_t uncompressed_size = content.u64();
-    const std::uint32_t uncompressed_crc = content.u32();
-    const std::string compression = content.string();
-    const std::uint64_t compressed_size = content.u64();
-    if (compressed_size != content.remaining()) throw Malformed("chunk size mismatch");
+  void readChunk(const McapRecordPlace& place, Cursor content) {
+    checkMessagesIndexed();
+    McapChunkInfo chunk;
+    chunk.place = place;
+    chunk.message_start_time = content.u64();
+    chunk.message_end_time = content.u64();
+    chunk.uncompressed_size = content.u64();
+    chunk.uncompressed_crc = content.u32();
+    chunk.compression = content.string();
+    chunk.compressed_size = content.u64();
+    if (chunk.compressed_size != content.remaining()) throw Malformed("chunk size mismatch");
     // A writer's chunk is bounded by its chunk size; refuse sizes no real chunk has.
-    if (uncompressed_size > (std::uint64_t{1} << 32)) throw Malformed("implausible chunk size");
-    decompressor_.decompress(compression, content.position(), content.remaining(),
-                             static_cast<std::size_t>(uncompressed_size), chunk_);
-    if (options_.verify_crcs && uncompressed_crc != 0 &&
-        crc32(chunk_.data(), chunk_.size()) != uncompressed_crc) {
+    if (chunk.uncompressed_size > (std::uint64_t{1} << 32)) {
+      throw Malformed("implausible chunk size");
+    }
+    decompressor_.decompress(chunk.compression, content.position(), content.remaining(),
+                             static_cast<std::size_t>(chunk.uncompressed_size), chunk_);
+    if (options_.verify_crcs && chunk.uncompressed_crc != 0 &&
+        crc32(chunk_.data(), chunk_.size()) != chunk.uncompressed_crc) {
       throw Malformed("chunk CRC mismatch");
     }
     ++result_.chunk_count;
+    const std::uint64_t messages_before = result_.message_count;
 
     Cursor records(chunk_.data(), chunk_.size());
     while (!records.empty()) {
+      if (options_.verify_index) {
+        message_offset_in_chunk_ = static_cast<std::uint64_t>(records.position() - chunk_.data());
+      }
       const std::uint8_t opcode = records.u8();
       Cursor record = records.sub(records.u64());
       switch (static_cast<Opcode>(opcode)) {
@@ -335,11 +453,16 @@ class Reader {
           throw Malformed("opcode " + std::to_string(opcode) + " inside a chunk");
       }
     }
+    message_offset_in_chunk_.reset();
+    chunk.message_count = result_.message_count - messages_before;
+    result_.chunks.push_back(std::move(chunk));
   }
 
   void readDataEnd() {
     Cursor content(content_.data(), content_.size());
     const std::uint32_t expected = content.u32();
+    checkMessagesIndexed();
+    if (options_.verify_index && expected == 0) indexProblem("data section CRC not written");
     if (options_.verify_crcs && expected != 0 && expected != data_crc_.value()) {
       throw Malformed("data section CRC mismatch");
     }
@@ -362,11 +485,12 @@ class Reader {
 
   void readFooter(const std::uint8_t* prefix) {
     Cursor content(content_.data(), content_.size());
-    const std::uint64_t summary_start = content.u64();
-    content.u64();  // summary_offset_start
+    summary_start_ = content.u64();
+    summary_offset_start_ = content.u64();
     const std::uint32_t summary_crc = content.u32();
-    if (options_.verify_crcs && summary_crc != 0 && summary_start != 0) {
-      if (!in_summary_ || summary_start != summary_begin_) {
+    if (options_.verify_index && summary_crc == 0) indexProblem("summary CRC not written");
+    if (options_.verify_crcs && summary_crc != 0 && summary_start_ != 0) {
+      if (!in_summary_ || summary_start_ != summary_begin_) {
         throw Malformed("summary does not start after DataEnd");
       }
       summary_crc_.update(prefix, kRecordPrefixBytes);
@@ -382,6 +506,139 @@ class Reader {
     result_.complete = in_summary_;
   }
 
+  void indexProblem(std::string problem) { index_problems_.push_back(std::move(problem)); }
+
+  // Every message of the last chunk appeared in its message indexes.
+  void checkMessagesIndexed() {
+    if (!options_.verify_index) return;
+    for (const auto& [offset, message] : chunk_messages_) {
+      if (!message.indexed) {
+        indexProblem("chunk at " + std::to_string(result_.chunks.back().place.offset) +
+                     ": message at " + std::to_string(offset) + " missing from the index");
+      }
+    }
+    chunk_messages_.clear();
+  }
+
+  const McapRecordPlace* recordAt(std::uint64_t offset) const {
+    const auto found = std::lower_bound(
+        result_.records.begin(), result_.records.end(), offset,
+        [](const McapRecordPlace& record, std::uint64_t at) { return record.offset < at; });
+    return found != result_.records.end() && found->offset == offset ? &*found : nullptr;
+  }
+
+  // The summary against the data section, after a complete read.
+  void checkIndex() {
+    if (!result_.complete) {
+      indexProblem(result_.truncated ? "file is cut short" : "no DataEnd record");
+      return;
+    }
+    if (summary_start_ != summary_begin_) indexProblem("summary does not start after DataEnd");
+    checkChunkIndexes();
+    checkSummaryOffsets();
+    checkStatistics();
+    if (metadata_indexes_.size() != metadata_places_.size()) indexProblem("metadata index count");
+    for (std::size_t i = 0; i < std::min(metadata_indexes_.size(), metadata_places_.size()); ++i) {
+      const MetadataIndexRecord& index = metadata_indexes_[i];
+      if (index.offset != metadata_places_[i].offset ||
+          index.length != metadata_places_[i].length || index.name != result_.metadata[i].name) {
+        indexProblem("metadata index " + std::to_string(i));
+      }
+    }
+  }
+
+  void checkChunkIndexes() {
+    const auto& chunks = result_.chunks;
+    if (chunk_indexes_.size() != chunks.size()) indexProblem("chunk index count != chunk count");
+    for (std::size_t i = 0; i < std::min(chunk_indexes_.size(), chunks.size()); ++i) {
+      const ChunkIndexRecord& index = chunk_indexes_[i];
+      const McapChunkInfo& chunk = chunks[i];
+      const std::string where = "chunk " + std::to_string(i) + ": ";
+      auto require = [&](bool holds, const char* what) {
+        if (!holds) indexProblem(where + what);
+      };
+      require(index.chunk_start_offset == chunk.place.offset, "start offset");
+      require(index.chunk_length == chunk.place.length, "length");
+      require(index.compression == chunk.compression, "compression");
+      require(index.compressed_size == chunk.compressed_size, "compressed size");
+      require(index.uncompressed_size == chunk.uncompressed_size, "uncompressed size");
+      require(index.message_start_time == chunk.message_start_time, "start time");
+      require(index.message_end_time == chunk.message_end_time, "end time");
+      require(chunk.uncompressed_crc != 0, "records CRC not written");
+      require(index.message_index_offsets == chunk.message_index_offsets, "message index offsets");
+      require(index.message_index_length == chunk.message_index_length, "message index length");
+    }
+  }
+
+  // Each group is the contiguous run of summary records of its opcode.
+  void checkSummaryOffsets() {
+    std::map<std::uint8_t, std::pair<std::uint64_t, std::uint64_t>> groups;  // start, length
+    std::uint8_t previous_opcode = 0;
+    for (const McapRecordPlace& record : result_.records) {
+      if (record.offset < summary_start_ || record.offset >= summary_offset_start_) continue;
+      const auto group = groups.find(record.opcode);
+      if (group == groups.end()) {
+        groups[record.opcode] = {record.offset, record.length};
+      } else {
+        if (previous_opcode != record.opcode) {
+          indexProblem("summary records of opcode " + std::to_string(record.opcode) +
+                       " not grouped");
+        }
+        group->second.second += record.length;
+      }
+      previous_opcode = record.opcode;
+    }
+    if (summary_offsets_.size() != groups.size()) {
+      indexProblem("summary offset count != group count");
+    }
+    for (const SummaryOffsetRecord& offset : summary_offsets_) {
+      const auto group = groups.find(static_cast<std::uint8_t>(offset.group_opcode));
+      if (group == groups.end() || group->second.first != offset.group_start ||
+          group->second.second != offset.group_length) {
+        indexProblem("summary offset for opcode " +
+                     std::to_string(static_cast<int>(offset.group_opcode)));
+      }
+    }
+    const McapRecordPlace* first_offset = recordAt(summary_offset_start_);
+    if (!summary_offsets_.empty() &&
+        (first_offset == nullptr ||
+         first_offset->opcode != static_cast<std::uint8_t>(Opcode::kSummaryOffset))) {
+      indexProblem("footer summary_offset_start does not point at a SummaryOffset");
+    }
+  }
+
+  void checkStatistics() {
+    if (summary_schemas_ != result_.schemas.size()) indexProblem("summary schema count");
+    if (summary_channels_ != result_.channels.size()) indexProblem("summary channel count");
+    if (statistics_records_ != 1 || !result_.statistics) {
+      indexProblem("expected exactly one Statistics record");
+      return;
+    }
+    const StatisticsRecord& statistics = *result_.statistics;
+    auto require = [this](bool holds, const char* what) {
+      if (!holds) indexProblem(std::string("statistics ") + what);
+    };
+    require(statistics.message_count == result_.message_count, "message count");
+    require(statistics.chunk_count == result_.chunk_count, "chunk count");
+    require(statistics.schema_count == summary_schemas_, "schema count");
+    require(statistics.channel_count == summary_channels_, "channel count");
+    require(statistics.metadata_count == result_.metadata.size(), "metadata count");
+    require(statistics.attachment_count == result_.attachment_count, "attachment count");
+    require(statistics.channel_message_counts == result_.channel_message_counts,
+            "per-channel counts");
+    if (result_.message_count > 0) {
+      require(statistics.message_start_time == result_.message_start_time, "start time");
+      require(statistics.message_end_time == result_.message_end_time, "end time");
+    }
+  }
+
+  // A message of the chunk being read, as its message index must name it.
+  struct ChunkMessage {
+    std::uint16_t channel_id = 0;
+    std::uint64_t log_time = 0;
+    bool indexed = false;
+  };
+
   const McapMessageHandler& on_message_;
   McapReadOptions options_;
   McapReadResult result_;
@@ -390,7 +647,22 @@ class Reader {
   std::uint64_t position_ = 0;
   std::uint64_t record_offset_ = 0;
   std::uint64_t summary_begin_ = 0;
+  std::uint64_t summary_start_ = 0;  // as the footer says
+  std::uint64_t summary_offset_start_ = 0;
   bool in_summary_ = false;
+  bool last_chunk_or_its_index_ = false;
+
+  // Gathered for the index check.
+  std::vector<McapRecordPlace> metadata_places_;  // parallel to result_.metadata
+  std::optional<std::uint64_t> message_offset_in_chunk_;
+  std::map<std::uint64_t, ChunkMessage> chunk_messages_;  // by offset in the chunk's records
+  std::vector<ChunkIndexRecord> chunk_indexes_;
+  std::vector<MetadataIndexRecord> metadata_indexes_;
+  std::vector<SummaryOffsetRecord> summary_offsets_;
+  std::size_t summary_schemas_ = 0;
+  std::size_t summary_channels_ = 0;
+  std::size_t statistics_records_ = 0;
+  std::vector<std::string> index_problems_;
   Crc32 data_crc_;
   Crc32 summary_crc_;
   Decompressor decompressor_;

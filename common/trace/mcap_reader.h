@@ -11,6 +11,9 @@
 // only valid during the call. Memory use is bounded by the largest chunk, not the file size.
 // Compression: "", "zstd" and "lz4" (LZ4 frame). Unknown record opcodes are skipped, as the
 // specification asks; Attachment contents are not read.
+//
+// With McapReadOptions::verify_index it also checks the summary's indexes against the records it
+// read (what an indexed reader such as Foxglove's seeks by), and lists every record's place.
 #pragma once
 
 #include <cstddef>
@@ -58,6 +61,32 @@ struct McapMessage {
 struct McapReadOptions {
   // Chunk, data section and summary CRCs (those the file gives, i.e. non-zero).
   bool verify_crcs = true;
+  // Also require a complete file whose CRCs are all written, and check its chunk and message
+  // indexes, statistics, metadata indexes and summary offsets against the records read. Keeps
+  // every record's place (McapReadResult::records), so memory grows with the file: for checking
+  // a writer, not for reading long recordings.
+  bool verify_index = false;
+};
+
+// Where a top-level record lies in the file, its opcode and length prefix included.
+struct McapRecordPlace {
+  std::uint8_t opcode = 0;
+  std::uint64_t offset = 0;
+  std::uint64_t length = 0;
+};
+
+struct McapChunkInfo {
+  McapRecordPlace place;
+  std::uint64_t message_start_time = 0;
+  std::uint64_t message_end_time = 0;
+  std::string compression;
+  std::uint64_t compressed_size = 0;
+  std::uint64_t uncompressed_size = 0;
+  std::uint32_t uncompressed_crc = 0;  // as stored; 0 means "not written"
+  std::uint64_t message_count = 0;
+  // The MessageIndex records right after the chunk: their offsets by channel, and total length.
+  std::map<std::uint16_t, std::uint64_t> message_index_offsets;
+  std::uint64_t message_index_length = 0;
 };
 
 struct McapReadResult {
@@ -72,6 +101,11 @@ struct McapReadResult {
   std::uint64_t message_start_time = 0;
   std::uint64_t message_end_time = 0;
   std::uint32_t chunk_count = 0;
+  std::vector<McapChunkInfo> chunks;  // every complete chunk, in file order
+  std::uint64_t attachment_count = 0;
+  std::uint64_t data_end_offset = 0;  // where the DataEnd record starts; 0 when none was read
+  // With verify_index only: every top-level record read, in file order.
+  std::vector<McapRecordPlace> records;
   // The summary's Statistics record, when the file has one.
   std::optional<StatisticsRecord> statistics;
 
@@ -80,7 +114,8 @@ struct McapReadResult {
   // The file ended before its footer (inside a record or on a record boundary).
   bool truncated = false;
   // Malformed content: bad magic, CRC mismatch, undecodable chunk, a message on an unknown
-  // channel. Reading stops at the first problem; the messages before it were delivered.
+  // channel. Reading stops at the first problem; the messages before it were delivered. With
+  // verify_index, also every index that disagrees with the records, "; "-separated.
   std::string error;
 
   bool ok() const { return error.empty(); }

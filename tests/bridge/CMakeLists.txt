@@ -1,10 +1,10 @@
 # servo_bridge: conversions, wire CDR, TraceSession and the experiment recording; and the MCAP
-# reader of common/trace, cross-checked against tests/trace's independent parser.
+# reader of common/trace (Foxglove's reader checks the same files in tests/mcap_node).
 file(GLOB bridge_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(servo_bridge_tests ${bridge_tests})
 target_include_directories(servo_bridge_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(servo_bridge_tests
-  PRIVATE servo_bridge servo_mcap_reader servo_trace_test_reader servo_allocation_counter
+  PRIVATE servo_bridge servo_mcap_reader servo_allocation_counter
           GTest::gtest_main servo_warnings)
 target_compile_definitions(servo_bridge_tests PRIVATE
   SERVO_CONFIG_DIR="${SERVO_CONFIG_DIR}" SERVO_SOURCE_DIR="${SERVO_SOURCE_DIR}")

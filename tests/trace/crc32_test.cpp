@@ -7,10 +7,19 @@
 #include <string>
 #include <vector>
 
-#include "mcap_test_reader.h"
-
 namespace servo::trace {
 namespace {
+
+// Bit at a time, straight from the polynomial: slow, obviously right, and shares nothing with
+// zlib's table-driven code behind crc32().
+std::uint32_t bitwiseCrc32(const std::uint8_t* data, std::size_t size) {
+  std::uint32_t crc = 0xFFFFFFFFu;
+  for (std::size_t i = 0; i < size; ++i) {
+    crc ^= data[i];
+    for (int bit = 0; bit < 8; ++bit) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+  }
+  return ~crc;
+}
 
 TEST(Crc32, MatchesTheStandardCheckValue) {
   const std::string check = "123456789";
@@ -24,7 +33,7 @@ TEST(Crc32, TableDrivenAgreesWithBitwiseForEveryLengthAndAlignment) {
   for (auto& byte : data) byte = static_cast<std::uint8_t>(random());
   for (std::size_t start = 0; start < 8; ++start) {
     for (std::size_t size = 0; start + size <= data.size(); size += 7) {
-      ASSERT_EQ(crc32(data.data() + start, size), testing::bitwiseCrc32(data.data() + start, size))
+      ASSERT_EQ(crc32(data.data() + start, size), bitwiseCrc32(data.data() + start, size))
           << "start " << start << " size " << size;
     }
   }

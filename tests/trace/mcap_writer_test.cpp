@@ -7,20 +7,19 @@
 #include <string>
 #include <vector>
 
-#include "mcap_test_reader.h"
+#include "../support/mcap_read_back.h"
+#include "trace/crc32.h"
 #include "trace_test_support.h"
 
 namespace servo::trace {
 namespace {
 
-using testing::ParsedFile;
+using test_support::file_bytes;
+using test_support::read_back;
+using test_support::read_back_checked;
+using test_support::ReadBack;
+using test_support::write_file_bytes;
 using testing::TempDir;
-
-std::string joinProblems(const std::vector<std::string>& problems) {
-  std::string joined;
-  for (const std::string& problem : problems) joined += "\n  " + problem;
-  return joined;
-}
 
 struct WrittenFile {
   std::string path;
@@ -76,32 +75,33 @@ class McapWriterCompressionTest : public ::testing::TestWithParam<Compression> {
 TEST_P(McapWriterCompressionTest, WritesAValidIndexedFileThatReadsBackExactly) {
   TempDir dir;
   const WrittenFile written = writeTwoChannelFile(dir, GetParam());
-  const ParsedFile file = testing::parseMcap(testing::readFileBytes(written.path));
+  const ReadBack back = read_back_checked(written.path);
+  const McapReadResult& file = back.result;
+  ASSERT_TRUE(file.ok()) << file.error;
+  EXPECT_TRUE(file.complete);
 
-  const auto problems = testing::validateIndexedFile(file);
-  EXPECT_TRUE(problems.empty()) << joinProblems(problems);
-
-  EXPECT_TRUE(file.leading_magic);
-  EXPECT_TRUE(file.trailing_magic);
   EXPECT_EQ(file.profile, "");
   EXPECT_EQ(file.library, "servo 1.2.3");
   ASSERT_EQ(file.schemas.size(), 1u);
-  EXPECT_EQ(file.schemas[0].id, 1u);
-  EXPECT_EQ(file.schemas[0].name, "servo::Sample");
-  EXPECT_EQ(file.schemas[0].encoding, "omgidl");
-  EXPECT_EQ(file.schemas[0].data, testing::kSampleIdl);
+  const McapSchemaInfo& schema = file.schemas.begin()->second;
+  EXPECT_EQ(schema.id, 1u);
+  EXPECT_EQ(schema.name, "servo::Sample");
+  EXPECT_EQ(schema.encoding, "omgidl");
+  EXPECT_EQ(schema.data, testing::kSampleIdl);
   ASSERT_EQ(file.channels.size(), 2u);
-  EXPECT_EQ(file.channels[0].topic, "/servo/fast");
-  EXPECT_EQ(file.channels[0].message_encoding, "cdr");
-  EXPECT_EQ(file.channels[0].schema_id, 1u);
-  EXPECT_EQ(file.channels[0].metadata.at("rate_hz"), "1000");
+  const McapChannelInfo& fast_channel = file.channels.at(written.fast);
+  EXPECT_EQ(fast_channel.topic, "/servo/fast");
+  EXPECT_EQ(fast_channel.message_encoding, "cdr");
+  EXPECT_EQ(fast_channel.schema_id, 1u);
+  EXPECT_EQ(fast_channel.metadata.at("rate_hz"), "1000");
+  EXPECT_EQ(file.channels.at(written.slow).topic, "/servo/slow");
   EXPECT_GT(file.chunks.size(), 3u);
   for (const auto& chunk : file.chunks) {
     EXPECT_EQ(chunk.compression, std::string(compressionName(GetParam())));
   }
 
-  const auto fast = testing::messagesOn(file, written.fast);
-  const auto slow = testing::messagesOn(file, written.slow);
+  const auto fast = back.on(written.fast);
+  const auto slow = back.on(written.slow);
   ASSERT_EQ(fast.size(), written.fast_count);
   ASSERT_EQ(slow.size(), written.slow_count);
   for (std::uint64_t cycle = 0; cycle < fast.size(); ++cycle) {
@@ -113,8 +113,9 @@ TEST_P(McapWriterCompressionTest, WritesAValidIndexedFileThatReadsBackExactly) {
   }
   EXPECT_EQ(slow.back()->sequence, (written.slow_count - 1));
 
-  EXPECT_EQ(file.statistics.channel_message_counts.at(written.fast), written.fast_count);
-  EXPECT_EQ(file.statistics.channel_message_counts.at(written.slow), written.slow_count);
+  ASSERT_TRUE(file.statistics.has_value());
+  EXPECT_EQ(file.statistics->channel_message_counts.at(written.fast), written.fast_count);
+  EXPECT_EQ(file.statistics->channel_message_counts.at(written.slow), written.slow_count);
   ASSERT_EQ(file.metadata.size(), 1u);
   EXPECT_EQ(file.metadata[0].name, "servo.config");
   EXPECT_EQ(file.metadata[0].metadata.at("git"), "abc123");
@@ -132,7 +133,8 @@ TEST(McapWriter, CompressedChunksAreSmallerThanTheirRecords) {
   TempDir dir;
   for (const Compression compression : {Compression::kZstd, Compression::kLz4}) {
     const WrittenFile written = writeTwoChannelFile(dir, compression, 64 * 1024);
-    const ParsedFile file = testing::parseMcap(testing::readFileBytes(written.path));
+    const McapReadResult file = read_back(written.path).result;
+    ASSERT_TRUE(file.ok()) << file.error;
     ASSERT_FALSE(file.chunks.empty());
     EXPECT_LT(file.chunks[0].compressed_size, file.chunks[0].uncompressed_size)
         << compressionName(compression);
@@ -143,13 +145,15 @@ TEST(McapWriter, DetectsACorruptedChunkByte) {
   // Guards the checks themselves: a flipped byte inside a stored chunk must be reported.
   TempDir dir;
   const WrittenFile written = writeTwoChannelFile(dir, Compression::kNone);
-  auto bytes = testing::readFileBytes(written.path);
-  const ParsedFile clean = testing::parseMcap(bytes);
-  ASSERT_FALSE(clean.chunks.empty());
-  const auto& chunk = clean.chunks[1].location;
+  auto bytes = file_bytes(written.path);
+  const McapReadResult clean = read_back_checked(written.path).result;
+  ASSERT_TRUE(clean.ok()) << clean.error;
+  ASSERT_GT(clean.chunks.size(), 1u);
+  const McapRecordPlace& chunk = clean.chunks[1].place;
   bytes[chunk.offset + chunk.length - 3] ^= 0x40;
-  const auto problems = testing::validateIndexedFile(testing::parseMcap(bytes));
-  EXPECT_FALSE(problems.empty());
+  const std::string damaged = dir.file("damaged.mcap");
+  write_file_bytes(damaged, bytes, bytes.size());
+  EXPECT_FALSE(read_back_checked(damaged).result.ok());
 }
 
 TEST(McapWriter, EmptyFileIsValid) {
@@ -157,9 +161,9 @@ TEST(McapWriter, EmptyFileIsValid) {
   McapWriter writer;
   ASSERT_TRUE(writer.open(dir.file("empty.mcap")));
   ASSERT_TRUE(writer.close());
-  const ParsedFile file = testing::parseMcap(testing::readFileBytes(dir.file("empty.mcap")));
-  const auto problems = testing::validateIndexedFile(file);
-  EXPECT_TRUE(problems.empty()) << joinProblems(problems);
+  const McapReadResult file = read_back_checked(dir.file("empty.mcap")).result;
+  EXPECT_TRUE(file.ok()) << file.error;
+  EXPECT_TRUE(file.complete);
   EXPECT_EQ(file.library, "servo 0.0.0");
   EXPECT_TRUE(file.chunks.empty());
 }
@@ -172,11 +176,12 @@ TEST(McapWriter, AttachmentIsStoredWithItsCrcAndIndexed) {
   ASSERT_TRUE(writer.writeAttachment("calibration.yaml", "application/yaml", 5, 4,
                                      calibration.data(), calibration.size()));
   ASSERT_TRUE(writer.close());
-  const auto bytes = testing::readFileBytes(dir.file("attachment.mcap"));
-  const ParsedFile file = testing::parseMcap(bytes);
-  EXPECT_TRUE(testing::validateIndexedFile(file).empty());
+  const auto bytes = file_bytes(dir.file("attachment.mcap"));
+  const McapReadResult file = read_back_checked(dir.file("attachment.mcap")).result;
+  EXPECT_TRUE(file.ok()) << file.error;
   ASSERT_EQ(file.attachment_count, 1u);
   // The attachment CRC covers its content up to the CRC field.
+  int attachments = 0;
   for (const auto& record : file.records) {
     if (record.opcode != 0x09) continue;
     const std::uint8_t* content = bytes.data() + record.offset + 9;
@@ -184,8 +189,10 @@ TEST(McapWriter, AttachmentIsStoredWithItsCrcAndIndexed) {
     std::uint32_t stored = 0;
     for (int byte = 0; byte < 4; ++byte)
       stored |= std::uint32_t{content[crc_at + byte]} << (8 * byte);
-    EXPECT_EQ(stored, testing::bitwiseCrc32(content, crc_at));
+    EXPECT_EQ(stored, crc32(content, crc_at));
+    ++attachments;
   }
+  EXPECT_EQ(attachments, 1);
 }
 
 TEST(McapWriter, RejectsUnknownChannel) {
@@ -208,28 +215,31 @@ TEST(McapWriter, ReportsAnUnopenableFile) {
 TEST(McapWriter, EveryTruncatedPrefixYieldsItsCompletedChunks) {
   TempDir dir;
   const WrittenFile written = writeTwoChannelFile(dir, Compression::kZstd, 2048, 400);
-  const auto bytes = testing::readFileBytes(written.path);
-  const ParsedFile whole = testing::parseMcap(bytes);
+  const auto bytes = file_bytes(written.path);
+  const McapReadResult whole = read_back_checked(written.path).result;
+  ASSERT_TRUE(whole.ok()) << whole.error;
   ASSERT_GT(whole.chunks.size(), 3u);
   const std::uint64_t data_end = whole.data_end_offset;
+  ASSERT_GT(data_end, 0u);
+  const std::string cut_path = dir.file("cut.mcap");
   for (std::uint64_t cut = 8; cut < data_end; cut += 13) {
-    const testing::Bytes prefix(bytes.begin(), bytes.begin() + cut);
-    const ParsedFile partial = testing::parseMcap(prefix);
-    ASSERT_TRUE(partial.errors.empty()) << "cut at " << cut;
-    ASSERT_TRUE(partial.truncated) << "cut at " << cut;
+    write_file_bytes(cut_path, bytes, cut);
+    const ReadBack partial = read_back(cut_path);
+    ASSERT_TRUE(partial.result.ok()) << "cut at " << cut << ": " << partial.result.error;
+    ASSERT_TRUE(partial.result.truncated) << "cut at " << cut;
     std::size_t complete_chunks = 0;
     std::size_t complete_messages = 0;
     for (const auto& chunk : whole.chunks) {
-      if (chunk.location.offset + chunk.location.length > cut) break;
+      if (chunk.place.offset + chunk.place.length > cut) break;
       ++complete_chunks;
-      complete_messages += chunk.messages.size();
+      complete_messages += chunk.message_count;
     }
-    ASSERT_EQ(partial.chunks.size(), complete_chunks) << "cut at " << cut;
+    ASSERT_EQ(partial.result.chunks.size(), complete_chunks) << "cut at " << cut;
     ASSERT_EQ(partial.messages.size(), complete_messages) << "cut at " << cut;
     if (cut >= whole.records[3].offset + whole.records[3].length) {
       // Schema and both channels precede the first chunk.
-      ASSERT_EQ(partial.schemas.size(), 1u);
-      ASSERT_EQ(partial.channels.size(), 2u);
+      ASSERT_EQ(partial.result.schemas.size(), 1u);
+      ASSERT_EQ(partial.result.channels.size(), 2u);
     }
   }
 }
@@ -249,12 +259,13 @@ TEST(McapWriter, ChunksReachTheFileBeforeClose) {
                                     payload.data(), payload.size()));
   }
   // Read the file while the writer still holds it open, as a reader would after a crash.
-  const ParsedFile partial = testing::parseMcap(testing::readFileBytes(path));
-  EXPECT_TRUE(partial.errors.empty());
-  EXPECT_TRUE(partial.truncated);
-  EXPECT_EQ(partial.chunks.size(), writer.chunkCount());
-  EXPECT_GE(partial.chunks.size(), 5u);
-  EXPECT_EQ(partial.messages.size() + 0, partial.chunks.size() * partial.chunks[0].messages.size());
+  const ReadBack partial = read_back(path);
+  EXPECT_TRUE(partial.result.ok()) << partial.result.error;
+  EXPECT_TRUE(partial.result.truncated);
+  ASSERT_EQ(partial.result.chunks.size(), writer.chunkCount());
+  ASSERT_GE(partial.result.chunks.size(), 5u);
+  EXPECT_EQ(partial.messages.size(),
+            partial.result.chunks.size() * partial.result.chunks[0].message_count);
   ASSERT_TRUE(writer.close());
 }
 

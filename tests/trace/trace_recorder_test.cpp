@@ -11,20 +11,16 @@
 #include <thread>
 #include <vector>
 
-#include "mcap_test_reader.h"
+#include "../support/mcap_read_back.h"
 #include "trace_test_support.h"
 
 namespace servo::trace {
 namespace {
 
-using testing::ParsedFile;
+using test_support::read_back;
+using test_support::read_back_checked;
+using test_support::ReadBack;
 using testing::TempDir;
-
-std::string joinProblems(const std::vector<std::string>& problems) {
-  std::string joined;
-  for (const std::string& problem : problems) joined += "\n  " + problem;
-  return joined;
-}
 
 TraceRecorderOptions callerDrivenOptions(const TempDir& dir) {
   TraceRecorderOptions options;
@@ -50,13 +46,6 @@ Registered registerSampleChannels(TraceRecorder& recorder) {
   return registered;
 }
 
-const testing::ParsedMetadata* findMetadata(const ParsedFile& file, const std::string& name) {
-  for (const auto& metadata : file.metadata) {
-    if (metadata.name == name) return &metadata;
-  }
-  return nullptr;
-}
-
 TEST(TraceRecorder, RecordsThroughTheWriterThreadIntoAValidFile) {
   TempDir dir;
   TraceRecorderOptions options = callerDrivenOptions(dir);
@@ -77,15 +66,16 @@ TEST(TraceRecorder, RecordsThroughTheWriterThreadIntoAValidFile) {
 
   ASSERT_EQ(recorder.files().size(), 1u);
   EXPECT_EQ(recorder.files()[0], dir.file("run_000.mcap"));
-  const ParsedFile file = testing::parseMcap(testing::readFileBytes(recorder.files()[0]));
-  const auto problems = testing::validateIndexedFile(file);
-  EXPECT_TRUE(problems.empty()) << joinProblems(problems);
-  EXPECT_EQ(file.library, "servo 9.8.7");
-  ASSERT_EQ(file.schemas.size(), 1u);
-  EXPECT_EQ(file.schemas[0].name, "servo::Sample");
-  EXPECT_EQ(file.schemas[0].encoding, "omgidl");
-  for (const auto& channel : file.channels) EXPECT_EQ(channel.message_encoding, "cdr");
-  const auto messages = testing::messagesOn(file, channels.sample);
+  const ReadBack file = read_back_checked(recorder.files()[0]);
+  EXPECT_TRUE(file.result.ok()) << file.result.error;
+  EXPECT_EQ(file.result.library, "servo 9.8.7");
+  ASSERT_EQ(file.result.schemas.size(), 1u);
+  EXPECT_EQ(file.result.schemas.begin()->second.name, "servo::Sample");
+  EXPECT_EQ(file.result.schemas.begin()->second.encoding, "omgidl");
+  for (const auto& [id, channel] : file.result.channels) {
+    EXPECT_EQ(channel.message_encoding, "cdr");
+  }
+  const auto messages = file.on(channels.sample);
   ASSERT_EQ(messages.size(), kCycles);
   for (std::uint64_t cycle = 0; cycle < kCycles; ++cycle) {
     ASSERT_EQ(messages[cycle]->sequence, cycle);
@@ -93,10 +83,10 @@ TEST(TraceRecorder, RecordsThroughTheWriterThreadIntoAValidFile) {
     ASSERT_EQ(messages[cycle]->publish_time, cycle * 1000 + 3);
     ASSERT_EQ(messages[cycle]->data, testing::makeSamplePayload(cycle));
   }
-  const auto* drops = findMetadata(file, kDropsMetadataName);
+  const auto* drops = file.metadata(kDropsMetadataName);
   ASSERT_NE(drops, nullptr);
   EXPECT_EQ(drops->metadata.at("dropped_total"), "0");
-  ASSERT_NE(findMetadata(file, "servo.config"), nullptr);
+  ASSERT_NE(file.metadata("servo.config"), nullptr);
 }
 
 TEST(TraceRecorder, CountsQueueOverflowDropsAndStoresThemInTheFile) {
@@ -121,10 +111,10 @@ TEST(TraceRecorder, CountsQueueOverflowDropsAndStoresThemInTheFile) {
   ASSERT_TRUE(recorder.close());
   EXPECT_EQ(recorder.counters().written, 9u);
 
-  const ParsedFile file = testing::parseMcap(testing::readFileBytes(recorder.files()[0]));
-  EXPECT_TRUE(testing::validateIndexedFile(file).empty());
+  const ReadBack file = read_back_checked(recorder.files()[0]);
+  EXPECT_TRUE(file.result.ok()) << file.result.error;
   EXPECT_EQ(file.messages.size(), 9u);
-  const auto* drops = findMetadata(file, kDropsMetadataName);
+  const auto* drops = file.metadata(kDropsMetadataName);
   ASSERT_NE(drops, nullptr);
   EXPECT_EQ(drops->metadata.at("dropped_total"), "12");
   EXPECT_EQ(drops->metadata.at("queue_full"), "12");
@@ -154,8 +144,9 @@ TEST(TraceRecorder, DropsOversizedAndInvalidSamples) {
   EXPECT_EQ(counters.written, 1u);
   EXPECT_EQ(counters.dropped_oversize, 1u);
   EXPECT_EQ(counters.dropped_invalid, 3u);
-  const ParsedFile file = testing::parseMcap(testing::readFileBytes(recorder.files()[0]));
-  const auto* drops = findMetadata(file, kDropsMetadataName);
+  const ReadBack file = read_back(recorder.files()[0]);
+  ASSERT_TRUE(file.result.ok()) << file.result.error;
+  const auto* drops = file.metadata(kDropsMetadataName);
   ASSERT_NE(drops, nullptr);
   EXPECT_EQ(drops->metadata.at("oversize"), "1");
   EXPECT_EQ(drops->metadata.at("invalid"), "2");  // the after-close drop came later
@@ -182,10 +173,10 @@ TEST(TraceRecorder, ProducerOutrunningTheWriterLosesNothingUncounted) {
   EXPECT_EQ(counters.written, accepted);
   EXPECT_EQ(counters.written + counters.dropped_queue_full, kAttempts);
 
-  const ParsedFile file = testing::parseMcap(testing::readFileBytes(recorder.files()[0]));
-  EXPECT_TRUE(testing::validateIndexedFile(file).empty());
+  const ReadBack file = read_back_checked(recorder.files()[0]);
+  EXPECT_TRUE(file.result.ok()) << file.result.error;
   EXPECT_EQ(file.messages.size(), accepted);
-  const auto* drops = findMetadata(file, kDropsMetadataName);
+  const auto* drops = file.metadata(kDropsMetadataName);
   ASSERT_NE(drops, nullptr);
   EXPECT_EQ(drops->metadata.at("queue_full"), std::to_string(counters.dropped_queue_full));
   // Accepted samples keep their order.
@@ -198,13 +189,12 @@ void expectCompleteRotatedFiles(const TraceRecorder& recorder, std::uint64_t tot
   std::uint64_t messages = 0;
   std::uint64_t next_sequence = 0;
   for (const std::string& path : recorder.files()) {
-    const ParsedFile file = testing::parseMcap(testing::readFileBytes(path));
-    const auto problems = testing::validateIndexedFile(file);
-    EXPECT_TRUE(problems.empty()) << path << joinProblems(problems);
-    EXPECT_EQ(file.schemas.size(), 1u) << path;
-    EXPECT_EQ(file.channels.size(), 2u) << path;
-    EXPECT_NE(findMetadata(file, "servo.config"), nullptr) << path;
-    EXPECT_NE(findMetadata(file, kDropsMetadataName), nullptr) << path;
+    const ReadBack file = read_back_checked(path);
+    EXPECT_TRUE(file.result.ok()) << file.result.error;
+    EXPECT_EQ(file.result.schemas.size(), 1u) << path;
+    EXPECT_EQ(file.result.channels.size(), 2u) << path;
+    EXPECT_NE(file.metadata("servo.config"), nullptr) << path;
+    EXPECT_NE(file.metadata(kDropsMetadataName), nullptr) << path;
     EXPECT_FALSE(file.messages.empty()) << path;
     for (const auto& message : file.messages) {
       EXPECT_EQ(message.sequence, next_sequence) << path;
@@ -235,7 +225,8 @@ TEST(TraceRecorder, RotatesBySizeIntoCompleteFiles) {
   ASSERT_GE(files.size(), 8u);
   EXPECT_EQ(files[1], dir.file("run_001.mcap"));
   for (const std::string& path : files) {
-    const auto data_end = testing::parseMcap(testing::readFileBytes(path)).data_end_offset;
+    const auto data_end = read_back(path).result.data_end_offset;
+    ASSERT_GT(data_end, 0u) << path;
     EXPECT_LE(data_end, options.max_file_bytes + 1024) << path;  // + the drops metadata
   }
   expectCompleteRotatedFiles(recorder, kCycles);
@@ -257,9 +248,11 @@ TEST(TraceRecorder, RotatesByLogTimeSpan) {
   }
   ASSERT_TRUE(recorder.close());
   ASSERT_EQ(recorder.files().size(), 4u);
-  const ParsedFile first = testing::parseMcap(testing::readFileBytes(recorder.files()[0]));
-  EXPECT_EQ(first.messages.size(), 1000u);
-  EXPECT_EQ(first.statistics.message_end_time - first.statistics.message_start_time, 999'000'000u);
+  const McapReadResult first = read_back(recorder.files()[0]).result;
+  EXPECT_EQ(first.message_count, 1000u);
+  ASSERT_TRUE(first.statistics.has_value());
+  EXPECT_EQ(first.statistics->message_end_time - first.statistics->message_start_time,
+            999'000'000u);
   expectCompleteRotatedFiles(recorder, kCycles);
 }
 
@@ -279,9 +272,9 @@ TEST(TraceRecorder, MetadataAddedWhileRunningReachesThisAndLaterFiles) {
   ASSERT_TRUE(recorder.close());
   ASSERT_EQ(recorder.files().size(), 2u);
   for (const std::string& path : recorder.files()) {
-    const ParsedFile file = testing::parseMcap(testing::readFileBytes(path));
-    EXPECT_TRUE(testing::validateIndexedFile(file).empty());
-    EXPECT_NE(findMetadata(file, "servo.event"), nullptr) << path;
+    const ReadBack file = read_back_checked(path);
+    EXPECT_TRUE(file.result.ok()) << file.result.error;
+    EXPECT_NE(file.metadata("servo.event"), nullptr) << path;
   }
 }
 
@@ -324,7 +317,7 @@ TEST(TraceRecorder, CompletedChunksSurviveSigkill) {
   std::size_t chunks_seen = 0;
   for (int attempt = 0; attempt < 2000 && chunks_seen < 3; ++attempt) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    chunks_seen = testing::parseMcap(testing::readFileBytes(path)).chunks.size();
+    chunks_seen = read_back(path).result.chunks.size();
   }
   ASSERT_EQ(::kill(child, SIGKILL), 0);
   int status = 0;
@@ -332,15 +325,16 @@ TEST(TraceRecorder, CompletedChunksSurviveSigkill) {
   ASSERT_TRUE(WIFSIGNALED(status)) << "child exited by itself with " << WEXITSTATUS(status);
   ASSERT_GE(chunks_seen, 3u) << "child did not write three chunks in time";
 
-  const ParsedFile file = testing::parseMcap(testing::readFileBytes(path));
-  EXPECT_TRUE(file.errors.empty()) << joinProblems(file.errors);
-  EXPECT_FALSE(file.has_footer);
-  EXPECT_EQ(file.library, "servo 0.0.0");
-  ASSERT_EQ(file.channels.size(), 1u);
-  ASSERT_GE(file.chunks.size(), chunks_seen);
-  for (const auto& chunk : file.chunks) {
-    EXPECT_EQ(chunk.uncompressed_crc, chunk.computed_crc);
-    EXPECT_EQ(chunk.message_indexes.size(), 1u);  // flushed together with its chunk
+  // The reader checks each chunk's CRC (verify_crcs): a torn chunk would be an error.
+  const ReadBack file = read_back(path);
+  EXPECT_TRUE(file.result.ok()) << file.result.error;
+  EXPECT_TRUE(file.result.truncated);
+  EXPECT_EQ(file.result.library, "servo 0.0.0");
+  ASSERT_EQ(file.result.channels.size(), 1u);
+  ASSERT_GE(file.result.chunks.size(), chunks_seen);
+  for (const auto& chunk : file.result.chunks) {
+    EXPECT_NE(chunk.uncompressed_crc, 0u);
+    EXPECT_EQ(chunk.message_index_offsets.size(), 1u);  // flushed together with its chunk
   }
   for (std::size_t i = 0; i < file.messages.size(); ++i) {
     ASSERT_EQ(file.messages[i].sequence, i);
