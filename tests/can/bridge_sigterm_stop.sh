@@ -7,38 +7,20 @@
 # shutdown (0x06), then NMT enter pre-operational to node 1; the bridge
 # exits 0.
 source "$(dirname "$0")/common.sh"
-source "$SERVO_SOURCE/tests/support/wait_exit.sh"
 log="$scratch/bus.log"
 can_system lockstep "candump_log: $log" "simulated_drive: {inject: []}"
 sed -i 's/^controllers: .*/controllers: [dsftsc_feso, pid]/' "$scratch/system.yaml"
 system="$scratch/system.yaml"
 experiment="$SERVO_SOURCE/tests/node/configs/sine_30s.yaml"
-pids=()
-cleanup() {
-  for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done
-  rm -rf "$scratch"
-}
-trap cleanup EXIT
-fail() {
-  echo "FAIL: $*" >&2
-  tail -n 20 "$scratch/bridge.out" >&2 || true
-  exit 1
-}
-start() {
-  local name=$1
-  shift
-  "$@" > "$scratch/$name.out" 2>&1 &
-  pids+=($!)
-}
-start observer "$SERVO_BIN/servo-observer" --system "$system" --experiment "$experiment"
+start_logged observer "$SERVO_BIN/servo-observer" --system "$system" --experiment "$experiment"
 for id in dsftsc_feso pid; do
-  start "controller_$id" "$SERVO_BIN/servo-controller" --system "$system" \
+  start_logged "controller_$id" "$SERVO_BIN/servo-controller" --system "$system" \
     --experiment "$experiment" --id "$id"
 done
-start supervisor "$SERVO_BIN/servo-supervisor" --system "$system" --experiment "$experiment" \
+start_logged supervisor "$SERVO_BIN/servo-supervisor" --system "$system" --experiment "$experiment" \
   --id dsftsc_feso
-start bridge "$SERVO_BIN/servo-can-bridge" --system "$system" --experiment "$experiment"
-bridge_pid=${pids[-1]}
+start_logged bridge "$SERVO_BIN/servo-can-bridge" --system "$system" --experiment "$experiment"
+bridge_pid=${started[-1]}
 
 # Running, and the sine well under way (its motor speed is zero only at
 # its turning points, a few cycles of thousands).
@@ -60,9 +42,9 @@ set +e
 wait "$bridge_pid"
 status=$?
 set -e
-grep "servo-can-bridge: " "$scratch/bridge.out" | tail -n 4
+grep "servo-can-bridge: " "$scratch/bridge.log" | tail -n 4
 [ "$status" = 0 ] || fail "the bridge exited $status after SIGTERM"
-grep -q "released in" "$scratch/bridge.out" || fail "the bridge did not say it released the drive"
+grep -q "released in" "$scratch/bridge.log" || fail "the bridge did not say it released the drive"
 /usr/bin/python3 "$SERVO_SOURCE/tests/can/check_release.py" "$log" --node 1 \
   --deceleration 2000 || fail "the release on the bus"
 echo "PASS"

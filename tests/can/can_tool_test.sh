@@ -41,7 +41,7 @@ expect_exit 2 "$scratch/cl" "$tool" sdo read 1 6041 --type u64 --bus "vbus:$bus"
   --inject sdo-abort@0x6084:0x06020000 \
   --remove-bus-at-exit > "$scratch/sim.log" 2>&1 &
 sim_pid=$!
-trap 'kill $sim_pid 2>/dev/null; wait $sim_pid 2>/dev/null; rm -rf "$scratch"' EXIT
+started+=("$sim_pid")
 sleep 0.5
 "$tool" dump --bus "vbus:$bus" --seconds 8 > "$scratch/dump" 2>&1 &
 dump_pid=$!

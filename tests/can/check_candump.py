@@ -7,27 +7,19 @@ and checks the CANopen conversation of one run:
     statusword 'operation enabled', all before any nonzero target torque;
   - exactly one SYNC a cycle, and the drive's TPDOs after each SYNC.
 Exit status 0 when all hold; the failures are printed otherwise."""
-import argparse
 import sys
 
-import can
+from candump_checks import SYNC, Checks, arguments, is_nmt, read_frames, word
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("log")
-    ap.add_argument("--node", type=int, default=1)
+    ap = arguments("the CANopen conversation of one run")
     ap.add_argument("--cycles", type=int, required=True)
     ap.add_argument("--tpdos", type=int, default=3)
     a = ap.parse_args()
     node = a.node
-    msgs = list(can.LogReader(a.log))
-    failures = []
-
-    def check(ok, what):
-        print(("ok   " if ok else "FAIL ") + what)
-        if not ok:
-            failures.append(what)
+    msgs = read_frames(a.log)
+    check = Checks()
 
     check(len(msgs) > 0, f"{len(msgs)} frames read by python-can from {a.log}")
     ids = [m.arbitration_id for m in msgs]
@@ -38,10 +30,10 @@ def main():
                 return i
         return None
 
-    reset = first(lambda m: m.arbitration_id == 0 and bytes(m.data) == bytes([0x81, node]))
+    reset = first(lambda m: is_nmt(m, 0x81, node))
     boot = first(lambda m: m.arbitration_id == 0x700 + node and bytes(m.data) == b"\x00",
                  reset or 0)
-    start = first(lambda m: m.arbitration_id == 0 and bytes(m.data) == bytes([0x01, node]))
+    start = first(lambda m: is_nmt(m, 0x01, node))
     check(reset is not None, "NMT reset node")
     check(boot is not None and reset is not None and boot > reset, "boot-up after the reset")
     check(start is not None and boot is not None and start > boot, "NMT start after the boot-up")
@@ -66,14 +58,14 @@ def main():
     controlwords, enabled_at, torque_at = [], None, None
     for i, m in enumerate(msgs):
         if m.arbitration_id == rpdo:
-            cw = m.data[0] | m.data[1] << 8
+            cw = word(m)
             if not controlwords or controlwords[-1] != cw:
                 controlwords.append(cw)
             target = int.from_bytes(bytes(m.data[2:4]), "little", signed=True)
             if target != 0 and torque_at is None:
                 torque_at = i
         if m.arbitration_id == tpdo1 and enabled_at is None:
-            sw = m.data[0] | m.data[1] << 8
+            sw = word(m)
             if sw & 0x6F == 0x27:
                 enabled_at = i
     check(controlwords[:3] == [0x06, 0x07, 0x0F],
@@ -89,8 +81,8 @@ def main():
     # The bridge's release after the last cycle (quick stop 0x0B while the
     # motor turns, shutdown 0x06, NMT enter pre-operational) sends SYNCs of
     # its own: the run's are those before its first RPDO.
-    syncs = [i for i, x in enumerate(ids) if x == 0x080]
-    pre_op = first(lambda m: m.arbitration_id == 0 and bytes(m.data) == bytes([0x80, node]))
+    syncs = [i for i, x in enumerate(ids) if x == SYNC]
+    pre_op = first(lambda m: is_nmt(m, 0x80, node))
     release = None
     if pre_op is not None:
         rpdos = [i for i in range(pre_op) if ids[i] == rpdo]
@@ -108,8 +100,8 @@ def main():
         got = {x for x in ids[s + 1:end] if x in tpdo_ids}
         incomplete += len(got) != a.tpdos
     check(incomplete == 0, f"the {a.tpdos} TPDOs after every SYNC ({incomplete} cycles short)")
-    print(f"{len(failures)} failures")
-    return 1 if failures else 0
+    print(f"{len(check.failures)} failures")
+    return check.exit_status()
 
 
 if __name__ == "__main__":

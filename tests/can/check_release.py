@@ -9,30 +9,22 @@ statusword, TPDO2 position + velocity):
     the ramp's time at the deceleration plus half a second;
   - then shutdown (0x06), then NMT enter pre-operational (0x80) to the node.
 Exit status 0 when all hold."""
-import argparse
 import math
 import struct
 import sys
 
-import can
+from candump_checks import SYNC, Checks, arguments, is_nmt, read_frames, word
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("log")
-    ap.add_argument("--node", type=int, default=1)
+    ap = arguments("how the bridge ended a run with the motor turning")
     ap.add_argument("--counts-per-rev", type=float, default=131072)
     ap.add_argument("--deceleration", type=float, required=True, help="rad/s² (0x6085)")
     ap.add_argument("--period", type=float, default=0.001)
     a = ap.parse_args()
     node = a.node
-    msgs = list(can.LogReader(a.log))
-    failures = []
-
-    def check(ok, what):
-        print(("ok   " if ok else "FAIL ") + what)
-        if not ok:
-            failures.append(what)
+    msgs = read_frames(a.log)
+    check = Checks()
 
     rpdo, tpdo1, tpdo2 = 0x200 + node, 0x180 + node, 0x280 + node
     quick_stop, speed, enabled_seen = None, None, False
@@ -40,7 +32,7 @@ def main():
         if m.arbitration_id == tpdo2 and len(m.data) == 8:
             speed = struct.unpack_from("<i", bytes(m.data), 4)[0] * 2 * math.pi / a.counts_per_rev
         if m.arbitration_id == rpdo:
-            cw = m.data[0] | m.data[1] << 8
+            cw = word(m)
             enabled_seen |= cw == 0x0F
             if cw == 0x0B and enabled_seen:
                 quick_stop = i
@@ -56,20 +48,20 @@ def main():
     for i in range(quick_stop, len(msgs)):
         m = msgs[i]
         if m.arbitration_id == rpdo:
-            cw = m.data[0] | m.data[1] << 8
+            cw = word(m)
             torque = struct.unpack_from("<h", bytes(m.data), 2)[0]
             torque_after += torque != 0
             if cw == 0x06 and shutdown is None:
                 shutdown = i
             elif cw != 0x0B and shutdown is None:
                 check(False, f"controlword 0x{cw:02X} between the quick stop and the shutdown")
-        if m.arbitration_id == 0x080 and shutdown is None:
+        if m.arbitration_id == SYNC and shutdown is None:
             syncs += 1
         if m.arbitration_id == tpdo1 and disabled is None:
-            sw = m.data[0] | m.data[1] << 8
+            sw = word(m)
             if sw & 0x4F == 0x40:
                 disabled = i
-        if m.arbitration_id == 0 and bytes(m.data) == bytes([0x80, node]) and pre_op is None:
+        if is_nmt(m, 0x80, node) and pre_op is None:
             pre_op = i
     check(torque_after == 0, f"no nonzero target torque from the quick stop on ({torque_after})")
     check(disabled is not None and (shutdown is None or disabled < shutdown),
@@ -82,7 +74,7 @@ def main():
     if shutdown is not None:
         dt = msgs[shutdown].timestamp - msgs[quick_stop].timestamp
         print(f"     quick stop to shutdown: {dt * 1e3:.0f} ms, from {speed:.1f} rad/s")
-    return 1 if failures else 0
+    return check.exit_status()
 
 
 if __name__ == "__main__":

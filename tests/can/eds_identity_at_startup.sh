@@ -3,7 +3,6 @@
 # anything. The EDS is the simulated drive's own (servo-can-drive-sim
 # --write-eds); the second run's copy names another product code.
 source "$(dirname "$0")/common.sh"
-source "$SERVO_SOURCE/tests/support/wait_exit.sh"
 can_system lockstep "simulated_drive: {inject: []}"
 "$SERVO_BIN/servo-can-drive-sim" --drive config/drives/sim_drive.yaml \
   --write-eds "$scratch/drive.eds" > "$scratch/write_eds.log" 2>&1 || fail "--write-eds"

@@ -15,7 +15,6 @@
 # deceleration plus the drive's half second, motor speed never above 110 %
 # of the limit, current within the drive's maximum.
 source "$(dirname "$0")/common.sh"
-source "$SERVO_SOURCE/tests/support/wait_exit.sh"
 fail() {
   echo "FAIL: $*" >&2
   [ ! -s "$scratch/ctl_errors" ] || { echo "--- servoctl failures" >&2; cat "$scratch/ctl_errors" >&2; }

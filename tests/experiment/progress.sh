@@ -1,11 +1,6 @@
 # servo-experiment's progress line: on stderr when it is a terminal (script(1) gives it one),
 # never when stderr is a pipe or with --quiet; the table on stdout is the same either way.
-set -euo pipefail
-: "${SERVO_BIN:?}" "${SERVO_SOURCE:?}"
-cd "$SERVO_SOURCE"
-scratch=$(mktemp -d /tmp/servo-progress-test.XXXXXX)
-trap 'rm -rf "$scratch"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
+source "$(dirname "$0")/../support/common.sh"
 run=("$SERVO_BIN/servo-experiment" --config config/experiments/sine.yaml --out "$scratch/out"
   --controllers dsftsc_feso)
 

@@ -1,22 +1,11 @@
 # servo-experiment refuses a bad command line with status 2 and the flag named, before it
 # runs anything or writes a file.
-set -euo pipefail
-: "${SERVO_BIN:?}" "${SERVO_SOURCE:?}"
-cd "$SERVO_SOURCE"
-scratch=$(mktemp -d /tmp/servo-experiment-test.XXXXXX)
-trap 'rm -rf "$scratch"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
+source "$(dirname "$0")/../support/common.sh"
 sine=config/experiments/sine.yaml
 
 expect_refusal() {  # expect_refusal REASON ARGS...
-  local reason="$1" status=0
-  shift
-  timeout 60 "$SERVO_BIN/servo-experiment" --out "$scratch/run" "$@" >"$scratch/out.log" 2>&1 ||
-    status=$?
-  ((status == 2)) || { cat "$scratch/out.log"; fail "'$*' exited with $status, not 2"; }
-  grep -qF -- "$reason" "$scratch/out.log" || { cat "$scratch/out.log"; fail "'$*': no '$reason'"; }
-  [ ! -e "$scratch/run/metrics.json" ] || fail "'$*' wrote metrics.json"
-  echo "refused: $* ($reason)"
+  expect_refusal_of "$SERVO_BIN/servo-experiment" "$1" --out "$scratch/run" "${@:2}"
+  [ ! -e "$scratch/run/metrics.json" ] || fail "'${*:2}' wrote metrics.json"
 }
 
 expect_refusal "--controllers: no controller 'foo' in $sine (it has: dsc, dsftsc, dsftsc_feso, pid)" \

@@ -1,24 +1,12 @@
 # servo-launch refuses a bad command line with status 2 and a reason naming what is wrong,
 # before it starts a process or writes a file; --help exits 0.
-set -euo pipefail
-: "${SERVO_BIN:?}" "${SERVO_SOURCE:?}"
-cd "$SERVO_SOURCE"
-scratch=$(mktemp -d /tmp/servo-launch-test.XXXXXX)
-trap 'rm -rf "$scratch"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
+source "$(dirname "$0")/../support/common.sh"
 launch="$SERVO_BIN/servo-launch"
 sys=config/system/sim_lockstep.yaml
 
 "$launch" --help | grep -q "usage: servo-launch \[OPTIONS\]" || fail "--help"
 
-expect_refusal() {  # expect_refusal REASON ARGS...
-  local reason="$1" status=0
-  shift
-  timeout 30 "$launch" "$@" >"$scratch/out.log" 2>&1 || status=$?
-  ((status == 2)) || { cat "$scratch/out.log"; fail "'$*' exited with $status, not 2"; }
-  grep -q -- "$reason" "$scratch/out.log" || { cat "$scratch/out.log"; fail "'$*': no '$reason'"; }
-  echo "refused: $* ($reason)"
-}
+expect_refusal() { expect_refusal_of "$launch" "$@"; }  # expect_refusal REASON ARGS...
 out=(--out "$scratch/run")
 expect_refusal "unknown controller 'bogus'; config/experiments/sine.yaml has: dsc, dsftsc, dsftsc_feso, pid" \
   --system "$sys" "${out[@]}" --controllers bogus

@@ -6,14 +6,13 @@
 source "$(dirname "$0")/common.sh"
 system=config/system/sim_node_realtime.yaml
 experiment="$configs/sine_3s.yaml"
-recorder=
-trap '[ -n "$recorder" ] && kill -KILL "$recorder" 2>/dev/null; rm -rf "$scratch"' EXIT
 now() { date +%s%N; }
 
 after=$(now)
 "$SERVO_BIN/servo-recorder" --system "$system" --experiment "$experiment" \
   --out "$scratch/recorded.mcap" >"$scratch/recorder.log" 2>&1 &
 recorder=$!
+started+=("$recorder")
 timeout 120 "$SERVO_BIN/servo-node" --system "$system" --experiment "$experiment" \
   --id dsftsc_feso --wait-for recorder --trace "$scratch/node.mcap" >"$scratch/node.log" 2>&1 ||
   { cat "$scratch/node.log" "$scratch/recorder.log"; fail "servo-node failed"; }
@@ -26,7 +25,7 @@ kill -TERM "$recorder"
 wait_exit "$recorder" 20 || fail "the recorder did not stop within 20 s of SIGTERM"
 status=0
 wait "$recorder" || status=$?
-recorder=
+started=()
 ((status == 0)) || { cat "$scratch/recorder.log"; fail "servo-recorder exited with $status"; }
 stopped=$(now)
 

@@ -8,23 +8,20 @@ out="$scratch/run"
 mkdir -p "$out"
 sys=config/system/sim_lockstep.yaml
 exp="$configs/sine_3s.yaml"
-pids=()
-names=()
-trap 'for p in "${pids[@]}"; do kill -KILL "$p" 2>/dev/null || true; done; rm -rf "$scratch"' EXIT
+names=()  # parallel to started
 start() {  # start NAME PROGRAM ARGS...: in the background, logged to $scratch/NAME.log
   local name="$1" program="$2"
   shift 2
-  "$SERVO_BIN/$program" --system "$sys" --experiment "$exp" "$@" >"$scratch/$name.log" 2>&1 &
-  pids+=($!)
+  start_logged "$name" "$SERVO_BIN/$program" --system "$sys" --experiment "$exp" "$@"
   names+=("$name")
 }
 start recorder servo-recorder --out "$out/manual.mcap" --max-file-s 1
-recorder=${pids[0]}
+recorder=${started[0]}
 start supervisor servo-supervisor --id dsftsc_feso
 start observer servo-observer
 for id in dsftsc_feso dsftsc dsc pid; do start "controller_$id" servo-controller --id "$id"; done
 start rig servo-rig-sim --wait-for recorder
-rig=${pids[-1]}
+rig=${started[-1]}
 
 wait_exit "$rig" 240 || fail "the rig did not finish within 240 s"
 rig_status=0
@@ -33,18 +30,18 @@ wait "$rig" || rig_status=$?
 grep -q "finished at cycle 3000" "$scratch/rig.log" || { cat "$scratch/rig.log"; fail "rig run incomplete"; }
 # The last samples reach the recorder within milliseconds of the rig's last cycle.
 sleep 1
-for i in "${!pids[@]}"; do
-  [ "${pids[$i]}" = "$rig" ] && continue
-  kill -TERM "${pids[$i]}" 2>/dev/null || fail "${names[$i]} had already exited"
+for i in "${!started[@]}"; do
+  [ "${started[$i]}" = "$rig" ] && continue
+  kill -TERM "${started[$i]}" 2>/dev/null || fail "${names[$i]} had already exited"
 done
-for i in "${!pids[@]}"; do
-  [ "${pids[$i]}" = "$rig" ] && continue
-  wait_exit "${pids[$i]}" 30 || fail "${names[$i]} did not exit within 30 s of SIGTERM"
+for i in "${!started[@]}"; do
+  [ "${started[$i]}" = "$rig" ] && continue
+  wait_exit "${started[$i]}" 30 || fail "${names[$i]} did not exit within 30 s of SIGTERM"
   status=0
-  wait "${pids[$i]}" || status=$?
+  wait "${started[$i]}" || status=$?
   ((status == 0)) || { cat "$scratch/${names[$i]}.log"; fail "${names[$i]} exited with $status"; }
 done
-trap 'rm -rf "$scratch"' EXIT
+started=()  # every one waited for
 grep -E "servo-recorder: (ready|stopping|.* samples received)" "$scratch/recorder.log" || true
 
 files=("$out/manual.mcap" "$out"/manual_0*.mcap)

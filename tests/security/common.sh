@@ -1,46 +1,7 @@
-# Shared by the security tests: where things are, a scratch dir with fresh
-# credentials, the processes this test started (only those, ended on exit).
-set -euo pipefail
-: "${SERVO_BIN:?}" "${SERVO_SOURCE:?}" "${SERVO_DDS_DOMAIN:?}"
-cd "$SERVO_SOURCE"
-scratch=$(mktemp -d /tmp/servo-security.XXXXXX)
-started=()
-cleanup_hooks=()
-
-stop_started() {
-  local p alive
-  for p in "${started[@]}"; do kill -TERM "$p" 2>/dev/null || true; done
-  for _ in $(seq 1 50); do  # bounded: 5 s for a clean exit, then SIGKILL
-    alive=0
-    for p in "${started[@]}"; do kill -0 "$p" 2>/dev/null && alive=1; done
-    [ $alive = 0 ] && break
-    sleep 0.1
-  done
-  for p in "${started[@]}"; do kill -KILL "$p" 2>/dev/null || true; done
-  for p in "${started[@]}"; do wait "$p" 2>/dev/null || true; done
-  started=()
-}
-cleanup() {
-  [ ${#started[@]} -eq 0 ] || stop_started
-  local hook
-  for hook in "${cleanup_hooks[@]}"; do $hook || true; done
-  rm -rf "$scratch"
-}
-trap cleanup EXIT
-
-show_logs() {
-  local f
-  for f in "$scratch"/*.log; do
-    [ -e "$f" ] || continue
-    echo "--- $(basename "$f")"
-    tail -n 15 "$f"
-  done
-}
-fail() {
-  echo "FAIL: $*" >&2
-  show_logs >&2
-  exit 1
-}
+# Shared by the security tests: the tests' library, the DDS domain, fresh
+# credentials and secured system files.
+source "$(dirname "${BASH_SOURCE[0]}")/../support/common.sh"
+: "${SERVO_DDS_DOMAIN:?}"
 
 # credentials DIR: every role's identity, both CAs and governance documents.
 credentials() {

@@ -19,8 +19,7 @@ secure_system "$plain" "$system" "$scratch/cred" encrypt
 start() {
   local name=$1 sys=$2 program=$3
   shift 3
-  "$SERVO_BIN/$program" --system "$sys" --experiment "$experiment" "$@" > "$scratch/$name.log" 2>&1 &
-  started+=($!)
+  start_logged "$name" "$SERVO_BIN/$program" --system "$sys" --experiment "$experiment" "$@"
 }
 intrude() {  # TAG: both intruders at once, 3 s each
   timeout 60 "$SECURITY_PROBE" intruder 3 > "$scratch/fastdds_$1.out" 2> "$scratch/fastdds_$1.log" &

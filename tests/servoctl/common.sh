@@ -1,46 +1,10 @@
-# Shared by servoctl's tests: where things are, a scratch dir, and the
-# processes this test started (and only those), ended on exit.
-set -euo pipefail
-: "${SERVO_BIN:?}" "${SERVO_SOURCE:?}" "${SERVO_DDS_DOMAIN:?}"
-cd "$SERVO_SOURCE"
+# Shared by servoctl's tests: the tests' library, the DDS domain, the system
+# they start, and servoctl against it.
+source "$(dirname "${BASH_SOURCE[0]}")/../support/common.sh"
+: "${SERVO_DDS_DOMAIN:?}"
 configs="$SERVO_SOURCE/tests/servoctl/configs"
 system="$configs/system.yaml"
 experiment="$configs/sine_long.yaml"
-scratch=$(mktemp -d /tmp/servoctl-test.XXXXXX)
-started=()
-
-stop_started() {
-  local p alive
-  for p in "${started[@]}"; do kill -TERM "$p" 2>/dev/null || true; done
-  # Bounded: 5 s for a clean exit, then SIGKILL.
-  for _ in $(seq 1 50); do
-    alive=0
-    for p in "${started[@]}"; do kill -0 "$p" 2>/dev/null && alive=1; done
-    [ $alive = 0 ] && break
-    sleep 0.1
-  done
-  for p in "${started[@]}"; do kill -KILL "$p" 2>/dev/null || true; done
-  for p in "${started[@]}"; do wait "$p" 2>/dev/null || true; done
-}
-cleanup() {
-  [ ${#started[@]} -eq 0 ] || stop_started
-  rm -rf "$scratch"
-}
-trap cleanup EXIT
-
-show_logs() {
-  local f
-  for f in "$scratch"/*.log; do
-    [ -e "$f" ] || continue
-    echo "--- $(basename "$f")"
-    tail -n 15 "$f"
-  done
-}
-fail() {
-  echo "FAIL: $*" >&2
-  show_logs >&2
-  exit 1
-}
 
 # servoctl ARGS...: bounded, against the test's system file. Discovery gets
 # more time than servoctl's default 5 s: ctest may run other DDS tests beside.
@@ -50,9 +14,7 @@ ctl() { timeout 60 "$SERVO_BIN/servoctl" --system "$system" --discovery-timeout 
 start() {
   local name=$1 program=$2
   shift 2
-  "$SERVO_BIN/$program" --system "$system" --experiment "$experiment" "$@" \
-    > "$scratch/$name.log" 2>&1 &
-  started+=($!)
+  start_logged "$name" "$SERVO_BIN/$program" --system "$system" --experiment "$experiment" "$@"
   echo "started $program $* (pid $!)"
 }
 

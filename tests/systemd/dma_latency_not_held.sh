@@ -4,10 +4,8 @@
 # the reason and the key, and runs; with cpu_dma_latency_required: true it
 # stops before it runs (exit 1), naming the key and the file. Skipped (77)
 # where nobody could open it after all, or without root to become nobody.
-set -euo pipefail
-: "${SERVO_BIN:?}" "${SERVO_SOURCE:?}" "${SERVO_DDS_DOMAIN:?}"
-cd "$SERVO_SOURCE"
-fail() { echo "FAIL: $*" >&2; exit 1; }
+source "$(dirname "$0")/../support/common.sh"
+: "${SERVO_DDS_DOMAIN:?}"
 [[ $(id -u) -eq 0 ]] || { echo "SKIP: needs root to run servo-node as nobody"; exit 77; }
 [[ -c /dev/cpu_dma_latency ]] || { echo "SKIP: no /dev/cpu_dma_latency"; exit 77; }
 as_nobody() { setpriv --reuid=nobody --regid=nogroup --clear-groups "$@"; }
@@ -15,8 +13,6 @@ if as_nobody sh -c 'exec 3>/dev/cpu_dma_latency' 2>/dev/null; then
   echo "SKIP: nobody can open /dev/cpu_dma_latency here ($(stat -c '%A %U:%G' /dev/cpu_dma_latency))"
   exit 77
 fi
-scratch=$(mktemp -d /tmp/servo-test.XXXXXX)
-trap 'rm -rf "$scratch"' EXIT
 chmod 755 "$scratch"
 grep -q '^  cpu_dma_latency_us: 0$' config/system/sim_node_realtime.yaml ||
   fail "sim_node_realtime.yaml does not hold cpu_dma_latency at 0"

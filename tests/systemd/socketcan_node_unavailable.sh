@@ -4,12 +4,8 @@
 # interface) and the node stops before it runs: non-zero, in bounded time,
 # saying why and naming can0, with no DDS participant made (it never said
 # it runs cycles).
-set -euo pipefail
-: "${SERVO_BIN:?}" "${SERVO_SOURCE:?}" "${SERVO_DDS_DOMAIN:?}"
-cd "$SERVO_SOURCE"
-scratch=$(mktemp -d /tmp/servo-test.XXXXXX)
-trap 'rm -rf "$scratch"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
+source "$(dirname "$0")/../support/common.sh"
+: "${SERVO_DDS_DOMAIN:?}"
 
 set +e
 timeout 60 "$SERVO_BIN/servo-node" --system config/system/can_node_socketcan.yaml \
