@@ -9,3 +9,4 @@ target_link_libraries(servo_bridge_tests
 target_compile_definitions(servo_bridge_tests PRIVATE
   SERVO_CONFIG_DIR="${SERVO_CONFIG_DIR}" SERVO_SOURCE_DIR="${SERVO_SOURCE_DIR}")
 gtest_discover_tests(servo_bridge_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 60)
+servo_gtest_labels(servo_bridge_tests unit)

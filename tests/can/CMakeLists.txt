@@ -8,7 +8,10 @@ target_compile_definitions(can_tests PRIVATE SERVO_CONFIG_DIR="${SERVO_CONFIG_DI
 add_dependencies(can_tests servo-can-drive-sim)
 # servo-can's commands (can_tool_test.cpp).
 target_link_libraries(can_tests PRIVATE servo_can_tool_core)
-gtest_discover_tests(can_tests DISCOVERY_TIMEOUT 30 PROPERTIES LABELS can)
+gtest_discover_tests(can_tests DISCOVERY_TIMEOUT 30)
+# The simulated drive runs in a thread of the test, except where a test starts it as a process
+# (DriveProcess) or forks a bus peer.
+servo_gtest_labels(can_tests unit can PROCESS "^(DriveProcess\\..*|VirtualBus\\.WorksBetweenProcesses)$")
 
 # Multi-process: servo-can-bridge, servo-can-drive-sim and the services over
 # DDS on loopback and a virtual bus in /dev/shm; bounded in time.
@@ -17,7 +20,7 @@ function(add_can_process_test name script domain timeout)
   add_test(NAME can.${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script} ${ARGN}
            WORKING_DIRECTORY ${SERVO_SOURCE_DIR})
   set_tests_properties(can.${name} PROPERTIES
-    ENVIRONMENT "${can_test_env};SERVO_DDS_DOMAIN=${domain}" TIMEOUT ${timeout} LABELS "can;services")
+    ENVIRONMENT "${can_test_env};SERVO_DDS_DOMAIN=${domain}" TIMEOUT ${timeout} LABELS "can;services;process")
 endfunction()
 if(TARGET servo-can-bridge)
   add_can_process_test(socketcan_unavailable_says_so socketcan_unavailable.sh 210 120)

@@ -9,7 +9,10 @@ target_compile_definitions(component_tests PRIVATE SERVO_CONFIG_DIR="${SERVO_CON
 # simulated drive it starts.
 target_link_libraries(component_tests PRIVATE servo_can_bridge_rig)
 add_dependencies(component_tests servo-can-drive-sim)
-gtest_discover_tests(component_tests DISCOVERY_TIMEOUT 30 PROPERTIES LABELS components)
+gtest_discover_tests(component_tests DISCOVERY_TIMEOUT 30)
+# The two CAN cases start the simulated drive as a process.
+servo_gtest_labels(component_tests unit components
+                   PROCESS "^(NodeCycle\\.AWholeCycleOverTheCanBridge|NodeControlledStop\\.OnACanDrive)")
 # Those CAN cases carry label can too: set once the discovered tests exist
 # (gtest_discover_tests passes one label only).
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES

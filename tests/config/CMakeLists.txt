@@ -6,3 +6,4 @@ target_link_libraries(config_tests PRIVATE servo_service servo_can_bridge_rig GT
 target_include_directories(config_tests PRIVATE ${SERVO_SOURCE_DIR}/services/can_bridge)
 target_compile_definitions(config_tests PRIVATE SERVO_SOURCE_DIR="${SERVO_SOURCE_DIR}")
 gtest_discover_tests(config_tests DISCOVERY_TIMEOUT 30)
+servo_gtest_labels(config_tests unit)

@@ -4,3 +4,4 @@ target_link_libraries(control_tests PRIVATE servo_experiment servo_allocation_co
   servo_warnings)
 target_compile_definitions(control_tests PRIVATE SERVO_CONFIG_DIR="${SERVO_CONFIG_DIR}")
 gtest_discover_tests(control_tests DISCOVERY_TIMEOUT 30)
+servo_gtest_labels(control_tests unit)

@@ -16,4 +16,5 @@ target_compile_definitions(servo_dds_tests PRIVATE
   SERVO_TOOLS_PROFILE="${SERVO_CONFIG_DIR}/dds/tools_profile.xml"
   SERVO_TEST_PEER="$<TARGET_FILE:servo-dds-test-peer>")
 add_dependencies(servo_dds_tests servo-dds-test-peer)
-gtest_discover_tests(servo_dds_tests PROPERTIES TIMEOUT 60 LABELS dds)
+gtest_discover_tests(servo_dds_tests PROPERTIES TIMEOUT 60)
+servo_gtest_labels(servo_dds_tests process dds)

@@ -21,7 +21,7 @@ foreach(mode realtime lockstep)
              WORKING_DIRECTORY ${SERVO_SOURCE_DIR})
     set_tests_properties(faults.${victim}.${mode} PROPERTIES
       ENVIRONMENT "SERVO_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};SERVO_SOURCE=${SERVO_SOURCE_DIR};FAULT_PROBE=$<TARGET_FILE:fault_probe>;SERVO_DDS_DOMAIN=${domain}"
-      TIMEOUT 240 LABELS faults RUN_SERIAL TRUE)
+      TIMEOUT 240 LABELS "faults;process" RUN_SERIAL TRUE)
     # Real time was DISABLED until the start-up fix (the rig's 20 handshake
     # cycles): a start now and then ended in the hard overspeed before any
     # injection. After it, 45 of 45 real-time cases passed by hand (five

@@ -15,17 +15,20 @@ set(mcap_node_script ${CMAKE_CURRENT_SOURCE_DIR}/run_node_checks.sh)
 set(mcap_node_work ${CMAKE_CURRENT_BINARY_DIR}/work)
 
 add_test(NAME mcap_node.setup COMMAND bash ${mcap_node_script} setup)
-set_tests_properties(mcap_node.setup PROPERTIES FIXTURES_SETUP mcap_node TIMEOUT 600)
+set_tests_properties(mcap_node.setup PROPERTIES FIXTURES_SETUP mcap_node TIMEOUT 600
+                     LABELS process)
 
 foreach(check indexed rotated kill sigterm)
   add_test(NAME mcap_node.${check}
            COMMAND bash ${mcap_node_script} ${check} $<TARGET_FILE:servo-trace-selftest>
                    ${mcap_node_work}/${check})
-  set_tests_properties(mcap_node.${check} PROPERTIES FIXTURES_REQUIRED mcap_node TIMEOUT 180)
+  set_tests_properties(mcap_node.${check} PROPERTIES FIXTURES_REQUIRED mcap_node TIMEOUT 180
+                       LABELS process)
 endforeach()
 
 # deploy/foxglove/servo.json names only channels and fields the traces carry.
 add_test(NAME mcap_node.foxglove_layout
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/foxglove_layout.sh $<TARGET_FILE:servo-experiment>
                  ${mcap_node_work}/foxglove_layout)
-set_tests_properties(mcap_node.foxglove_layout PROPERTIES FIXTURES_REQUIRED mcap_node TIMEOUT 120)
+set_tests_properties(mcap_node.foxglove_layout PROPERTIES FIXTURES_REQUIRED mcap_node TIMEOUT 120
+                     LABELS process)

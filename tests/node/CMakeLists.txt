@@ -12,7 +12,7 @@ function(add_node_test name script domain timeout)
            WORKING_DIRECTORY ${SERVO_SOURCE_DIR})
   set_tests_properties(node.${name} PROPERTIES
     ENVIRONMENT "${node_test_env};SERVO_DDS_DOMAIN=${domain}"
-    TIMEOUT ${timeout} LABELS node)
+    TIMEOUT ${timeout} LABELS "node;process")
 endfunction()
 
 add_node_test(refuses_a_per_process_system refuses_per_process_system.sh 180 60)

@@ -11,7 +11,7 @@ function(add_recorder_test name script domain timeout)
            WORKING_DIRECTORY ${SERVO_SOURCE_DIR})
   set_tests_properties(recorder.${name} PROPERTIES
     ENVIRONMENT "${recorder_test_env};SERVO_DDS_DOMAIN=${domain}"
-    TIMEOUT ${timeout} LABELS recorder)
+    TIMEOUT ${timeout} LABELS "recorder;process")
 endfunction()
 
 add_recorder_test(refuses_bad_command_lines bad_arguments.sh 173 60)

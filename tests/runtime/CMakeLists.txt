@@ -9,4 +9,5 @@ add_executable(servo_runtime_tests
   systemd_notify_test.cpp)
 target_link_libraries(servo_runtime_tests PRIVATE servo_runtime servo_service GTest::gtest_main servo_warnings)
 target_compile_definitions(servo_runtime_tests PRIVATE SERVO_CONFIG_DIR="${SERVO_CONFIG_DIR}")
-gtest_discover_tests(servo_runtime_tests PROPERTIES TIMEOUT 60 LABELS runtime)
+gtest_discover_tests(servo_runtime_tests PROPERTIES TIMEOUT 60)
+servo_gtest_labels(servo_runtime_tests unit runtime)

@@ -44,7 +44,7 @@ function(add_security_test name script domain timeout)
            WORKING_DIRECTORY ${SERVO_SOURCE_DIR})
   set_tests_properties(security.${name} PROPERTIES
     ENVIRONMENT "${security_test_env};SERVO_DDS_DOMAIN=${domain}"
-    TIMEOUT ${timeout} LABELS security)
+    TIMEOUT ${timeout} LABELS "security;process")
 endfunction()
 
 add_security_test(credentials_are_signed_and_exact credentials.sh 200 300)

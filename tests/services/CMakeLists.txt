@@ -12,7 +12,7 @@ function(add_service_test name script domain timeout)
            WORKING_DIRECTORY ${SERVO_SOURCE_DIR})
   set_tests_properties(services.${name} PROPERTIES
     ENVIRONMENT "${service_test_env};SERVO_DDS_DOMAIN=${domain}"
-    TIMEOUT ${timeout} LABELS services)
+    TIMEOUT ${timeout} LABELS "services;process")
 endfunction()
 
 add_service_test(lockstep_reproduces_in_process lockstep_equivalence.sh 150 600)

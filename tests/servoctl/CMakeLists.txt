@@ -3,7 +3,8 @@
 # domain a test in 160-169, every wait bounded, only its own PIDs killed).
 add_executable(servoctl_tests servoctl_test.cpp)
 target_link_libraries(servoctl_tests PRIVATE servoctl_core GTest::gtest_main servo_warnings)
-gtest_discover_tests(servoctl_tests DISCOVERY_TIMEOUT 30 PROPERTIES LABELS servoctl)
+gtest_discover_tests(servoctl_tests DISCOVERY_TIMEOUT 30)
+servo_gtest_labels(servoctl_tests unit servoctl)
 
 set(servoctl_test_env
   "SERVO_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
@@ -15,7 +16,7 @@ function(add_servoctl_test name script domain timeout)
            WORKING_DIRECTORY ${SERVO_SOURCE_DIR})
   set_tests_properties(servoctl.${name} PROPERTIES
     ENVIRONMENT "${servoctl_test_env};SERVO_DDS_DOMAIN=${domain}"
-    TIMEOUT ${timeout} LABELS servoctl)
+    TIMEOUT ${timeout} LABELS "servoctl;process")
 endfunction()
 
 add_servoctl_test(command_line command_line.sh 160 60)

@@ -5,3 +5,4 @@ add_executable(supervision_tests ${supervision_tests})
 target_link_libraries(supervision_tests PRIVATE servo_supervision servo_allocation_counter GTest::gtest_main
   servo_warnings)
 gtest_discover_tests(supervision_tests DISCOVERY_TIMEOUT 30)
+servo_gtest_labels(supervision_tests unit)

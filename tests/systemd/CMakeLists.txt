@@ -5,7 +5,8 @@
 add_executable(servo_systemd_unit_tests watchdog_gate_test.cpp logging_test.cpp
                                         cpu_dma_latency_test.cpp)
 target_link_libraries(servo_systemd_unit_tests PRIVATE servo_runtime GTest::gtest_main servo_warnings)
-gtest_discover_tests(servo_systemd_unit_tests PROPERTIES TIMEOUT 60 LABELS "runtime;systemd_unit")
+gtest_discover_tests(servo_systemd_unit_tests PROPERTIES TIMEOUT 60)
+servo_gtest_labels(servo_systemd_unit_tests unit runtime systemd_unit)
 
 # The shipped system and drive files of a deployment (issue 20): they load,
 # and the real-time ones hold /dev/cpu_dma_latency.
@@ -15,8 +16,8 @@ if(TARGET servo_can_bridge_rig)
                         GTest::gtest_main servo_warnings)
   target_compile_definitions(servo_deployed_system_files_tests
                              PRIVATE SERVO_CONFIG_DIR="${SERVO_CONFIG_DIR}")
-  gtest_discover_tests(servo_deployed_system_files_tests
-                       PROPERTIES TIMEOUT 60 LABELS "config;systemd_unit")
+  gtest_discover_tests(servo_deployed_system_files_tests PROPERTIES TIMEOUT 60)
+  servo_gtest_labels(servo_deployed_system_files_tests unit config systemd_unit)
 endif()
 # servo-node on can_node_socketcan.yaml, here (no CAN in this kernel, no
 # can0): it stops before it runs, naming can0.
@@ -26,7 +27,7 @@ if(TARGET servo-node)
            WORKING_DIRECTORY ${SERVO_SOURCE_DIR})
   set_tests_properties(systemd.socketcan_node_stops_naming_can0 PROPERTIES
     ENVIRONMENT "SERVO_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};SERVO_SOURCE=${SERVO_SOURCE_DIR};SERVO_DDS_DOMAIN=227"
-    TIMEOUT 120 LABELS "can;services;systemd_unit")
+    TIMEOUT 120 LABELS "can;services;systemd_unit;process")
   # servo-node that cannot hold /dev/cpu_dma_latency: a warning and it runs,
   # or with cpu_dma_latency_required an error and it does not.
   add_test(NAME systemd.dma_latency_not_held_warns_or_stops
@@ -34,7 +35,7 @@ if(TARGET servo-node)
            WORKING_DIRECTORY ${SERVO_SOURCE_DIR})
   set_tests_properties(systemd.dma_latency_not_held_warns_or_stops PROPERTIES
     ENVIRONMENT "SERVO_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};SERVO_SOURCE=${SERVO_SOURCE_DIR};SERVO_DDS_DOMAIN=225"
-    TIMEOUT 120 LABELS "runtime;systemd_unit" SKIP_RETURN_CODE 77)
+    TIMEOUT 120 LABELS "runtime;systemd_unit;process" SKIP_RETURN_CODE 77)
 endif()
 
 # The shared tools sit beside the checkout (a worktree's too: /work/<tree>/..).
@@ -45,7 +46,7 @@ set(packages ${CMAKE_CURRENT_BINARY_DIR}/packages)
 
 add_test(NAME systemd.package COMMAND bash ${runner} package ${CMAKE_BINARY_DIR} ${packages})
 set_tests_properties(systemd.package PROPERTIES FIXTURES_SETUP servo_deb TIMEOUT 1800
-                     LABELS systemd RUN_SERIAL TRUE)
+                     LABELS "systemd;system" RUN_SERIAL TRUE)
 
 # Each boots its own container; one at a time keeps the 1 ms loops honest.
 foreach(check verify start runs_until_stopped kill_controller watchdog can_node trace upgrade
@@ -54,7 +55,7 @@ foreach(check verify start runs_until_stopped kill_controller watchdog can_node 
            COMMAND bash ${runner} ${check} ${SERVO_SYSTEMD_SANDBOX} ${packages}
                    ${SERVO_SOURCE_DIR}/tests/mcap_node)
   set_tests_properties(systemd.${check} PROPERTIES FIXTURES_REQUIRED servo_deb TIMEOUT 300
-                       LABELS systemd RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
+                       LABELS "systemd;system" RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
 endforeach()
 set_tests_properties(systemd.trace PROPERTIES FIXTURES_REQUIRED "servo_deb;mcap_node")
 
@@ -63,7 +64,7 @@ set_tests_properties(systemd.trace PROPERTIES FIXTURES_REQUIRED "servo_deb;mcap_
 add_test(NAME systemd.fresh_machine
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fresh_machine.sh ${packages})
 set_tests_properties(systemd.fresh_machine PROPERTIES FIXTURES_REQUIRED servo_deb TIMEOUT 900
-                     LABELS systemd RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
+                     LABELS "systemd;system" RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
 # kill_controller needs one process per service (servo-processes.target);
 # their 1 ms real time does not hold on this machine (docs/deployment.md:
 # the runs end in the rig's own stop), so it runs them in lockstep.

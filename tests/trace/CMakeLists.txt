@@ -10,3 +10,5 @@ add_executable(servo_trace_tests
 target_link_libraries(servo_trace_tests
   PRIVATE servo_trace servo_mcap_reader GTest::gtest_main servo_warnings)
 gtest_discover_tests(servo_trace_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
+# The SIGKILL test forks the recording child it kills.
+servo_gtest_labels(servo_trace_tests unit PROCESS "^TraceRecorder\\.CompletedChunksSurviveSigkill$")
