@@ -12,4 +12,4 @@ add_executable(servo_runtime_tests
 target_link_libraries(servo_runtime_tests PRIVATE servo_runtime servo_service GTest::gtest_main servo_warnings)
 target_compile_definitions(servo_runtime_tests PRIVATE SERVO_CONFIG_DIR="${SERVO_CONFIG_DIR}")
 gtest_discover_tests(servo_runtime_tests PROPERTIES TIMEOUT 60)
-servo_gtest_labels(servo_runtime_tests unit runtime)
+servo_gtest_labels(servo_runtime_tests unit runtime PROCESS "^ChildProcess\\.")
