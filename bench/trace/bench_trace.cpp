@@ -88,7 +88,7 @@ Compression compressionOf(const benchmark::State& state) {
 }
 
 void setLabel(benchmark::State& state) {
-  const auto name = servo::trace::compressionName(compressionOf(state));
+  const auto name = servo::trace::compression_name(compressionOf(state));
   state.SetLabel(name.empty() ? "none" : std::string(name));
 }
 
@@ -99,14 +99,14 @@ void BM_McapWriter(benchmark::State& state) {
   options.compression = compressionOf(state);
   servo::trace::McapWriter writer(options);
   writer.open(path);
-  const ChannelId channel = writer.addChannel(
-      writer.addSchema("servo::RigState", "omgidl", kRigStateIdl), "/servo/rig_state", "cdr");
+  const ChannelId channel = writer.add_channel(
+      writer.add_schema("servo::RigState", "omgidl", kRigStateIdl), "/servo/rig_state", "cdr");
   std::uint64_t cycle = 0;
   for (auto _ : state) {
     const auto& payload = pool[cycle % pool.size()];
     const std::uint64_t time = cycle * 100'000;
-    writer.writeMessage(channel, static_cast<std::uint32_t>(cycle), time, time, payload.data(),
-                        payload.size());
+    writer.write_message(channel, static_cast<std::uint32_t>(cycle), time, time, payload.data(),
+                         payload.size());
     ++cycle;
   }
   writer.close();
@@ -137,7 +137,7 @@ void BM_RecorderEndToEnd(benchmark::State& state) {
     options.idle_poll_period = std::chrono::microseconds(200);
     servo::trace::TraceRecorder recorder(options);
     const ChannelId channel =
-        recorder.addChannel(recorder.addSchema("servo::RigState", kRigStateIdl), "/rig_state");
+        recorder.add_channel(recorder.add_schema("servo::RigState", kRigStateIdl), "/rig_state");
     recorder.start();
     for (std::uint64_t cycle = 0; cycle < kMessagesPerRun; ++cycle) {
       const auto& payload = pool[cycle % pool.size()];
@@ -175,7 +175,7 @@ void BM_RecordCall(benchmark::State& state) {
   options.queue_capacity = 4096;
   servo::trace::TraceRecorder recorder(options);
   const ChannelId channel =
-      recorder.addChannel(recorder.addSchema("servo::RigState", kRigStateIdl), "/rig_state");
+      recorder.add_channel(recorder.add_schema("servo::RigState", kRigStateIdl), "/rig_state");
   recorder.start();
   std::uint64_t cycle = 0;
   std::uint64_t dropped = 0;

@@ -28,7 +28,7 @@ constexpr std::size_t kControllerIdCapacity = 32;
 trace::SchemaId add_schema(trace::TraceRecorder& recorder, const char* type_name) {
   const char* text = servo::idl::schema_text(type_name);
   if (text == nullptr) throw std::logic_error(std::string("no IDL text for ") + type_name);
-  const trace::SchemaId id = recorder.addSchema(type_name, text);
+  const trace::SchemaId id = recorder.add_schema(type_name, text);
   if (id == 0) {
     throw std::logic_error(std::string("TraceSession: recorder refused schema ") + type_name +
                            " (already started?)");
@@ -96,7 +96,7 @@ TraceSession::TraceSession(trace::TraceRecorder& recorder, std::vector<std::stri
   }
 
   auto add_channel = [this](trace::SchemaId schema, const std::string& topic) {
-    const trace::ChannelId id = recorder_.addChannel(schema, topic);
+    const trace::ChannelId id = recorder_.add_channel(schema, topic);
     if (id == 0) throw std::logic_error("TraceSession: recorder refused channel " + topic);
     topics_.emplace_back(topic, id);
     return id;
@@ -135,7 +135,7 @@ void TraceSession::add_run_metadata(const RunMetadata& metadata) {
   started_ = std::chrono::steady_clock::now();
   run[run_keys::kWallClockStart] = iso8601_utc(start_ns);
   run[run_keys::kWallClockStartNs] = std::to_string(start_ns);
-  recorder_.addMetadata(kRunMetadata, run);
+  recorder_.add_metadata(kRunMetadata, run);
   run_ = run;
   run_started_ = true;
 
@@ -145,8 +145,8 @@ void TraceSession::add_run_metadata(const RunMetadata& metadata) {
     config[file.role] = read_text(file.path);
     config[file.role + "_path"] = file.path;
   }
-  if (!config.empty()) recorder_.addMetadata(kConfigMetadata, config);
-  if (!metadata.rig.empty()) recorder_.addMetadata(kRigMetadata, metadata.rig);
+  if (!config.empty()) recorder_.add_metadata(kConfigMetadata, config);
+  if (!metadata.rig.empty()) recorder_.add_metadata(kRigMetadata, metadata.rig);
 }
 
 void TraceSession::finish_run_metadata(const trace::KeyValueMap& more) {
@@ -161,7 +161,7 @@ void TraceSession::finish_run_metadata(const trace::KeyValueMap& more) {
   char seconds[32];
   std::snprintf(seconds, sizeof(seconds), "%.6f", measured.count());
   run[run_keys::kRecordingDurationS] = seconds;
-  recorder_.addMetadata(kRunMetadata, run);
+  recorder_.add_metadata(kRunMetadata, run);
 }
 
 trace::ChannelId TraceSession::channel(std::string_view topic) const {

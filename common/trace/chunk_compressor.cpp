@@ -5,7 +5,7 @@
 
 namespace servo::trace {
 
-std::string_view compressionName(Compression compression) {
+std::string_view compression_name(Compression compression) {
   switch (compression) {
     case Compression::kLz4:
       return "lz4";

@@ -13,7 +13,7 @@ namespace servo::trace {
 enum class Compression { kNone, kLz4, kZstd };
 
 // The string MCAP stores in Chunk.compression and ChunkIndex.compression.
-std::string_view compressionName(Compression compression);
+std::string_view compression_name(Compression compression);
 
 // Holds the codec context and output buffer across chunks so steady-state compression does not
 // allocate.

@@ -27,7 +27,7 @@ class Cursor {
  public:
   Cursor(const std::uint8_t* begin, std::size_t size) : position_(begin), end_(begin + size) {}
 
-  std::uint64_t unsignedLe(std::size_t bytes) {
+  std::uint64_t unsigned_le(std::size_t bytes) {
     need(bytes);
     std::uint64_t value = 0;
     for (std::size_t byte = 0; byte < bytes; ++byte) {
@@ -36,10 +36,10 @@ class Cursor {
     position_ += bytes;
     return value;
   }
-  std::uint8_t u8() { return static_cast<std::uint8_t>(unsignedLe(1)); }
-  std::uint16_t u16() { return static_cast<std::uint16_t>(unsignedLe(2)); }
-  std::uint32_t u32() { return static_cast<std::uint32_t>(unsignedLe(4)); }
-  std::uint64_t u64() { return unsignedLe(8); }
+  std::uint8_t u8() { return static_cast<std::uint8_t>(unsigned_le(1)); }
+  std::uint16_t u16() { return static_cast<std::uint16_t>(unsigned_le(2)); }
+  std::uint32_t u32() { return static_cast<std::uint32_t>(unsigned_le(4)); }
+  std::uint64_t u64() { return unsigned_le(8); }
   std::string string() {
     const std::uint32_t length = u32();
     need(length);
@@ -47,7 +47,7 @@ class Cursor {
     position_ += length;
     return text;
   }
-  KeyValueMap stringMap() {
+  KeyValueMap string_map() {
     Cursor entries = sub(u32());
     KeyValueMap map;
     while (!entries.empty()) {
@@ -56,7 +56,7 @@ class Cursor {
     }
     return map;
   }
-  std::map<std::uint16_t, std::uint64_t> countMap() {
+  std::map<std::uint16_t, std::uint64_t> count_map() {
     Cursor entries = sub(u32());
     std::map<std::uint16_t, std::uint64_t> map;
     while (!entries.empty()) {
@@ -108,15 +108,15 @@ class Decompressor {
       const std::size_t written = ZSTD_decompressDCtx(zstd_, out.data(), size, input, input_size);
       if (ZSTD_isError(written) || written != size) throw Malformed("zstd chunk does not decode");
     } else if (compression == "lz4") {
-      decompressLz4(input, input_size, size, out);
+      decompress_lz4(input, input_size, size, out);
     } else {
       throw Malformed("unknown chunk compression '" + compression + "'");
     }
   }
 
  private:
-  void decompressLz4(const std::uint8_t* input, std::size_t input_size, std::size_t size,
-                     std::vector<std::uint8_t>& out) {
+  void decompress_lz4(const std::uint8_t* input, std::size_t input_size, std::size_t size,
+                      std::vector<std::uint8_t>& out) {
     if (lz4_ == nullptr && LZ4F_isError(LZ4F_createDecompressionContext(&lz4_, LZ4F_VERSION))) {
       lz4_ = nullptr;
       throw Malformed("no LZ4 decompression context");
@@ -161,13 +161,13 @@ class Reader {
     file_ = file.get();
     file_size_ = static_cast<std::uint64_t>(info.st_size);
     try {
-      readRecords();
+      read_records();
     } catch (const Malformed& problem) {
       result_.error = path + " at byte " + std::to_string(record_offset_) + ": " + problem.what();
       return std::move(result_);
     }
     if (options_.verify_index) {
-      checkIndex();
+      check_index();
       for (const std::string& problem : index_problems_) {
         result_.error += (result_.error.empty() ? path + ": " : "; ") + problem;
       }
@@ -176,15 +176,15 @@ class Reader {
   }
 
  private:
-  bool readExactly(void* out, std::size_t size) {
+  bool read_exactly(void* out, std::size_t size) {
     const std::size_t got = std::fread(out, 1, size, file_);
     position_ += got;
     return got == size;
   }
 
-  void readRecords() {
+  void read_records() {
     std::uint8_t magic[sizeof(kMagic)];
-    if (!readExactly(magic, sizeof(magic))) {
+    if (!read_exactly(magic, sizeof(magic))) {
       result_.truncated = true;
       return;
     }
@@ -194,7 +194,7 @@ class Reader {
     for (;;) {
       record_offset_ = position_;
       std::uint8_t prefix[kRecordPrefixBytes];
-      if (!readExactly(prefix, sizeof(prefix))) {
+      if (!read_exactly(prefix, sizeof(prefix))) {
         result_.truncated = true;  // cut inside a record prefix or on a record boundary
         return;
       }
@@ -205,7 +205,7 @@ class Reader {
         return;
       }
       content_.resize(static_cast<std::size_t>(length));
-      if (!readExactly(content_.data(), content_.size())) {
+      if (!read_exactly(content_.data(), content_.size())) {
         result_.truncated = true;
         return;
       }
@@ -215,54 +215,54 @@ class Reader {
       const bool follows_chunk = last_chunk_or_its_index_;
       last_chunk_or_its_index_ = false;
       if (opcode == static_cast<std::uint8_t>(Opcode::kFooter)) {
-        readFooter(prefix);
+        read_footer(prefix);
         return;
       }
       if (!in_summary_) {
         if (opcode == static_cast<std::uint8_t>(Opcode::kDataEnd)) {
           result_.data_end_offset = record_offset_;
-          readDataEnd();
+          read_data_end();
           summary_begin_ = position_;
           continue;
         }
         data_crc_.update(prefix, sizeof(prefix));
         data_crc_.update(content_.data(), content_.size());
-        readDataRecord(place, follows_chunk, Cursor(content_.data(), content_.size()));
+        read_data_record(place, follows_chunk, Cursor(content_.data(), content_.size()));
       } else {
         summary_crc_.update(prefix, sizeof(prefix));
         summary_crc_.update(content_.data(), content_.size());
-        readSummaryRecord(opcode, Cursor(content_.data(), content_.size()));
+        read_summary_record(opcode, Cursor(content_.data(), content_.size()));
       }
     }
   }
 
-  void readDataRecord(const McapRecordPlace& place, bool follows_chunk, Cursor content) {
+  void read_data_record(const McapRecordPlace& place, bool follows_chunk, Cursor content) {
     switch (static_cast<Opcode>(place.opcode)) {
       case Opcode::kHeader:
         result_.profile = content.string();
         result_.library = content.string();
         break;
       case Opcode::kSchema:
-        readSchema(content);
+        read_schema(content);
         break;
       case Opcode::kChannel:
-        readChannel(content);
+        read_channel(content);
         break;
       case Opcode::kMessage:
-        readMessage(content);
+        read_message(content);
         break;
       case Opcode::kChunk:
-        readChunk(place, content);
+        read_chunk(place, content);
         last_chunk_or_its_index_ = true;
         break;
       case Opcode::kMessageIndex:
-        readMessageIndex(place, follows_chunk, content);
+        read_message_index(place, follows_chunk, content);
         last_chunk_or_its_index_ = follows_chunk;
         break;
       case Opcode::kMetadata: {
         McapMetadataInfo metadata;
         metadata.name = content.string();
-        metadata.metadata = content.stringMap();
+        metadata.metadata = content.string_map();
         result_.metadata.push_back(std::move(metadata));
         metadata_places_.push_back(place);
         break;
@@ -277,11 +277,11 @@ class Reader {
 
   // A linear read needs only the summary's Statistics; the index check also counts its copies
   // of schemas and channels and reads its indexes.
-  void readSummaryRecord(std::uint8_t opcode, Cursor content) {
+  void read_summary_record(std::uint8_t opcode, Cursor content) {
     switch (static_cast<Opcode>(opcode)) {
       case Opcode::kStatistics:
         ++statistics_records_;
-        readStatistics(content);
+        read_statistics(content);
         break;
       case Opcode::kSchema:
         ++summary_schemas_;
@@ -290,7 +290,7 @@ class Reader {
         ++summary_channels_;
         break;
       case Opcode::kChunkIndex:
-        if (options_.verify_index) readChunkIndex(content);
+        if (options_.verify_index) read_chunk_index(content);
         break;
       case Opcode::kMetadataIndex:
         if (options_.verify_index) {
@@ -315,13 +315,13 @@ class Reader {
     }
   }
 
-  void readChunkIndex(Cursor content) {
+  void read_chunk_index(Cursor content) {
     ChunkIndexRecord index;
     index.message_start_time = content.u64();
     index.message_end_time = content.u64();
     index.chunk_start_offset = content.u64();
     index.chunk_length = content.u64();
-    index.message_index_offsets = content.countMap();
+    index.message_index_offsets = content.count_map();
     index.message_index_length = content.u64();
     index.compression = content.string();
     index.compressed_size = content.u64();
@@ -331,12 +331,12 @@ class Reader {
 
   // A chunk's MessageIndex records follow it directly. With verify_index, every message of the
   // chunk must appear once, at its offset with its channel and log time.
-  void readMessageIndex(const McapRecordPlace& place, bool follows_chunk, Cursor content) {
+  void read_message_index(const McapRecordPlace& place, bool follows_chunk, Cursor content) {
     const std::uint16_t channel_id = content.u16();
     if (!follows_chunk) {
       if (options_.verify_index) {
-        indexProblem("message index at " + std::to_string(place.offset) +
-                     " does not follow its chunk");
+        index_problem("message index at " + std::to_string(place.offset) +
+                      " does not follow its chunk");
       }
       return;
     }
@@ -351,17 +351,17 @@ class Reader {
       const std::uint64_t offset = entries.u64();
       const auto message = chunk_messages_.find(offset);
       if (message == chunk_messages_.end()) {
-        indexProblem(where + "index entry offset " + std::to_string(offset) + " is no message");
+        index_problem(where + "index entry offset " + std::to_string(offset) + " is no message");
         continue;
       }
-      if (message->second.indexed) indexProblem(where + "message indexed twice");
+      if (message->second.indexed) index_problem(where + "message indexed twice");
       message->second.indexed = true;
-      if (message->second.log_time != log_time) indexProblem(where + "index log time");
-      if (message->second.channel_id != channel_id) indexProblem(where + "index channel");
+      if (message->second.log_time != log_time) index_problem(where + "index log time");
+      if (message->second.channel_id != channel_id) index_problem(where + "index channel");
     }
   }
 
-  void readSchema(Cursor content) {
+  void read_schema(Cursor content) {
     McapSchemaInfo schema;
     schema.id = content.u16();
     schema.name = content.string();
@@ -370,18 +370,18 @@ class Reader {
     result_.schemas[schema.id] = std::move(schema);
   }
 
-  void readChannel(Cursor content) {
+  void read_channel(Cursor content) {
     McapChannelInfo channel;
     channel.id = content.u16();
     channel.schema_id = content.u16();
     channel.topic = content.string();
     channel.message_encoding = content.string();
-    channel.metadata = content.stringMap();
+    channel.metadata = content.string_map();
     result_.channel_message_counts.emplace(channel.id, 0);
     result_.channels[channel.id] = std::move(channel);
   }
 
-  void readMessage(Cursor content) {
+  void read_message(Cursor content) {
     McapMessage message;
     message.channel_id = content.u16();
     message.sequence = content.u32();
@@ -408,8 +408,8 @@ class Reader {
     if (on_message_) on_message_(channel->second, message);
   }
 
-  void readChunk(const McapRecordPlace& place, Cursor content) {
-    checkMessagesIndexed();
+  void read_chunk(const McapRecordPlace& place, Cursor content) {
+    check_messages_indexed();
     McapChunkInfo chunk;
     chunk.place = place;
     chunk.message_start_time = content.u64();
@@ -441,13 +441,13 @@ class Reader {
       Cursor record = records.sub(records.u64());
       switch (static_cast<Opcode>(opcode)) {
         case Opcode::kSchema:
-          readSchema(record);
+          read_schema(record);
           break;
         case Opcode::kChannel:
-          readChannel(record);
+          read_channel(record);
           break;
         case Opcode::kMessage:
-          readMessage(record);
+          read_message(record);
           break;
         default:
           throw Malformed("opcode " + std::to_string(opcode) + " inside a chunk");
@@ -458,18 +458,18 @@ class Reader {
     result_.chunks.push_back(std::move(chunk));
   }
 
-  void readDataEnd() {
+  void read_data_end() {
     Cursor content(content_.data(), content_.size());
     const std::uint32_t expected = content.u32();
-    checkMessagesIndexed();
-    if (options_.verify_index && expected == 0) indexProblem("data section CRC not written");
+    check_messages_indexed();
+    if (options_.verify_index && expected == 0) index_problem("data section CRC not written");
     if (options_.verify_crcs && expected != 0 && expected != data_crc_.value()) {
       throw Malformed("data section CRC mismatch");
     }
     in_summary_ = true;
   }
 
-  void readStatistics(Cursor content) {
+  void read_statistics(Cursor content) {
     StatisticsRecord statistics;
     statistics.message_count = content.u64();
     statistics.schema_count = content.u16();
@@ -479,16 +479,16 @@ class Reader {
     statistics.chunk_count = content.u32();
     statistics.message_start_time = content.u64();
     statistics.message_end_time = content.u64();
-    statistics.channel_message_counts = content.countMap();
+    statistics.channel_message_counts = content.count_map();
     result_.statistics = std::move(statistics);
   }
 
-  void readFooter(const std::uint8_t* prefix) {
+  void read_footer(const std::uint8_t* prefix) {
     Cursor content(content_.data(), content_.size());
     summary_start_ = content.u64();
     summary_offset_start_ = content.u64();
     const std::uint32_t summary_crc = content.u32();
-    if (options_.verify_index && summary_crc == 0) indexProblem("summary CRC not written");
+    if (options_.verify_index && summary_crc == 0) index_problem("summary CRC not written");
     if (options_.verify_crcs && summary_crc != 0 && summary_start_ != 0) {
       if (!in_summary_ || summary_start_ != summary_begin_) {
         throw Malformed("summary does not start after DataEnd");
@@ -498,7 +498,7 @@ class Reader {
       if (summary_crc_.value() != summary_crc) throw Malformed("summary CRC mismatch");
     }
     std::uint8_t magic[sizeof(kMagic)];
-    if (!readExactly(magic, sizeof(magic))) {
+    if (!read_exactly(magic, sizeof(magic))) {
       result_.truncated = true;
       return;
     }
@@ -506,21 +506,21 @@ class Reader {
     result_.complete = in_summary_;
   }
 
-  void indexProblem(std::string problem) { index_problems_.push_back(std::move(problem)); }
+  void index_problem(std::string problem) { index_problems_.push_back(std::move(problem)); }
 
   // Every message of the last chunk appeared in its message indexes.
-  void checkMessagesIndexed() {
+  void check_messages_indexed() {
     if (!options_.verify_index) return;
     for (const auto& [offset, message] : chunk_messages_) {
       if (!message.indexed) {
-        indexProblem("chunk at " + std::to_string(result_.chunks.back().place.offset) +
-                     ": message at " + std::to_string(offset) + " missing from the index");
+        index_problem("chunk at " + std::to_string(result_.chunks.back().place.offset) +
+                      ": message at " + std::to_string(offset) + " missing from the index");
       }
     }
     chunk_messages_.clear();
   }
 
-  const McapRecordPlace* recordAt(std::uint64_t offset) const {
+  const McapRecordPlace* record_at(std::uint64_t offset) const {
     const auto found = std::lower_bound(
         result_.records.begin(), result_.records.end(), offset,
         [](const McapRecordPlace& record, std::uint64_t at) { return record.offset < at; });
@@ -528,34 +528,34 @@ class Reader {
   }
 
   // The summary against the data section, after a complete read.
-  void checkIndex() {
+  void check_index() {
     if (!result_.complete) {
-      indexProblem(result_.truncated ? "file is cut short" : "no DataEnd record");
+      index_problem(result_.truncated ? "file is cut short" : "no DataEnd record");
       return;
     }
-    if (summary_start_ != summary_begin_) indexProblem("summary does not start after DataEnd");
-    checkChunkIndexes();
-    checkSummaryOffsets();
-    checkStatistics();
-    if (metadata_indexes_.size() != metadata_places_.size()) indexProblem("metadata index count");
+    if (summary_start_ != summary_begin_) index_problem("summary does not start after DataEnd");
+    check_chunk_indexes();
+    check_summary_offsets();
+    check_statistics();
+    if (metadata_indexes_.size() != metadata_places_.size()) index_problem("metadata index count");
     for (std::size_t i = 0; i < std::min(metadata_indexes_.size(), metadata_places_.size()); ++i) {
       const MetadataIndexRecord& index = metadata_indexes_[i];
       if (index.offset != metadata_places_[i].offset ||
           index.length != metadata_places_[i].length || index.name != result_.metadata[i].name) {
-        indexProblem("metadata index " + std::to_string(i));
+        index_problem("metadata index " + std::to_string(i));
       }
     }
   }
 
-  void checkChunkIndexes() {
+  void check_chunk_indexes() {
     const auto& chunks = result_.chunks;
-    if (chunk_indexes_.size() != chunks.size()) indexProblem("chunk index count != chunk count");
+    if (chunk_indexes_.size() != chunks.size()) index_problem("chunk index count != chunk count");
     for (std::size_t i = 0; i < std::min(chunk_indexes_.size(), chunks.size()); ++i) {
       const ChunkIndexRecord& index = chunk_indexes_[i];
       const McapChunkInfo& chunk = chunks[i];
       const std::string where = "chunk " + std::to_string(i) + ": ";
       auto require = [&](bool holds, const char* what) {
-        if (!holds) indexProblem(where + what);
+        if (!holds) index_problem(where + what);
       };
       require(index.chunk_start_offset == chunk.place.offset, "start offset");
       require(index.chunk_length == chunk.place.length, "length");
@@ -571,7 +571,7 @@ class Reader {
   }
 
   // Each group is the contiguous run of summary records of its opcode.
-  void checkSummaryOffsets() {
+  void check_summary_offsets() {
     std::map<std::uint8_t, std::pair<std::uint64_t, std::uint64_t>> groups;  // start, length
     std::uint8_t previous_opcode = 0;
     for (const McapRecordPlace& record : result_.records) {
@@ -581,42 +581,42 @@ class Reader {
         groups[record.opcode] = {record.offset, record.length};
       } else {
         if (previous_opcode != record.opcode) {
-          indexProblem("summary records of opcode " + std::to_string(record.opcode) +
-                       " not grouped");
+          index_problem("summary records of opcode " + std::to_string(record.opcode) +
+                        " not grouped");
         }
         group->second.second += record.length;
       }
       previous_opcode = record.opcode;
     }
     if (summary_offsets_.size() != groups.size()) {
-      indexProblem("summary offset count != group count");
+      index_problem("summary offset count != group count");
     }
     for (const SummaryOffsetRecord& offset : summary_offsets_) {
       const auto group = groups.find(static_cast<std::uint8_t>(offset.group_opcode));
       if (group == groups.end() || group->second.first != offset.group_start ||
           group->second.second != offset.group_length) {
-        indexProblem("summary offset for opcode " +
-                     std::to_string(static_cast<int>(offset.group_opcode)));
+        index_problem("summary offset for opcode " +
+                      std::to_string(static_cast<int>(offset.group_opcode)));
       }
     }
-    const McapRecordPlace* first_offset = recordAt(summary_offset_start_);
+    const McapRecordPlace* first_offset = record_at(summary_offset_start_);
     if (!summary_offsets_.empty() &&
         (first_offset == nullptr ||
          first_offset->opcode != static_cast<std::uint8_t>(Opcode::kSummaryOffset))) {
-      indexProblem("footer summary_offset_start does not point at a SummaryOffset");
+      index_problem("footer summary_offset_start does not point at a SummaryOffset");
     }
   }
 
-  void checkStatistics() {
-    if (summary_schemas_ != result_.schemas.size()) indexProblem("summary schema count");
-    if (summary_channels_ != result_.channels.size()) indexProblem("summary channel count");
+  void check_statistics() {
+    if (summary_schemas_ != result_.schemas.size()) index_problem("summary schema count");
+    if (summary_channels_ != result_.channels.size()) index_problem("summary channel count");
     if (statistics_records_ != 1 || !result_.statistics) {
-      indexProblem("expected exactly one Statistics record");
+      index_problem("expected exactly one Statistics record");
       return;
     }
     const StatisticsRecord& statistics = *result_.statistics;
     auto require = [this](bool holds, const char* what) {
-      if (!holds) indexProblem(std::string("statistics ") + what);
+      if (!holds) index_problem(std::string("statistics ") + what);
     };
     require(statistics.message_count == result_.message_count, "message count");
     require(statistics.chunk_count == result_.chunk_count, "chunk count");
@@ -672,20 +672,20 @@ class Reader {
 
 }  // namespace
 
-const McapChannelInfo* McapReadResult::channelByTopic(std::string_view topic) const {
+const McapChannelInfo* McapReadResult::channel_by_topic(std::string_view topic) const {
   for (const auto& [id, channel] : channels) {
     if (channel.topic == topic) return &channel;
   }
   return nullptr;
 }
 
-const McapSchemaInfo* McapReadResult::schemaOf(const McapChannelInfo& channel) const {
+const McapSchemaInfo* McapReadResult::schema_of(const McapChannelInfo& channel) const {
   const auto found = schemas.find(channel.schema_id);
   return found == schemas.end() ? nullptr : &found->second;
 }
 
-std::optional<std::string> McapReadResult::metadataValue(std::string_view name,
-                                                         std::string_view key) const {
+std::optional<std::string> McapReadResult::metadata_value(std::string_view name,
+                                                          std::string_view key) const {
   for (auto record = metadata.rbegin(); record != metadata.rend(); ++record) {
     if (record->name != name) continue;
     const auto found = record->metadata.find(std::string(key));
@@ -695,8 +695,8 @@ std::optional<std::string> McapReadResult::metadataValue(std::string_view name,
   return std::nullopt;
 }
 
-McapReadResult readMcap(const std::string& path, const McapMessageHandler& on_message,
-                        const McapReadOptions& options) {
+McapReadResult read_mcap(const std::string& path, const McapMessageHandler& on_message,
+                         const McapReadOptions& options) {
   return Reader(on_message, options).read(path);
 }
 

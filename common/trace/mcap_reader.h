@@ -2,7 +2,7 @@
 // a recording cut short by a crash (every complete chunk before the cut), and it checks what the
 // servo writer promises on the way: chunk CRCs, the data section CRC and the summary CRC.
 //
-//   McapReadResult result = readMcap(path, [&](const McapChannelInfo& channel,
+//   McapReadResult result = read_mcap(path, [&](const McapChannelInfo& channel,
 //                                              const McapMessage& message) { ... });
 //   if (!result.ok()) ...        // malformed: result.error says where
 //   if (result.truncated) ...    // no footer: the messages up to the cut were delivered
@@ -120,12 +120,12 @@ struct McapReadResult {
 
   bool ok() const { return error.empty(); }
   // The channel with this topic, or nullptr.
-  const McapChannelInfo* channelByTopic(std::string_view topic) const;
-  const McapSchemaInfo* schemaOf(const McapChannelInfo& channel) const;
+  const McapChannelInfo* channel_by_topic(std::string_view topic) const;
+  const McapSchemaInfo* schema_of(const McapChannelInfo& channel) const;
   // A value of the last metadata record with that name, or nullopt: a later record of a name
   // supersedes an earlier one (servo traces write servo.run as a file opens and, complete, as
   // the recording ends).
-  std::optional<std::string> metadataValue(std::string_view name, std::string_view key) const;
+  std::optional<std::string> metadata_value(std::string_view name, std::string_view key) const;
 };
 
 using McapMessageHandler =
@@ -133,7 +133,7 @@ using McapMessageHandler =
 
 // A missing file is an error. `on_message` may be empty to read only schemas, channels,
 // metadata and counts.
-McapReadResult readMcap(const std::string& path, const McapMessageHandler& on_message,
-                        const McapReadOptions& options = {});
+McapReadResult read_mcap(const std::string& path, const McapMessageHandler& on_message,
+                         const McapReadOptions& options = {});
 
 }  // namespace servo::trace

@@ -115,33 +115,33 @@ struct SummaryOffsetRecord {
   std::uint64_t group_length = 0;
 };
 
-void appendMagic(ByteBuffer& out);
-std::size_t appendHeader(ByteBuffer& out, std::string_view profile, std::string_view library);
-std::size_t appendSchema(ByteBuffer& out, const SchemaRecord& schema);
-std::size_t appendChannel(ByteBuffer& out, const ChannelRecord& channel);
-std::size_t appendMessage(ByteBuffer& out, std::uint16_t channel_id, std::uint32_t sequence,
-                          std::uint64_t log_time, std::uint64_t publish_time, const void* data,
-                          std::size_t size);
+void append_magic(ByteBuffer& out);
+std::size_t append_header(ByteBuffer& out, std::string_view profile, std::string_view library);
+std::size_t append_schema(ByteBuffer& out, const SchemaRecord& schema);
+std::size_t append_channel(ByteBuffer& out, const ChannelRecord& channel);
+std::size_t append_message(ByteBuffer& out, std::uint16_t channel_id, std::uint32_t sequence,
+                           std::uint64_t log_time, std::uint64_t publish_time, const void* data,
+                           std::size_t size);
 // Everything of a Chunk record up to its compressed records, which the caller writes right after
 // so that the compressed bytes are never copied.
-std::size_t appendChunkPrefix(ByteBuffer& out, const ChunkPrefix& chunk);
-std::size_t appendMessageIndex(ByteBuffer& out, std::uint16_t channel_id,
-                               const std::vector<MessageIndexEntry>& entries);
-std::size_t appendChunkIndex(ByteBuffer& out, const ChunkIndexRecord& index);
-std::size_t appendAttachment(ByteBuffer& out, std::uint64_t log_time, std::uint64_t create_time,
-                             std::string_view name, std::string_view media_type, const void* data,
-                             std::size_t size);
-std::size_t appendAttachmentIndex(ByteBuffer& out, const AttachmentIndexRecord& index);
-std::size_t appendStatistics(ByteBuffer& out, const StatisticsRecord& statistics);
-std::size_t appendMetadata(ByteBuffer& out, std::string_view name, const KeyValueMap& metadata);
-std::size_t appendMetadataIndex(ByteBuffer& out, const MetadataIndexRecord& index);
-std::size_t appendSummaryOffset(ByteBuffer& out, const SummaryOffsetRecord& offset);
-std::size_t appendDataEnd(ByteBuffer& out, std::uint32_t data_section_crc);
+std::size_t append_chunk_prefix(ByteBuffer& out, const ChunkPrefix& chunk);
+std::size_t append_message_index(ByteBuffer& out, std::uint16_t channel_id,
+                                 const std::vector<MessageIndexEntry>& entries);
+std::size_t append_chunk_index(ByteBuffer& out, const ChunkIndexRecord& index);
+std::size_t append_attachment(ByteBuffer& out, std::uint64_t log_time, std::uint64_t create_time,
+                              std::string_view name, std::string_view media_type, const void* data,
+                              std::size_t size);
+std::size_t append_attachment_index(ByteBuffer& out, const AttachmentIndexRecord& index);
+std::size_t append_statistics(ByteBuffer& out, const StatisticsRecord& statistics);
+std::size_t append_metadata(ByteBuffer& out, std::string_view name, const KeyValueMap& metadata);
+std::size_t append_metadata_index(ByteBuffer& out, const MetadataIndexRecord& index);
+std::size_t append_summary_offset(ByteBuffer& out, const SummaryOffsetRecord& offset);
+std::size_t append_data_end(ByteBuffer& out, std::uint32_t data_section_crc);
 // The Footer's summary_crc covers the footer's own first fields, so the writer appends the
-// footer prefix first, feeds it to the CRC, then appends the CRC with appendFooterCrc.
-std::size_t appendFooterPrefix(ByteBuffer& out, std::uint64_t summary_start,
-                               std::uint64_t summary_offset_start);
-void appendFooterCrc(ByteBuffer& out, std::uint32_t summary_crc);
+// footer prefix first, feeds it to the CRC, then appends the CRC with append_footer_crc.
+std::size_t append_footer_prefix(ByteBuffer& out, std::uint64_t summary_start,
+                                 std::uint64_t summary_offset_start);
+void append_footer_crc(ByteBuffer& out, std::uint32_t summary_crc);
 inline constexpr std::size_t kFooterRecordBytes = kRecordPrefixBytes + 8 + 8 + 4;
 
 }  // namespace servo::trace

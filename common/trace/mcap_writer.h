@@ -74,46 +74,47 @@ class McapWriter {
 
   // Registration writes its record to the file at once, so it precedes every chunk that uses it.
   // Ids are assigned 1, 2, ... in call order; 0 means the writer is not open or has failed.
-  SchemaId addSchema(const std::string& name, const std::string& encoding, const std::string& data);
-  ChannelId addChannel(SchemaId schema_id, const std::string& topic,
-                       const std::string& message_encoding, const KeyValueMap& metadata = {});
+  SchemaId add_schema(const std::string& name, const std::string& encoding,
+                      const std::string& data);
+  ChannelId add_channel(SchemaId schema_id, const std::string& topic,
+                        const std::string& message_encoding, const KeyValueMap& metadata = {});
 
   // Appends a Message to the open chunk; closes the chunk when it reaches chunk_size.
-  bool writeMessage(ChannelId channel_id, std::uint32_t sequence, std::uint64_t log_time,
-                    std::uint64_t publish_time, const void* data, std::size_t size);
+  bool write_message(ChannelId channel_id, std::uint32_t sequence, std::uint64_t log_time,
+                     std::uint64_t publish_time, const void* data, std::size_t size);
 
-  bool writeMetadata(const std::string& name, const KeyValueMap& metadata);
-  bool writeAttachment(const std::string& name, const std::string& media_type,
-                       std::uint64_t log_time, std::uint64_t create_time, const void* data,
-                       std::size_t size);
+  bool write_metadata(const std::string& name, const KeyValueMap& metadata);
+  bool write_attachment(const std::string& name, const std::string& media_type,
+                        std::uint64_t log_time, std::uint64_t create_time, const void* data,
+                        std::size_t size);
 
   // Closes the open chunk (if it has messages) and pushes everything to the kernel.
-  bool flushChunk();
+  bool flush_chunk();
 
   // Writes DataEnd, the summary section, Footer and magic, then closes the file.
   bool close();
 
-  bool isOpen() const { return file_ != nullptr; }
+  bool is_open() const { return file_ != nullptr; }
   bool ok() const { return error_.empty(); }
   const std::string& error() const { return error_; }
   const std::string& path() const { return path_; }
 
   // Bytes handed to the file so far; the open chunk is not included.
-  std::uint64_t fileBytes() const { return position_; }
+  std::uint64_t file_bytes() const { return position_; }
   // Uncompressed bytes in the open chunk.
-  std::size_t openChunkBytes() const { return chunk_records_.size(); }
-  std::uint64_t messageCount() const { return statistics_.message_count; }
-  std::uint64_t messageStartTime() const { return statistics_.message_start_time; }
-  std::uint64_t messageEndTime() const { return statistics_.message_end_time; }
-  std::uint32_t chunkCount() const { return statistics_.chunk_count; }
+  std::size_t open_chunk_bytes() const { return chunk_records_.size(); }
+  std::uint64_t message_count() const { return statistics_.message_count; }
+  std::uint64_t message_start_time() const { return statistics_.message_start_time; }
+  std::uint64_t message_end_time() const { return statistics_.message_end_time; }
+  std::uint32_t chunk_count() const { return statistics_.chunk_count; }
 
  private:
-  bool writeBytes(const void* data, std::size_t size);
-  bool writeScratch();
-  bool flushFile();
+  bool write_bytes(const void* data, std::size_t size);
+  bool write_scratch();
+  bool flush_file();
   bool fail(const std::string& what);
-  bool closeChunk();
-  bool writeSummaryAndFooter();
+  bool close_chunk();
+  bool write_summary_and_footer();
 
   McapWriterOptions options_;
   ChunkCompressor compressor_;

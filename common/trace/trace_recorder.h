@@ -2,9 +2,9 @@
 //
 // Usage:
 //   TraceRecorder recorder(options);                      // allocates the sample queue
-//   SchemaId schema = recorder.addSchema("servo::RigState", rig_state_idl);
-//   ChannelId rig = recorder.addChannel(schema, "/servo/rig_state");
-//   recorder.addMetadata("servo.config", {{"gains", gains_yaml}, {"git", git_revision}});
+//   SchemaId schema = recorder.add_schema("servo::RigState", rig_state_idl);
+//   ChannelId rig = recorder.add_channel(schema, "/servo/rig_state");
+//   recorder.add_metadata("servo.config", {{"gains", gains_yaml}, {"git", git_revision}});
 //   recorder.start();                                     // opens <stem>_000.mcap
 //   ... in the control loop, every cycle:
 //   recorder.record(rig, t_ns, t_ns, cycle, cdr_bytes, cdr_size);   // never blocks
@@ -74,7 +74,7 @@ struct TraceCounters {
   // ends: what recording costs beside the producer's record() calls.
   std::uint64_t writer_cpu_ns = 0;
 
-  std::uint64_t droppedTotal() const {
+  std::uint64_t dropped_total() const {
     return dropped_queue_full + dropped_oversize + dropped_invalid + dropped_write_error;
   }
 };
@@ -91,12 +91,12 @@ class TraceRecorder {
 
   // Registration, before start(). The schema data is self-contained OMG IDL text and the name
   // the fully scoped root type ("servo::RigState"). Returns 0 after start().
-  SchemaId addSchema(const std::string& scoped_type_name, const std::string& idl_text);
-  ChannelId addChannel(SchemaId schema_id, const std::string& topic,
-                       const KeyValueMap& metadata = {});
+  SchemaId add_schema(const std::string& scoped_type_name, const std::string& idl_text);
+  ChannelId add_channel(SchemaId schema_id, const std::string& topic,
+                        const KeyValueMap& metadata = {});
   // Allowed before start() and while running (not real-time safe: locks and allocates). Every
   // metadata record is repeated in each later rotated file.
-  void addMetadata(const std::string& name, const KeyValueMap& metadata);
+  void add_metadata(const std::string& name, const KeyValueMap& metadata);
 
   // Opens the first file and, in kBackgroundThread mode, starts the writer thread.
   bool start();
@@ -118,8 +118,8 @@ class TraceRecorder {
   std::string error() const;
   // Paths of every file opened so far, oldest first.
   std::vector<std::string> files() const;
-  std::size_t queueCapacity() const { return queue_.capacity(); }
-  std::size_t queuedSamplesApprox() const { return queue_.size(); }
+  std::size_t queue_capacity() const { return queue_.capacity(); }
+  std::size_t queued_samples_approx() const { return queue_.size(); }
 
  private:
   enum class State { kRegistering, kRunning, kClosed };
@@ -147,16 +147,16 @@ class TraceRecorder {
     KeyValueMap metadata;
   };
 
-  void runWriterThread();
-  std::size_t drainQueue();
-  void writeSample(const SampleHeader& header, const std::uint8_t* payload);
-  bool rotationDue(const SampleHeader& header) const;
-  bool openNextFile();
-  void finishFile();
-  void writePendingMetadata();
-  void flushStaleChunk();
-  KeyValueMap dropsMetadata() const;
-  void recordError(const std::string& error);
+  void run_writer_thread();
+  std::size_t drain_queue();
+  void write_sample(const SampleHeader& header, const std::uint8_t* payload);
+  bool rotation_due(const SampleHeader& header) const;
+  bool open_next_file();
+  void finish_file();
+  void write_pending_metadata();
+  void flush_stale_chunk();
+  KeyValueMap drops_metadata() const;
+  void record_error(const std::string& error);
 
   TraceRecorderOptions options_;
   runtime::SpscRing<SampleHeader> queue_;

@@ -147,8 +147,8 @@ servo::experiment::Trace run_traced(const servo::experiment::ExperimentConfig& e
     recording.record(run.last_cycle(), run.limiter().counters());
   }
   if (!recording.close()) throw std::runtime_error(recording.error());
-  if (recording.counters().droppedTotal() > 0) {
-    spdlog::warn("{}: {} samples dropped", path, recording.counters().droppedTotal());
+  if (recording.counters().dropped_total() > 0) {
+    spdlog::warn("{}: {} samples dropped", path, recording.counters().dropped_total());
   }
   return trace;
 }

@@ -235,7 +235,7 @@ int NodeRun::finish() {
     // After close: it writes what was still queued.
     const trace::TraceCounters t = trace_->counters();
     spdlog::info("{}: trace {}: {} samples written, {} dropped; writer thread CPU {:.3f} s",
-                 program_, args_.trace, t.written, t.droppedTotal(),
+                 program_, args_.trace, t.written, t.dropped_total(),
                  static_cast<double>(t.writer_cpu_ns) * 1e-9);
   }
   for (auto& h : hosted_) h->set_detail("done");

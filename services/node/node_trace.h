@@ -30,8 +30,8 @@ class NodeTrace {
   // Free slots of the recorder's queue, about: lockstep waits for room
   // instead of dropping (a lockstep trace is complete).
   std::size_t room() const {
-    const std::size_t queued = recorder_->queuedSamplesApprox();
-    return queued < recorder_->queueCapacity() ? recorder_->queueCapacity() - queued : 0;
+    const std::size_t queued = recorder_->queued_samples_approx();
+    return queued < recorder_->queue_capacity() ? recorder_->queue_capacity() - queued : 0;
   }
 
  private:

@@ -23,7 +23,7 @@ namespace servo::plot {
 namespace {
 
 std::optional<double> number_in(const trace::McapReadResult& file, const char* key) {
-  const std::optional<std::string> text = file.metadataValue(bridge::kRunMetadata, key);
+  const std::optional<std::string> text = file.metadata_value(bridge::kRunMetadata, key);
   if (!text) return std::nullopt;
   char* end = nullptr;
   const double value = std::strtod(text->c_str(), &end);
@@ -35,7 +35,8 @@ std::optional<double> number_in(const trace::McapReadResult& file, const char* k
 // the text is not there or is not an experiment mapping (servo.config stores "<unreadable>" for a
 // file it could not read).
 std::optional<double> metrics_from_in(const trace::McapReadResult& file) {
-  const std::optional<std::string> text = file.metadataValue(bridge::kConfigMetadata, "experiment");
+  const std::optional<std::string> text =
+      file.metadata_value(bridge::kConfigMetadata, "experiment");
   if (!text) return std::nullopt;
   try {
     const config::ConfigNode root =
@@ -124,7 +125,7 @@ TraceData load_trace(const std::string& path) {
   TraceData data;
   data.path = path;
   Decoder decoder(data);
-  const trace::McapReadResult file = trace::readMcap(
+  const trace::McapReadResult file = trace::read_mcap(
       path, [&](const trace::McapChannelInfo& channel, const trace::McapMessage& message) {
         if (channel.message_encoding != trace::kMessageEncodingCdr) {
           if (!expected_schema(channel.topic).empty()) ++data.undecodable;
@@ -137,7 +138,7 @@ TraceData load_trace(const std::string& path) {
   // whole trace rather than plotting what its bytes happened to decode to.
   for (const auto& [id, channel] : file.channels) {
     const std::string_view expected = expected_schema(channel.topic);
-    const trace::McapSchemaInfo* schema = file.schemaOf(channel);
+    const trace::McapSchemaInfo* schema = file.schema_of(channel);
     if (!expected.empty() && (schema == nullptr || schema->name != expected)) {
       throw std::runtime_error(path + ": channel " + channel.topic + " carries " +
                                (schema ? schema->name : std::string("no schema")) + ", not " +
@@ -146,10 +147,10 @@ TraceData load_trace(const std::string& path) {
   }
   data.truncated = file.truncated;
   if (const auto experiment =
-          file.metadataValue(bridge::kRunMetadata, bridge::run_keys::kExperiment)) {
+          file.metadata_value(bridge::kRunMetadata, bridge::run_keys::kExperiment)) {
     data.experiment = *experiment;
   }
-  if (const auto controller = file.metadataValue(bridge::kRunMetadata, "controller")) {
+  if (const auto controller = file.metadata_value(bridge::kRunMetadata, "controller")) {
     data.run_controller = *controller;
   }
   data.metrics_from_s = metrics_from_in(file);

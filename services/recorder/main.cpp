@@ -233,7 +233,7 @@ int run(int argc, char** argv) {
         last_status = now;
         const trace::TraceCounters c = recorder.counters();
         const std::string detail = "recorded " + std::to_string(bus.counters().recorded) +
-                                   ", dropped " + std::to_string(c.droppedTotal());
+                                   ", dropped " + std::to_string(c.dropped_total());
         // The heartbeat's STATUS= carries it ("recorder: ready, cycle N, detail").
         heartbeat.set_detail(detail);
         runtime::notify_watchdog();
@@ -243,7 +243,7 @@ int run(int argc, char** argv) {
     // What had arrived when the stop came.
     bus.drain();
     bus_counters = bus.counters();
-    recorder.addMetadata(kRecorderMetadata, bus.report());
+    recorder.add_metadata(kRecorderMetadata, bus.report());
     session.finish_run_metadata();
     spdlog::info("servo-recorder: stopping ({}), last complete cycle {}",
                  runtime::stop_signal() != 0 ? "signal " + std::to_string(runtime::stop_signal())
@@ -273,7 +273,7 @@ int run(int argc, char** argv) {
   spdlog::info(
       "servo-recorder: {} samples received ({} cycles missed on the bus), {} written, {} dropped "
       "(queue full {}, oversize {}, write error {}), {} file(s), {} bytes, {:.2f} s CPU: {}",
-      bus_counters.received, bus_counters.missed_cycles, written.written, written.droppedTotal(),
+      bus_counters.received, bus_counters.missed_cycles, written.written, written.dropped_total(),
       written.dropped_queue_full, written.dropped_oversize, written.dropped_write_error,
       files.size(), total_bytes(files), cpu_seconds(), join(files));
   return 0;

@@ -46,7 +46,7 @@ TEST(ControllerRunTrace, RecordsEveryCycleOfTheRunUnderTheGivenName) {
     }
     ASSERT_TRUE(recording.close()) << recording.error();
     after_ns = wall_clock_now_ns();
-    EXPECT_EQ(recording.counters().droppedTotal(), 0u);
+    EXPECT_EQ(recording.counters().dropped_total(), 0u);
   }
   ASSERT_EQ(cycles.size(), 200u);
   EXPECT_TRUE(std::filesystem::exists(dir.file("out/sine_dsftsc_feso.mcap")));
@@ -100,37 +100,37 @@ TEST(ControllerRunTrace, RecordsEveryCycleOfTheRunUnderTheGivenName) {
     EXPECT_EQ(std::string(st.active_controller().c_str()), "dsftsc_feso");
   }
 
-  EXPECT_EQ(back.result.metadataValue(kRunMetadata, run_keys::kExperiment), "sine");
-  EXPECT_EQ(back.result.metadataValue(kRunMetadata, "controller"), "dsftsc_feso");
+  EXPECT_EQ(back.result.metadata_value(kRunMetadata, run_keys::kExperiment), "sine");
+  EXPECT_EQ(back.result.metadata_value(kRunMetadata, "controller"), "dsftsc_feso");
   // Simulated time from 0, and said so; when and how long it was recorded on the wall clock.
   EXPECT_EQ(rig.front()->log_time, 0u);
-  EXPECT_EQ(back.result.metadataValue(kRunMetadata, run_keys::kTimeBase), "simulated");
-  EXPECT_EQ(back.result.metadataValue(kRunMetadata, run_keys::kExperimentDurationS), "0.2");
-  EXPECT_EQ(back.result.metadataValue(kRunMetadata, run_keys::kExperimentCycles), "200");
-  EXPECT_FALSE(back.result.metadataValue(kRunMetadata, "duration_s").has_value());
+  EXPECT_EQ(back.result.metadata_value(kRunMetadata, run_keys::kTimeBase), "simulated");
+  EXPECT_EQ(back.result.metadata_value(kRunMetadata, run_keys::kExperimentDurationS), "0.2");
+  EXPECT_EQ(back.result.metadata_value(kRunMetadata, run_keys::kExperimentCycles), "200");
+  EXPECT_FALSE(back.result.metadata_value(kRunMetadata, "duration_s").has_value());
   const std::uint64_t start_ns =
-      std::stoull(back.result.metadataValue(kRunMetadata, run_keys::kWallClockStartNs).value());
+      std::stoull(back.result.metadata_value(kRunMetadata, run_keys::kWallClockStartNs).value());
   const std::uint64_t end_ns =
-      std::stoull(back.result.metadataValue(kRunMetadata, run_keys::kWallClockEndNs).value());
+      std::stoull(back.result.metadata_value(kRunMetadata, run_keys::kWallClockEndNs).value());
   EXPECT_LE(before_ns, start_ns);
   EXPECT_LE(start_ns, end_ns);
   EXPECT_LE(end_ns, after_ns);
-  EXPECT_EQ(back.result.metadataValue(kRunMetadata, run_keys::kWallClockStart),
+  EXPECT_EQ(back.result.metadata_value(kRunMetadata, run_keys::kWallClockStart),
             iso8601_utc(start_ns));
   const double duration =
-      std::stod(back.result.metadataValue(kRunMetadata, run_keys::kRecordingDurationS).value());
+      std::stod(back.result.metadata_value(kRunMetadata, run_keys::kRecordingDurationS).value());
   EXPECT_NEAR(duration, static_cast<double>(end_ns - start_ns) * 1e-9, 0.05);
   const double speed_limit =
-      std::stod(back.result.metadataValue(kRunMetadata, run_keys::kSpeedLimitRpm).value());
+      std::stod(back.result.metadata_value(kRunMetadata, run_keys::kSpeedLimitRpm).value());
   EXPECT_NEAR(speed_limit, 3000.0, 1e-3);
-  EXPECT_NE(back.result.metadataValue(kConfigMetadata, "experiment")->find("name: sine"),
+  EXPECT_NE(back.result.metadata_value(kConfigMetadata, "experiment")->find("name: sine"),
             std::string::npos);
   for (const char* role : {"controller_set", "rig", "observer"}) {
-    const auto text = back.result.metadataValue(kConfigMetadata, role);
+    const auto text = back.result.metadata_value(kConfigMetadata, role);
     ASSERT_TRUE(text.has_value()) << role;
     EXPECT_NE(*text, "<unreadable>") << role;
   }
-  EXPECT_TRUE(back.result.metadataValue(kRigMetadata, "gear_ratio").has_value());
+  EXPECT_TRUE(back.result.metadata_value(kRigMetadata, "gear_ratio").has_value());
   EXPECT_TRUE(back.result.library.rfind("servo ", 0) == 0) << back.result.library;
 }
 

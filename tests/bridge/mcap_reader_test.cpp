@@ -1,4 +1,4 @@
-// servo::trace::readMcap against the writer: every compression, the index check, cut and damaged
+// servo::trace::read_mcap against the writer: every compression, the index check, cut and damaged
 // files. Foxglove's reader checks the same writer independently (tests/mcap_node).
 #include <gtest/gtest.h>
 
@@ -49,7 +49,7 @@ TEST(McapReader, ReadsEveryCompressionWithItsIndexesInAgreement) {
   for (const trace::Compression compression :
        {trace::Compression::kZstd, trace::Compression::kLz4, trace::Compression::kNone}) {
     const std::string path =
-        write_trace(dir, std::string(trace::compressionName(compression)) + "x", compression, 300);
+        write_trace(dir, std::string(trace::compression_name(compression)) + "x", compression, 300);
     const testing::ReadBack back = read_back(path);
     ASSERT_TRUE(back.result.ok()) << back.result.error;
     EXPECT_TRUE(back.result.complete);
@@ -72,9 +72,9 @@ TEST(McapReader, ReadsEveryCompressionWithItsIndexesInAgreement) {
     EXPECT_EQ(back.result.statistics->channel_message_counts, back.result.channel_message_counts);
     EXPECT_EQ(back.result.message_start_time, 0u);
     EXPECT_EQ(back.result.message_end_time, to_nanoseconds(0.299));
-    EXPECT_EQ(back.result.metadataValue(kRigMetadata, "gear_ratio"), "170");
+    EXPECT_EQ(back.result.metadata_value(kRigMetadata, "gear_ratio"), "170");
     EXPECT_TRUE(
-        back.result.metadataValue(trace::kDropsMetadataName, "dropped_in_file").has_value());
+        back.result.metadata_value(trace::kDropsMetadataName, "dropped_in_file").has_value());
   }
 }
 

@@ -95,7 +95,7 @@ TEST(TraceSession, EveryTopicReadsBackWithItsSchemaCountsAndValues) {
     ASSERT_TRUE(recorder.close());
     ASSERT_EQ(recorder.files().size(), 1u);
     path = recorder.files().front();
-    EXPECT_EQ(recorder.counters().droppedTotal(), 0u);
+    EXPECT_EQ(recorder.counters().dropped_total(), 0u);
   }
 
   const ReadBack back = read_back(path);
@@ -116,10 +116,10 @@ TEST(TraceSession, EveryTopicReadsBackWithItsSchemaCountsAndValues) {
   };
   ASSERT_EQ(back.result.channels.size(), expected_types.size());
   for (const auto& [topic, type] : expected_types) {
-    const trace::McapChannelInfo* channel = back.result.channelByTopic(topic);
+    const trace::McapChannelInfo* channel = back.result.channel_by_topic(topic);
     ASSERT_NE(channel, nullptr) << topic;
     EXPECT_EQ(channel->message_encoding, "cdr");
-    const trace::McapSchemaInfo* schema = back.result.schemaOf(*channel);
+    const trace::McapSchemaInfo* schema = back.result.schema_of(*channel);
     ASSERT_NE(schema, nullptr) << topic;
     EXPECT_EQ(schema->name, type);
     EXPECT_EQ(schema->encoding, "omgidl");
@@ -172,15 +172,15 @@ TEST(TraceSession, EveryTopicReadsBackWithItsSchemaCountsAndValues) {
   EXPECT_EQ(operator_commands.front()->sequence, 77u);
 
   // Metadata.
-  EXPECT_EQ(back.result.metadataValue(kRunMetadata, run_keys::kExperiment), "unit");
-  EXPECT_EQ(back.result.metadataValue(kRunMetadata, run_keys::kControllers), "alpha,beta");
-  EXPECT_EQ(back.result.metadataValue(kRunMetadata, run_keys::kSpeedLimitRpm), "2500");
-  const std::string git = back.result.metadataValue(kRunMetadata, run_keys::kGitRevision).value();
+  EXPECT_EQ(back.result.metadata_value(kRunMetadata, run_keys::kExperiment), "unit");
+  EXPECT_EQ(back.result.metadata_value(kRunMetadata, run_keys::kControllers), "alpha,beta");
+  EXPECT_EQ(back.result.metadata_value(kRunMetadata, run_keys::kSpeedLimitRpm), "2500");
+  const std::string git = back.result.metadata_value(kRunMetadata, run_keys::kGitRevision).value();
   EXPECT_TRUE(git == "unknown" || git.size() == 40) << git;
-  EXPECT_EQ(back.result.metadataValue(kConfigMetadata, "rig"), "gear_ratio: 170\n");
-  EXPECT_EQ(back.result.metadataValue(kConfigMetadata, "rig_path"), config);
-  EXPECT_EQ(back.result.metadataValue(kConfigMetadata, "observer"), "<unreadable>");
-  EXPECT_EQ(back.result.metadataValue(kRigMetadata, "gear_ratio"), "170");
+  EXPECT_EQ(back.result.metadata_value(kConfigMetadata, "rig"), "gear_ratio: 170\n");
+  EXPECT_EQ(back.result.metadata_value(kConfigMetadata, "rig_path"), config);
+  EXPECT_EQ(back.result.metadata_value(kConfigMetadata, "observer"), "<unreadable>");
+  EXPECT_EQ(back.result.metadata_value(kRigMetadata, "gear_ratio"), "170");
 }
 
 TEST(TraceSession, SequenceIsTheCycleCutTo32Bits) {
@@ -266,7 +266,7 @@ TEST(TraceSession, RunMetadataHasTheWallClockStartAndThenTheMeasuredDuration) {
   EXPECT_EQ(first.at(run_keys::kWallClockStartNs), last.at(run_keys::kWallClockStartNs));
   EXPECT_EQ(last.at(run_keys::kExperiment), "unit");
   EXPECT_EQ(last.at("extra"), "yes");
-  EXPECT_EQ(back.result.metadataValue(kRunMetadata, "extra"), "yes");
+  EXPECT_EQ(back.result.metadata_value(kRunMetadata, "extra"), "yes");
 
   const std::uint64_t start_ns = std::stoull(last.at(run_keys::kWallClockStartNs));
   const std::uint64_t end_ns = std::stoull(last.at(run_keys::kWallClockEndNs));
@@ -323,7 +323,7 @@ TEST(TraceSession, RecordAllocatesNothing) {
   const long allocations = servo::test::allocations() - before;
   EXPECT_EQ(allocations, 0);
   EXPECT_TRUE(recorder.close());
-  EXPECT_EQ(recorder.counters().droppedTotal(), 0u);
+  EXPECT_EQ(recorder.counters().dropped_total(), 0u);
 }
 
 TEST(GitRevision, IsAHashOrUnknown) {

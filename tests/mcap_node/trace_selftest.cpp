@@ -198,10 +198,10 @@ struct Channels {
 Channels registerChannels(TraceRecorder& recorder) {
   Channels channels;
   channels.sample =
-      recorder.addChannel(recorder.addSchema("servo::Sample", kSampleIdl), "/servo/sample");
-  channels.rig_state = recorder.addChannel(recorder.addSchema("servo::RigState", kRigStateIdl),
-                                           "/servo/rig_state", {{"axis_count", "1"}});
-  recorder.addMetadata("servo.selftest", {{"purpose", "node interoperability check"}});
+      recorder.add_channel(recorder.add_schema("servo::Sample", kSampleIdl), "/servo/sample");
+  channels.rig_state = recorder.add_channel(recorder.add_schema("servo::RigState", kRigStateIdl),
+                                            "/servo/rig_state", {{"axis_count", "1"}});
+  recorder.add_metadata("servo.selftest", {{"purpose", "node interoperability check"}});
   return channels;
 }
 

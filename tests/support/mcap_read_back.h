@@ -59,7 +59,7 @@ struct ReadBack {
 
 inline ReadBack read_back(const std::string& path, trace::McapReadOptions options = {}) {
   ReadBack back;
-  back.result = trace::readMcap(
+  back.result = trace::read_mcap(
       path,
       [&back](const trace::McapChannelInfo& channel, const trace::McapMessage& message) {
         back.messages.push_back(

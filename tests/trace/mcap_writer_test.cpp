@@ -40,19 +40,19 @@ WrittenFile writeTwoChannelFile(const TempDir& dir, Compression compression,
   WrittenFile written;
   written.path = dir.file("two_channels.mcap");
   EXPECT_TRUE(writer.open(written.path)) << writer.error();
-  const SchemaId schema = writer.addSchema("servo::Sample", "omgidl", testing::kSampleIdl);
-  written.fast = writer.addChannel(schema, "/servo/fast", "cdr", {{"rate_hz", "1000"}});
-  written.slow = writer.addChannel(schema, "/servo/slow", "cdr", {});
-  EXPECT_TRUE(writer.writeMetadata("servo.config", {{"git", "abc123"}, {"kp", "4.5"}}));
+  const SchemaId schema = writer.add_schema("servo::Sample", "omgidl", testing::kSampleIdl);
+  written.fast = writer.add_channel(schema, "/servo/fast", "cdr", {{"rate_hz", "1000"}});
+  written.slow = writer.add_channel(schema, "/servo/slow", "cdr", {});
+  EXPECT_TRUE(writer.write_metadata("servo.config", {{"git", "abc123"}, {"kp", "4.5"}}));
   for (std::uint64_t cycle = 0; cycle < cycles; ++cycle) {
     const auto payload = testing::makeSamplePayload(cycle);
     const std::uint64_t time = 1'000'000'000ull + cycle * 1'000'000ull;
-    EXPECT_TRUE(writer.writeMessage(written.fast, static_cast<std::uint32_t>(cycle), time, time + 7,
-                                    payload.data(), payload.size()));
+    EXPECT_TRUE(writer.write_message(written.fast, static_cast<std::uint32_t>(cycle), time,
+                                     time + 7, payload.data(), payload.size()));
     ++written.fast_count;
     if (cycle % 10 == 0) {
-      EXPECT_TRUE(writer.writeMessage(written.slow, static_cast<std::uint32_t>(cycle / 10), time,
-                                      time, payload.data(), payload.size()));
+      EXPECT_TRUE(writer.write_message(written.slow, static_cast<std::uint32_t>(cycle / 10), time,
+                                       time, payload.data(), payload.size()));
       ++written.slow_count;
     }
   }
@@ -64,7 +64,7 @@ WrittenFile writeTwoChannelFile(const TempDir& dir, Compression compression,
 
 // Names the parameter in test listings.
 void PrintTo(Compression compression, std::ostream* out) {
-  const auto name = compressionName(compression);
+  const auto name = compression_name(compression);
   *out << (name.empty() ? "none" : name);
 }
 
@@ -97,7 +97,7 @@ TEST_P(McapWriterCompressionTest, WritesAValidIndexedFileThatReadsBackExactly) {
   EXPECT_EQ(file.channels.at(written.slow).topic, "/servo/slow");
   EXPECT_GT(file.chunks.size(), 3u);
   for (const auto& chunk : file.chunks) {
-    EXPECT_EQ(chunk.compression, std::string(compressionName(GetParam())));
+    EXPECT_EQ(chunk.compression, std::string(compression_name(GetParam())));
   }
 
   const auto fast = back.on(written.fast);
@@ -125,7 +125,7 @@ INSTANTIATE_TEST_SUITE_P(AllCompressions, McapWriterCompressionTest,
                          ::testing::Values(Compression::kZstd, Compression::kLz4,
                                            Compression::kNone),
                          [](const auto& info) {
-                           const auto name = compressionName(info.param);
+                           const auto name = compression_name(info.param);
                            return name.empty() ? std::string("none") : std::string(name);
                          });
 
@@ -137,7 +137,7 @@ TEST(McapWriter, CompressedChunksAreSmallerThanTheirRecords) {
     ASSERT_TRUE(file.ok()) << file.error;
     ASSERT_FALSE(file.chunks.empty());
     EXPECT_LT(file.chunks[0].compressed_size, file.chunks[0].uncompressed_size)
-        << compressionName(compression);
+        << compression_name(compression);
   }
 }
 
@@ -173,8 +173,8 @@ TEST(McapWriter, AttachmentIsStoredWithItsCrcAndIndexed) {
   McapWriter writer;
   ASSERT_TRUE(writer.open(dir.file("attachment.mcap")));
   const std::string calibration = "encoder_offset: 0.0123\n";
-  ASSERT_TRUE(writer.writeAttachment("calibration.yaml", "application/yaml", 5, 4,
-                                     calibration.data(), calibration.size()));
+  ASSERT_TRUE(writer.write_attachment("calibration.yaml", "application/yaml", 5, 4,
+                                      calibration.data(), calibration.size()));
   ASSERT_TRUE(writer.close());
   const auto bytes = file_bytes(dir.file("attachment.mcap"));
   const McapReadResult file = read_back_checked(dir.file("attachment.mcap")).result;
@@ -200,7 +200,7 @@ TEST(McapWriter, RejectsUnknownChannel) {
   McapWriter writer;
   ASSERT_TRUE(writer.open(dir.file("bad.mcap")));
   const std::uint8_t byte = 0;
-  EXPECT_FALSE(writer.writeMessage(3, 0, 0, 0, &byte, 1));
+  EXPECT_FALSE(writer.write_message(3, 0, 0, 0, &byte, 1));
   EXPECT_FALSE(writer.ok());
 }
 
@@ -251,18 +251,18 @@ TEST(McapWriter, ChunksReachTheFileBeforeClose) {
   McapWriter writer(options);
   const std::string path = dir.file("open.mcap");
   ASSERT_TRUE(writer.open(path));
-  const ChannelId channel = writer.addChannel(
-      writer.addSchema("servo::Sample", "omgidl", testing::kSampleIdl), "/servo/sample", "cdr");
+  const ChannelId channel = writer.add_channel(
+      writer.add_schema("servo::Sample", "omgidl", testing::kSampleIdl), "/servo/sample", "cdr");
   for (std::uint64_t cycle = 0; cycle < 200; ++cycle) {
     const auto payload = testing::makeSamplePayload(cycle);
-    ASSERT_TRUE(writer.writeMessage(channel, static_cast<std::uint32_t>(cycle), cycle, cycle,
-                                    payload.data(), payload.size()));
+    ASSERT_TRUE(writer.write_message(channel, static_cast<std::uint32_t>(cycle), cycle, cycle,
+                                     payload.data(), payload.size()));
   }
   // Read the file while the writer still holds it open, as a reader would after a crash.
   const ReadBack partial = read_back(path);
   EXPECT_TRUE(partial.result.ok()) << partial.result.error;
   EXPECT_TRUE(partial.result.truncated);
-  ASSERT_EQ(partial.result.chunks.size(), writer.chunkCount());
+  ASSERT_EQ(partial.result.chunks.size(), writer.chunk_count());
   ASSERT_GE(partial.result.chunks.size(), 5u);
   EXPECT_EQ(partial.messages.size(),
             partial.result.chunks.size() * partial.result.chunks[0].message_count);

@@ -39,11 +39,11 @@ struct Registered {
 };
 
 Registered registerSampleChannels(TraceRecorder& recorder) {
-  const SchemaId schema = recorder.addSchema("servo::Sample", testing::kSampleIdl);
+  const SchemaId schema = recorder.add_schema("servo::Sample", testing::kSampleIdl);
   Registered registered;
-  registered.sample = recorder.addChannel(schema, "/servo/sample", {{"rate_hz", "1000"}});
-  registered.other = recorder.addChannel(schema, "/servo/other");
-  recorder.addMetadata("servo.config", {{"git", "deadbeef"}, {"rig", "bench-3"}});
+  registered.sample = recorder.add_channel(schema, "/servo/sample", {{"rate_hz", "1000"}});
+  registered.other = recorder.add_channel(schema, "/servo/other");
+  recorder.add_metadata("servo.config", {{"git", "deadbeef"}, {"rig", "bench-3"}});
   return registered;
 }
 
@@ -63,7 +63,7 @@ TEST(TraceRecorder, RecordsThroughTheWriterThreadIntoAValidFile) {
   }
   ASSERT_TRUE(recorder.close()) << recorder.error();
   EXPECT_EQ(recorder.counters().written, kCycles);
-  EXPECT_EQ(recorder.counters().droppedTotal(), 0u);
+  EXPECT_EQ(recorder.counters().dropped_total(), 0u);
 
   ASSERT_EQ(recorder.files().size(), 1u);
   EXPECT_EQ(recorder.files()[0], dir.file("run_000.mcap"));
@@ -131,7 +131,7 @@ TEST(TraceRecorder, RoundsTheQueueCapacityUpToAPowerOfTwo) {
        std::vector<std::pair<std::size_t, std::size_t>>{{5, 8}, {8, 8}, {0, 2}, {4097, 8192}}) {
     TraceRecorderOptions options = callerDrivenOptions(dir);
     options.queue_capacity = requested;
-    EXPECT_EQ(TraceRecorder(options).queueCapacity(), expected) << "requested " << requested;
+    EXPECT_EQ(TraceRecorder(options).queue_capacity(), expected) << "requested " << requested;
   }
 }
 
@@ -147,7 +147,7 @@ TEST(TraceRecorder, DropsOversizedAndInvalidSamples) {
   EXPECT_FALSE(recorder.record(channels.sample, 1, 1, 1, big.data(), big.size()));
   EXPECT_TRUE(recorder.record(channels.sample, 2, 2, 2, big.data(), 64));
   EXPECT_FALSE(recorder.record(99, 3, 3, 3, big.data(), 10));
-  EXPECT_EQ(recorder.addChannel(1, "/late"), 0u);  // registration is closed once started
+  EXPECT_EQ(recorder.add_channel(1, "/late"), 0u);  // registration is closed once started
   ASSERT_TRUE(recorder.close());
   EXPECT_FALSE(recorder.record(channels.sample, 4, 4, 4, big.data(), 10));  // after close
 
@@ -277,7 +277,7 @@ TEST(TraceRecorder, MetadataAddedWhileRunningReachesThisAndLaterFiles) {
   const auto payload = testing::makeSamplePayload(0);
   recorder.record(channels.sample, 0, 0, 0, payload.data(), payload.size());
   recorder.pump();
-  recorder.addMetadata("servo.event", {{"what", "gain change"}});
+  recorder.add_metadata("servo.event", {{"what", "gain change"}});
   recorder.record(channels.sample, 100, 100, 1, payload.data(), payload.size());
   recorder.pump();
   ASSERT_TRUE(recorder.close());
@@ -311,8 +311,8 @@ TEST(TraceRecorder, CompletedChunksSurviveSigkill) {
     options.output_stem = stem;
     options.writer.chunk_size = 4096;
     TraceRecorder recorder(options);
-    const SchemaId schema = recorder.addSchema("servo::Sample", testing::kSampleIdl);
-    const ChannelId channel = recorder.addChannel(schema, "/servo/sample");
+    const SchemaId schema = recorder.add_schema("servo::Sample", testing::kSampleIdl);
+    const ChannelId channel = recorder.add_channel(schema, "/servo/sample");
     if (!recorder.start()) ::_exit(2);
     // Paced so the kill lands mid-run; bounded so an orphan cannot outlive the test by much.
     for (std::uint64_t cycle = 0; cycle < 200000; ++cycle) {
