@@ -23,7 +23,7 @@ namespace {
 // The IDL's string<32>.
 constexpr std::size_t kControllerIdCapacity = 32;
 
-trace::SchemaId add_schema(trace::TraceRecorder& recorder, const char* type_name) {
+trace::SchemaId add_schema(trace::MessageSink& recorder, const char* type_name) {
   const char* text = servo::idl::schema_text(type_name);
   if (text == nullptr) throw std::logic_error(std::string("no IDL text for ") + type_name);
   const trace::SchemaId id = recorder.addSchema(type_name, text);
@@ -79,7 +79,7 @@ std::string iso8601_utc(std::uint64_t ns_since_epoch) {
   return text;
 }
 
-TraceSession::TraceSession(trace::TraceRecorder& recorder, std::vector<std::string> controller_ids)
+TraceSession::TraceSession(trace::MessageSink& recorder, std::vector<std::string> controller_ids)
     : recorder_(recorder), controller_ids_(std::move(controller_ids)) {
   for (std::size_t i = 0; i < controller_ids_.size(); ++i) {
     const std::string& id = controller_ids_[i];

@@ -1,5 +1,6 @@
-// Servo topics on a TraceRecorder: every schema and channel registered under its DDS topic name,
-// the run's metadata, and typed record() calls that store each sample as its wire CDR.
+// Servo topics on a TraceRecorder (or any trace::MessageSink: servo-foxglove's live view): every
+// schema and channel registered under its DDS topic name, the run's metadata, and typed record()
+// calls that store each sample as its wire CDR.
 //
 //   trace::TraceRecorder recorder(options);
 //   bridge::TraceSession session(recorder, {"dsftsc_feso"});   // before recorder.start()
@@ -33,6 +34,7 @@
 #include <string_view>
 #include <vector>
 
+#include "trace/message_sink.h"
 #include "trace/trace_recorder.h"
 
 // The generated message classes (idl/*.h), declared only: callers include what they record.
@@ -130,10 +132,10 @@ std::string iso8601_utc(std::uint64_t ns_since_epoch);
 
 class TraceSession {
  public:
-  // Registers every servo schema and channel on `recorder`, which must not be started yet.
+  // Registers every servo schema and channel on `recorder` (a TraceRecorder not started yet).
   // Throws std::invalid_argument for an empty, duplicate or over-long (> 32 characters, the
   // IDL's string<32>) id, and std::logic_error when the recorder refuses a registration.
-  TraceSession(trace::TraceRecorder& recorder, std::vector<std::string> controller_ids);
+  TraceSession(trace::MessageSink& recorder, std::vector<std::string> controller_ids);
   ~TraceSession();
   TraceSession(const TraceSession&) = delete;
   TraceSession& operator=(const TraceSession&) = delete;
@@ -185,7 +187,7 @@ class TraceSession {
     return clock_ != nullptr ? clock_->stamp(time_ns) : Stamp{time_ns, time_ns};
   }
 
-  trace::TraceRecorder& recorder_;
+  trace::MessageSink& recorder_;
   std::vector<std::string> controller_ids_;
   std::vector<trace::ChannelId> controller_channels_;  // parallel to controller_ids_
   Channels channels_;

@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "trace/mcap_writer.h"
+#include "trace/message_sink.h"
 #include "trace/sample_queue.h"
 
 namespace servo::trace {
@@ -80,22 +81,22 @@ struct TraceCounters {
 
 inline constexpr char kDropsMetadataName[] = "servo.drops";
 
-class TraceRecorder {
+class TraceRecorder : public MessageSink {
  public:
   explicit TraceRecorder(TraceRecorderOptions options);
   // Closes if still running.
-  ~TraceRecorder();
+  ~TraceRecorder() override;
   TraceRecorder(const TraceRecorder&) = delete;
   TraceRecorder& operator=(const TraceRecorder&) = delete;
 
   // Registration, before start(). The schema data is self-contained OMG IDL text and the name
   // the fully scoped root type ("servo::RigState"). Returns 0 after start().
-  SchemaId addSchema(const std::string& scoped_type_name, const std::string& idl_text);
+  SchemaId addSchema(const std::string& scoped_type_name, const std::string& idl_text) override;
   ChannelId addChannel(SchemaId schema_id, const std::string& topic,
-                       const KeyValueMap& metadata = {});
+                       const KeyValueMap& metadata = {}) override;
   // Allowed before start() and while running (not real-time safe: locks and allocates). Every
   // metadata record is repeated in each later rotated file.
-  void addMetadata(const std::string& name, const KeyValueMap& metadata);
+  void addMetadata(const std::string& name, const KeyValueMap& metadata) override;
 
   // Opens the first file and, in kBackgroundThread mode, starts the writer thread.
   bool start();
@@ -103,7 +104,7 @@ class TraceRecorder {
   // Real-time safe: no locks, no allocation, no system calls. `bytes` is the serialized CDR
   // message, encapsulation header included. False when the sample was dropped.
   bool record(ChannelId channel_id, std::uint64_t log_time_ns, std::uint64_t publish_time_ns,
-              std::uint32_t sequence, const void* bytes, std::size_t size) noexcept;
+              std::uint32_t sequence, const void* bytes, std::size_t size) noexcept override;
 
   // kCallerDriven only: writes every queued sample and pending metadata; returns samples written.
   std::size_t pump();

@@ -61,8 +61,10 @@ constexpr std::size_t kReleases = 1024;
 }  // namespace
 
 BusRecorder::BusRecorder(dds::Participant& participant, service::SystemConfig::Mode mode,
-                         const std::vector<std::string>& controllers, bridge::TraceSession& session)
+                         const std::vector<std::string>& controllers, bridge::TraceSession& session,
+                         std::string log_name)
     : session_(session),
+      log_name_(std::move(log_name)),
       wall_clock_(mode != service::SystemConfig::Mode::kLockstep),
       releases_(wall_clock_ ? kReleases : 0) {
   const dds::EndpointQos qos = service::bus_qos(mode, kReaderDepth);
@@ -117,13 +119,13 @@ void BusRecorder::record(Topic<T>& topic, const T& sample, bridge::Stamp stamp) 
   if (topic.first_cycle < 0) {
     topic.first_cycle = cycle;
     if (topic.required && cycle > 0)
-      spdlog::warn("servo-recorder: {} starts at cycle {}", topic.name, cycle);
+      spdlog::warn("{}: {} starts at cycle {}", log_name_, topic.name, cycle);
   } else if (topic.required && cycle > topic.last_cycle + 1) {
     const auto missed = static_cast<std::uint64_t>(cycle - topic.last_cycle - 1);
     topic.missed += missed;
     counters_.missed_cycles += missed;
     if (topic.gaps_logged++ < kGapsLogged)
-      spdlog::warn("servo-recorder: {}: cycles {}..{} never arrived", topic.name,
+      spdlog::warn("{}: {}: cycles {}..{} never arrived", log_name_, topic.name,
                    topic.last_cycle + 1, cycle - 1);
   } else if (topic.required && cycle <= topic.last_cycle) {
     ++counters_.out_of_order;

@@ -62,8 +62,10 @@ struct BusCounters {
 class BusRecorder {
  public:
   // Creates the readers (throws dds::DdsError). `session` must have a channel for every id.
+  // `log_name` begins the warnings it logs (gaps, a late start).
   BusRecorder(dds::Participant& participant, service::SystemConfig::Mode mode,
-              const std::vector<std::string>& controllers, bridge::TraceSession& session);
+              const std::vector<std::string>& controllers, bridge::TraceSession& session,
+              std::string log_name = "servo-recorder");
   ~BusRecorder();
   BusRecorder(const BusRecorder&) = delete;
   BusRecorder& operator=(const BusRecorder&) = delete;
@@ -97,6 +99,7 @@ class BusRecorder {
   bridge::Stamp release_stamp(unsigned long long cycle, double time_s, std::uint64_t own_ns) const;
 
   bridge::TraceSession& session_;
+  std::string log_name_;
   std::unique_ptr<Topic<RigState>> rig_;
   std::unique_ptr<Topic<DisturbanceEstimate>> estimate_;
   std::unique_ptr<Topic<Reference>> reference_;
