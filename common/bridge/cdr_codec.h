@@ -9,8 +9,10 @@
 
 #include <fastdds/rtps/common/SerializedPayload.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "idl/pubsub_traits.h"
@@ -48,8 +50,12 @@ class CdrCodec {
   static std::size_t max_size() noexcept { return type().m_typeSize; }
 
   // Writes the encoding of `sample` to out[0, capacity); returns its size, 0 if it does not fit.
+  // Fast CDR skips alignment padding without writing it, so the region is zeroed first: the
+  // bytes of a sample are then always the same, whatever the buffer held before (a reused
+  // buffer would otherwise leak the previous message into a trace and the live view).
   static std::size_t encode(const T& sample, std::uint8_t* out, std::size_t capacity) noexcept {
     if (out == nullptr || capacity < 4 || capacity > UINT32_MAX) return 0;
+    std::memset(out, 0, std::min(capacity, max_size()));
     BorrowedPayload payload(out, capacity, 0);
     try {
       // serialize() takes void* but only reads the sample.

@@ -219,6 +219,19 @@ TEST(CdrCodec, RefusesShortBuffersAndBytes) {
   EXPECT_LE(bytes.size(), CdrCodec<servo::RigState>::max_size());
 }
 
+// Fast CDR skips alignment padding (RigState: 7 bytes after truth_valid) without writing it: a
+// buffer's old bytes must not show through, or one sample would encode differently in the trace
+// and in the live view.
+TEST(CdrCodec, PaddingIsZeroWhateverTheBufferHeld) {
+  const servo::RigState message = to_idl(sample_rig());
+  const std::vector<std::uint8_t> fresh = CdrCodec<servo::RigState>::to_bytes(message);
+  std::vector<std::uint8_t> reused(CdrCodec<servo::RigState>::max_size(), 0xA5);
+  const std::size_t size = CdrCodec<servo::RigState>::encode(message, reused.data(), reused.size());
+  ASSERT_EQ(size, fresh.size());
+  reused.resize(size);
+  EXPECT_EQ(reused, fresh);
+}
+
 TEST(Topics, ControllerOutputTopicsRoundTrip) {
   EXPECT_EQ(topics::controller_output("dsftsc_feso"), "servo/controller/dsftsc_feso/output");
   EXPECT_EQ(topics::controller_of_output("servo/controller/dsftsc_feso/output"), "dsftsc_feso");
