@@ -56,7 +56,8 @@ install(FILES ${SERVO_SOURCE_DIR}/deploy/network/80-servo-can0.network
 # Units of the programs this tree builds (servo-node and servo-can-bridge
 # join when their targets exist).
 set(servo_units servo.target servo-processes.target servo-rig-sim.service servo-observer.service
-    servo-controller@.service servo-supervisor.service servo-recorder.service servo-can0.service)
+    servo-controller@.service servo-supervisor.service servo-recorder.service servo-can0.service
+    servo-foxglove.service)
 foreach(program servo-node servo-can-bridge)
   if(TARGET ${program})
     list(APPEND servo_units ${program}.service)
@@ -89,7 +90,7 @@ file(WRITE ${servo_packaging_dir}/conffiles "${servo_conffiles_text}\n")
 # for developers' own installs).
 set(SERVO_PACKAGE_PROGRAMS servo-experiment servo-launch servo-rig-sim servo-observer
     servo-controller servo-supervisor servo-recorder servoctl servo-plot servo-node
-    servo-can-bridge servo-can-drive-sim servo-can)
+    servo-can-bridge servo-can-drive-sim servo-can servo-foxglove)
 configure_file(${SERVO_SOURCE_DIR}/cmake/package_programs_only.cmake.in
                ${servo_packaging_dir}/package_programs_only.cmake @ONLY)
 # What the package needs built (deploy/package.sh): the programs, not the

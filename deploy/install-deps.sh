@@ -12,16 +12,17 @@ elif [[ -n ${1:-} ]]; then
   exit 2
 fi
 [[ $purpose == demo || $purpose == tests ]] || { echo "$0: --for demo or --for tests, not '$purpose'" >&2; exit 2; }
-# Build and run: the compiler, Fast DDS and the libraries the programs link, gnuplot for plots.
+# Build and run: the compiler, Fast DDS and the libraries the programs link, gnuplot for plots,
+# websocketpp on standalone asio (servo-foxglove; header-only).
 packages=(
   cmake g++ make pkg-config
   libfastrtps-dev fastddsgen libfastcdr-dev
   libeigen3-dev libyaml-cpp-dev libspdlog-dev
   libzstd-dev liblz4-dev zlib1g-dev libsystemd-dev libssl-dev
-  libcli11-dev nlohmann-json3-dev
+  libcli11-dev nlohmann-json3-dev libwebsocketpp-dev libasio-dev
   gnuplot-nox
 )
-# Tests and benchmarks: gtest and google-benchmark, the Node MCAP checks, the style check, the
+# Tests and benchmarks: gtest and google-benchmark, the Node MCAP and live-view checks, the style check, the
 # CAN tools, the DDS Security certificates, Cyclone DDS, packet capture, the package and the
 # systemd sandbox.
 if [[ $purpose == tests ]]; then

@@ -10,7 +10,7 @@ endforeach()
 # finds the services in its own directory.
 foreach(program servo-experiment servo-launch servo-rig-sim servo-observer servo-controller
         servo-supervisor servo-recorder servoctl servo-plot servo-node servo-can-bridge
-        servo-can-drive-sim servo-can)
+        servo-can-drive-sim servo-can servo-foxglove)
   if(TARGET ${program})
     install(TARGETS ${program} RUNTIME DESTINATION bin)
   endif()

@@ -7,6 +7,6 @@ target_include_directories(servo_allocation_counter PUBLIC ${CMAKE_CURRENT_SOURC
 target_link_libraries(servo_allocation_counter PRIVATE servo_warnings)
 # One folder of tests an area; each folder owns its CMakeLists.txt.
 foreach(area control config experiment trace dds runtime supervision components services mcap_node
-        bridge plot recorder servoctl launch security style can systemd faults node shm)
+        bridge plot recorder servoctl launch security style can systemd faults node shm live)
   add_subdirectory(${area})
 endforeach()

@@ -50,10 +50,10 @@ dds::ParticipantOptions participant_options(const SystemConfig& system, std::str
   options.name = std::move(name);
   options.profile_file = system.dds_profile;
   options.profile_name = system.dds_profile_name;
-  // The operator's tools talk UDP on loopback, never shared memory: they run
-  // as any user, and a service cannot map another user's segment
-  // (config/dds/loopback_profile.xml, servo_loopback_udp).
-  if (role == "operator" && system.network == dds::Network::kLoopback &&
+  // The operator's tools and the monitor (servo-foxglove) talk UDP on loopback,
+  // never shared memory: they run as any user, and a service cannot map another
+  // user's segment (config/dds/loopback_profile.xml, servo_loopback_udp).
+  if ((role == "operator" || role == "monitor") && system.network == dds::Network::kLoopback &&
       system.dds_profile_name == dds::kDefaultProfileName)
     options.profile_name = dds::kToolProfileName;
   options.network = system.network;

@@ -1,0 +1,20 @@
+# servo-foxglove (the live view for Foxglove: docs/live-view.md). Every key is optional; these are
+# the defaults.
+#
+# Where clients connect. 127.0.0.1: only programs on this machine (Foxglove on the rig's own
+# desktop, or through `ssh -L 8765:127.0.0.1:8765 rig`). Any other address lets whoever reaches
+# it read every topic of the system, live, with no TLS and no login; under systemd the unit's
+# IPAddressAllow= must allow them too.
+bind_address: 127.0.0.1
+port: 8765
+# Connections beyond this are refused (HTTP 503).
+max_clients: 16
+# A client frame larger than this closes its connection (close code 1009). Clients only send
+# subscribe and unsubscribe.
+max_message_kb: 64
+# Per client and per stream topic (the 1 kHz signals), frames that may wait before the oldest
+# are dropped and counted; state topics (supervisor and service status, operator commands) keep
+# only their newest sample.
+stream_queue_depth: 1000
+# Per client, bytes handed to its socket and not yet sent, at most.
+send_buffer_kb: 1024

@@ -1,0 +1,49 @@
+#include "foxglove/foxglove_config.h"
+
+#include <arpa/inet.h>
+
+#include <cstring>
+
+#include "config/config_node.h"
+
+namespace servo::foxglove {
+namespace {
+
+bool parses_as_address(const std::string& address) {
+  unsigned char buffer[sizeof(in6_addr)];
+  return inet_pton(AF_INET, address.c_str(), buffer) == 1 ||
+         inet_pton(AF_INET6, address.c_str(), buffer) == 1;
+}
+
+}  // namespace
+
+bool is_loopback(const std::string& address) {
+  in_addr v4{};
+  if (inet_pton(AF_INET, address.c_str(), &v4) == 1) return (ntohl(v4.s_addr) >> 24) == 127;
+  in6_addr v6{};
+  if (inet_pton(AF_INET6, address.c_str(), &v6) == 1)
+    return std::memcmp(&v6, &in6addr_loopback, sizeof(v6)) == 0;
+  return false;
+}
+
+FoxgloveConfig load_foxglove_config(const std::string& path) {
+  FoxgloveConfig c;
+  if (path.empty()) return c;
+  const config::ConfigNode node = config::ConfigNode::load(path);
+  c.file = path;
+  c.bind_address = node.text("bind_address", c.bind_address);
+  if (!parses_as_address(c.bind_address))
+    node.fail("bind_address", "'" + c.bind_address + "' is not an IPv4 or IPv6 address");
+  c.port = static_cast<std::uint16_t>(node.integer_in("port", 1, 65535, c.port));
+  c.max_clients = static_cast<std::size_t>(node.integer_in("max_clients", 1, 1000, 16));
+  c.max_message_bytes =
+      static_cast<std::size_t>(node.integer_in("max_message_kb", 1, 16 * 1024, 64)) * 1024;
+  c.stream_queue_depth =
+      static_cast<std::size_t>(node.integer_in("stream_queue_depth", 1, 100000, 1000));
+  c.send_buffer_bytes =
+      static_cast<std::size_t>(node.integer_in("send_buffer_kb", 16, 64 * 1024, 1024)) * 1024;
+  node.finish();
+  return c;
+}
+
+}  // namespace servo::foxglove

@@ -1,0 +1,34 @@
+// servo-foxglove's own YAML (config/foxglove/foxglove.yaml), every key optional:
+//   bind_address: 127.0.0.1     where clients connect; another address exposes every topic of the
+//                               system, read-only, to whoever can reach it (no TLS, no login)
+//   port: 8765
+//   max_clients: 16             connections beyond it are refused (HTTP 503)
+//   max_message_kb: 64          a larger client frame closes its connection (1009)
+//   stream_queue_depth: 1000    frames a client may lag per stream topic before the oldest go
+//   send_buffer_kb: 1024        bytes handed to a client's socket and not yet sent, at most
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+namespace servo::foxglove {
+
+struct FoxgloveConfig {
+  std::string file;  // empty: the defaults
+  std::string bind_address = "127.0.0.1";
+  std::uint16_t port = 8765;
+  std::size_t max_clients = 16;
+  std::size_t max_message_bytes = 64 * 1024;
+  std::size_t stream_queue_depth = 1000;
+  std::size_t send_buffer_bytes = 1024 * 1024;
+};
+
+// The defaults when `path` is empty; else the file, refused (config::ConfigError) for an unknown
+// key, a value out of range or a bind_address that is not an IPv4 or IPv6 address.
+FoxgloveConfig load_foxglove_config(const std::string& path);
+
+// True for 127.0.0.0/8 and ::1: only this host's programs can connect.
+bool is_loopback(const std::string& address);
+
+}  // namespace servo::foxglove

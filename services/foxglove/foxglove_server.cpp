@@ -1,0 +1,329 @@
+#include "foxglove/foxglove_server.h"
+
+// Standalone asio (libasio-dev), not Boost's.
+#define ASIO_STANDALONE
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <stdexcept>
+#include <utility>
+#include <websocketpp/config/asio_no_tls.hpp>
+#include <websocketpp/server.hpp>
+
+#include "live/client_queue.h"
+#include "live/foxglove_protocol.h"
+
+namespace servo::foxglove {
+namespace {
+
+using WsServer = websocketpp::server<websocketpp::config::asio>;
+using websocketpp::connection_hdl;
+namespace close_code = websocketpp::close::status;
+
+// A close frame's reason holds at most 123 bytes.
+std::string close_reason(const std::string& why) {
+  return why.size() <= 123 ? why : why.substr(0, 120) + "...";
+}
+
+struct Client {
+  Client(std::string remote, std::size_t depth) : name(std::move(remote)), queue(depth) {}
+  std::string name;
+  live::ClientQueue queue;
+  bool closing = false;
+  std::map<std::uint32_t, std::uint64_t> drops_reported;  // by channel
+};
+
+}  // namespace
+
+std::uint64_t ServerCounters::dropped_total() const {
+  std::uint64_t n = 0;
+  for (const auto& [topic, count] : dropped) n += count;
+  return n;
+}
+
+struct FoxgloveServer::Impl {
+  Impl(const live::LiveSink& s, const FoxgloveConfig& c) : sink(s), config(c) {}
+
+  const live::LiveSink& sink;
+  FoxgloveConfig config;
+  WsServer ws;
+  std::map<connection_hdl, std::unique_ptr<Client>, std::owner_less<connection_hdl>> clients;
+  ServerCounters counters;
+  // Drops of clients gone, by channel id.
+  std::map<std::uint32_t, std::uint64_t> dropped_by_closed;
+  std::uint64_t clock_sent_ns = 0;
+  bool clock_known = false;
+  std::vector<std::uint8_t> frame;
+  std::string session_id;
+
+  bool validate(connection_hdl hdl) {
+    auto con = ws.get_con_from_hdl(hdl);
+    const auto& offered = con->get_requested_subprotocols();
+    if (std::find(offered.begin(), offered.end(), live::kSubprotocol) == offered.end()) {
+      ++counters.refused;
+      const std::string why =
+          std::string("servo-foxglove speaks only the WebSocket subprotocol ") + live::kSubprotocol;
+      spdlog::warn("servo-foxglove: refused {}: no subprotocol {}", con->get_remote_endpoint(),
+                   live::kSubprotocol);
+      con->set_status(websocketpp::http::status_code::bad_request);
+      con->set_body(why + "\n");
+      return false;
+    }
+    if (clients.size() >= config.max_clients) {
+      ++counters.refused;
+      const std::string why = "servo-foxglove: " + std::to_string(clients.size()) +
+                              " clients connected, the most max_clients allows";
+      spdlog::warn("servo-foxglove: refused {}: {} clients connected (max_clients)",
+                   con->get_remote_endpoint(), clients.size());
+      con->set_status(websocketpp::http::status_code::service_unavailable);
+      con->set_body(why + "\n");
+      return false;
+    }
+    con->select_subprotocol(live::kSubprotocol);
+    // Counted from here, not from on_open: handshakes in flight take their places too.
+    clients.emplace(
+        hdl, std::make_unique<Client>(con->get_remote_endpoint(), config.stream_queue_depth));
+    return true;
+  }
+
+  void send_text(connection_hdl hdl, const std::string& text) {
+    std::error_code failure;
+    ws.send(hdl, text, websocketpp::frame::opcode::text, failure);
+  }
+
+  void on_open(connection_hdl hdl) {
+    const auto it = clients.find(hdl);
+    if (it == clients.end()) return;
+    ++counters.accepted;
+    spdlog::info("servo-foxglove: client {} connected ({} now)", it->second->name, clients.size());
+    send_text(hdl, live::server_info_json("servo-foxglove", session_id));
+    send_text(hdl, live::advertise_json(sink.channels()));
+    if (clock_known) {
+      live::time_frame(clock_sent_ns, frame);
+      std::error_code failure;
+      ws.send(hdl, frame.data(), frame.size(), websocketpp::frame::opcode::binary, failure);
+    }
+  }
+
+  void forget(connection_hdl hdl, const char* how) {
+    const auto it = clients.find(hdl);
+    if (it == clients.end()) return;
+    for (const auto& [channel, count] : it->second->queue.drops())
+      dropped_by_closed[channel] += count;
+    spdlog::info("servo-foxglove: client {} {} ({} dropped in its queues)", it->second->name, how,
+                 it->second->queue.total_drops());
+    clients.erase(it);
+  }
+
+  // The client broke the protocol: told why, then closed; the others go on.
+  void refuse(connection_hdl hdl, Client& client, close_code::value code, const std::string& why) {
+    if (client.closing) return;
+    client.closing = true;
+    ++counters.closed_bad;
+    spdlog::warn("servo-foxglove: closing client {}: {}", client.name, why);
+    send_text(hdl, live::status_json(live::StatusLevel::kError, why));
+    std::error_code failure;
+    ws.close(hdl, code, close_reason(why), failure);
+  }
+
+  void on_message(connection_hdl hdl, WsServer::message_ptr message) {
+    const auto it = clients.find(hdl);
+    if (it == clients.end()) return;
+    Client& client = *it->second;
+    if (client.closing) return;
+    if (message->get_opcode() != websocketpp::frame::opcode::text) {
+      refuse(hdl, client, close_code::unsupported_data,
+             "binary client messages (publishing) are not offered: this server is read-only");
+      return;
+    }
+    const live::ClientMessage m = live::parse_client_message(message->get_payload());
+    switch (m.kind) {
+      case live::ClientMessage::Kind::kInvalid:
+        refuse(hdl, client, close_code::protocol_error, m.error);
+        return;
+      case live::ClientMessage::Kind::kSubscribe:
+        for (const live::Subscription& s : m.subscriptions) {
+          const live::LiveChannel* channel =
+              s.channel_id <= UINT16_MAX ? sink.find(static_cast<trace::ChannelId>(s.channel_id))
+                                         : nullptr;
+          if (channel == nullptr) {
+            refuse(hdl, client, close_code::policy_violation,
+                   "subscribe: no channel " + std::to_string(s.channel_id));
+            return;
+          }
+          const std::string why = client.queue.subscribe(s.id, *channel);
+          if (!why.empty()) {
+            refuse(hdl, client, close_code::policy_violation, "subscribe: " + why);
+            return;
+          }
+          spdlog::info("servo-foxglove: client {} subscribed to {} ({})", client.name,
+                       channel->topic, live::policy_name(channel->policy));
+        }
+        return;
+      case live::ClientMessage::Kind::kUnsubscribe:
+        for (const std::uint32_t id : m.subscription_ids) {
+          const std::string why = client.queue.unsubscribe(id);
+          if (!why.empty()) {
+            refuse(hdl, client, close_code::policy_violation, "unsubscribe: " + why);
+            return;
+          }
+        }
+        return;
+    }
+  }
+
+  void flush_client(connection_hdl hdl, Client& client) {
+    if (client.closing) return;
+    std::error_code failure;
+    auto con = ws.get_con_from_hdl(hdl, failure);
+    if (failure || con->get_state() != websocketpp::session::state::open) return;
+    while (con->get_buffered_amount() < config.send_buffer_bytes && client.queue.pop(frame)) {
+      ws.send(hdl, frame.data(), frame.size(), websocketpp::frame::opcode::binary, failure);
+      if (failure) return;
+      ++counters.frames_sent;
+    }
+  }
+};
+
+FoxgloveServer::FoxgloveServer(const live::LiveSink& sink, const FoxgloveConfig& config)
+    : impl_(std::make_unique<Impl>(sink, config)) {
+  Impl& s = *impl_;
+  char id[32];
+  std::snprintf(
+      id, sizeof(id), "%lld",
+      static_cast<long long>(std::chrono::system_clock::now().time_since_epoch().count()));
+  s.session_id = id;
+  // websocketpp logs to stdout by default; what matters is logged here, through spdlog.
+  s.ws.clear_access_channels(websocketpp::log::alevel::all);
+  s.ws.clear_error_channels(websocketpp::log::elevel::all);
+  s.ws.init_asio();
+  s.ws.set_reuse_addr(true);
+  s.ws.set_max_message_size(config.max_message_bytes);
+  s.ws.set_validate_handler([&s](connection_hdl hdl) { return s.validate(hdl); });
+  s.ws.set_open_handler([&s](connection_hdl hdl) { s.on_open(hdl); });
+  s.ws.set_close_handler([&s](connection_hdl hdl) {
+    std::error_code failure;
+    auto con = s.ws.get_con_from_hdl(hdl, failure);
+    if (!failure && con->get_remote_close_code() == close_code::message_too_big) {
+      ++s.counters.closed_bad;
+      spdlog::warn("servo-foxglove: client {} closed: a frame over max_message_kb ({} bytes)",
+                   con->get_remote_endpoint(), s.config.max_message_bytes);
+    } else if (!failure && con->get_local_close_code() == close_code::message_too_big) {
+      ++s.counters.closed_bad;
+      spdlog::warn("servo-foxglove: closing client {}: a frame over max_message_kb ({} bytes)",
+                   con->get_remote_endpoint(), s.config.max_message_bytes);
+    }
+    s.forget(hdl, "disconnected");
+  });
+  s.ws.set_fail_handler([&s](connection_hdl hdl) { s.forget(hdl, "failed"); });
+  s.ws.set_message_handler(
+      [&s](connection_hdl hdl, WsServer::message_ptr message) { s.on_message(hdl, message); });
+}
+
+FoxgloveServer::~FoxgloveServer() = default;
+
+void FoxgloveServer::listen() {
+  Impl& s = *impl_;
+  std::error_code failure;
+  const asio::ip::address address = asio::ip::make_address(s.config.bind_address, failure);
+  if (failure)
+    throw std::runtime_error("bind_address '" + s.config.bind_address + "': " + failure.message());
+  s.ws.listen(asio::ip::tcp::endpoint(address, s.config.port), failure);
+  if (failure)
+    throw std::runtime_error("cannot listen on " + s.config.bind_address + ":" +
+                             std::to_string(s.config.port) + ": " + failure.message());
+  s.ws.start_accept(failure);
+  if (failure) throw std::runtime_error("cannot accept connections: " + failure.message());
+}
+
+void FoxgloveServer::poll_for(std::chrono::milliseconds duration) {
+  auto& io = impl_->ws.get_io_service();
+  if (io.stopped()) io.restart();
+  io.run_for(duration);
+}
+
+void FoxgloveServer::flush() {
+  Impl& s = *impl_;
+  const std::uint64_t now = s.sink.latest_log_time_ns();
+  if (now != 0 && (!s.clock_known || now != s.clock_sent_ns)) {
+    s.clock_known = true;
+    s.clock_sent_ns = now;
+    for (auto& [hdl, client] : s.clients) client->queue.push_time(now);
+  }
+  for (auto& [hdl, client] : s.clients) s.flush_client(hdl, *client);
+}
+
+void FoxgloveServer::stop() {
+  Impl& s = *impl_;
+  std::error_code failure;
+  s.ws.stop_listening(failure);
+  for (auto& [hdl, client] : s.clients) {
+    client->closing = true;
+    s.ws.close(hdl, close_code::going_away, "servo-foxglove is stopping", failure);
+  }
+  // The close handshakes, a moment at most.
+  const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(500);
+  while (!s.clients.empty() && std::chrono::steady_clock::now() < until)
+    poll_for(std::chrono::milliseconds(10));
+  s.ws.stop();
+}
+
+void FoxgloveServer::on_sample(const live::LiveChannel& channel, std::uint64_t log_time_ns,
+                               const std::uint8_t* bytes, std::size_t size) noexcept {
+  try {
+    // Queued, then sent at once while the client's socket takes it: a queue holds only what the
+    // client has not kept up with, and only there can a sample be dropped.
+    for (auto& [hdl, client] : impl_->clients) {
+      if (client->closing || !client->queue.subscribed(channel.id)) continue;
+      client->queue.push(channel, log_time_ns, bytes, size);
+      impl_->flush_client(hdl, *client);
+    }
+  } catch (const std::exception& ex) {
+    // Only an allocation can fail here; the sample is lost for the clients.
+    spdlog::error("servo-foxglove: {}: {}", channel.topic, ex.what());
+  }
+}
+
+ServerCounters FoxgloveServer::counters() const {
+  const Impl& s = *impl_;
+  ServerCounters c = s.counters;
+  c.clients = s.clients.size();
+  std::map<std::uint32_t, std::uint64_t> by_channel = s.dropped_by_closed;
+  for (const auto& [hdl, client] : s.clients)
+    for (const auto& [channel, count] : client->queue.drops()) by_channel[channel] += count;
+  for (const auto& [channel, count] : by_channel) {
+    if (const live::LiveChannel* ch = s.sink.find(static_cast<trace::ChannelId>(channel)))
+      c.dropped[ch->topic] += count;
+  }
+  return c;
+}
+
+std::vector<std::string> FoxgloveServer::take_new_drops() {
+  Impl& s = *impl_;
+  std::vector<std::string> lines;
+  for (auto& [hdl, client] : s.clients) {
+    std::uint64_t total = 0;
+    std::string detail;
+    for (const auto& [channel, count] : client->queue.drops()) {
+      const std::uint64_t now = count - client->drops_reported[channel];
+      client->drops_reported[channel] = count;
+      if (now == 0) continue;
+      total += now;
+      const live::LiveChannel* ch = s.sink.find(static_cast<trace::ChannelId>(channel));
+      detail += (detail.empty() ? "" : ", ") + (ch ? ch->topic : std::to_string(channel)) + " " +
+                std::to_string(now);
+    }
+    if (total > 0)
+      lines.push_back(client->name + ": " + std::to_string(total) + " (" + detail + ")");
+  }
+  return lines;
+}
+
+std::size_t FoxgloveServer::queued_bytes() const {
+  std::size_t n = 0;
+  for (const auto& [hdl, client] : impl_->clients) n += client->queue.queued_bytes();
+  return n;
+}
+
+}  // namespace servo::foxglove

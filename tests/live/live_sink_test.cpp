@@ -1,0 +1,110 @@
+// The live view is fed by the same TraceSession as the MCAP traces: the same channels, schemas
+// and CDR bytes.
+#include "live/live_sink.h"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "bridge/cdr_codec.h"
+#include "bridge/trace_session.h"
+#include "idl/RigState.h"
+#include "idl/SupervisorStatus.h"
+#include "idl/schema_text.h"
+
+namespace servo::live {
+namespace {
+
+struct Received {
+  std::string topic;
+  std::uint64_t log_time_ns;
+  std::vector<std::uint8_t> bytes;
+};
+
+class Collector : public SampleListener {
+ public:
+  void on_sample(const LiveChannel& channel, std::uint64_t log_time_ns, const std::uint8_t* bytes,
+                 std::size_t size) noexcept override {
+    received.push_back({channel.topic, log_time_ns, {bytes, bytes + size}});
+  }
+  std::vector<Received> received;
+};
+
+TEST(LiveSink, TakesEveryChannelOfATraceSessionWithItsIdlText) {
+  LiveSink sink;
+  bridge::TraceSession session(sink, {"pid", "dsc"});
+  std::vector<std::string> topics;
+  for (const LiveChannel& c : sink.channels()) {
+    topics.push_back(c.topic);
+    EXPECT_EQ(c.schema_text, servo::idl::schema_text(c.schema_name.c_str())) << c.topic;
+    EXPECT_EQ(sink.find(static_cast<trace::ChannelId>(c.id)), &c);
+  }
+  const std::vector<std::string> expected = {
+      "servo/rig/state",         "servo/rig/command",           "servo/observer/estimate",
+      "servo/reference",         "servo/controller/pid/output", "servo/controller/dsc/output",
+      "servo/supervisor/status", "servo/operator/command"};
+  EXPECT_EQ(topics, expected);
+  EXPECT_EQ(sink.channels()[6].policy, QueuePolicy::kKeepLatest);
+  EXPECT_EQ(sink.channels()[0].policy, QueuePolicy::kDropOldest);
+}
+
+TEST(LiveSink, PassesTheRecordersCdrBytesAndLogTime) {
+  LiveSink sink;
+  Collector collector;
+  bridge::TraceSession session(sink, {"pid"});
+  sink.set_listener(&collector);
+  RigState state;
+  state.cycle(12);
+  state.time_s(0.012);
+  state.load_position(0.5);
+  ASSERT_TRUE(session.record(state, bridge::Stamp{12'000'000, 12'000'000}));
+  SupervisorStatus status;
+  status.cycle(12);
+  ASSERT_TRUE(session.record(status, bridge::Stamp{12'000'000, 12'000'000}));
+  ASSERT_EQ(collector.received.size(), 2u);
+  EXPECT_EQ(collector.received[0].topic, "servo/rig/state");
+  EXPECT_EQ(collector.received[0].log_time_ns, 12'000'000u);
+  EXPECT_EQ(collector.received[0].bytes, bridge::CdrCodec<RigState>::to_bytes(state));
+  EXPECT_EQ(collector.received[1].bytes, bridge::CdrCodec<SupervisorStatus>::to_bytes(status));
+  EXPECT_EQ(sink.latest_log_time_ns(), 12'000'000u);
+}
+
+// CDR leaves alignment padding unwritten (RigState's boolean truth_valid is followed by 7 bytes
+// before the next double): bytes left in the session's buffer by the previous message must not
+// show through, or the live view and the trace of the same sample would differ.
+TEST(LiveSink, BytesDoNotDependOnTheMessageEncodedBefore) {
+  LiveSink sink;
+  Collector collector;
+  bridge::TraceSession session(sink, {"pid"});
+  sink.set_listener(&collector);
+  SupervisorStatus status;
+  status.cycle(0xFFFFFFFFFFFFFFFFull);
+  status.active_controller("pid_with_a_long_name_to_fill_it");
+  // Body bytes 56..63: where RigState has its padding after truth_valid.
+  status.current_limit_hits(0xFFFFFFFFu);
+  status.speed_limit_hits(0xFFFFFFFFu);
+  ASSERT_TRUE(session.record(status, bridge::Stamp{1, 1}));
+  RigState state;
+  state.cycle(3);
+  state.truth_valid(true);
+  ASSERT_TRUE(session.record(state, bridge::Stamp{2, 2}));
+  ASSERT_EQ(collector.received.size(), 2u);
+  EXPECT_EQ(collector.received[1].bytes, bridge::CdrCodec<RigState>::to_bytes(state));
+}
+
+TEST(LiveSink, RefusesUnknownSchemasChannelsAndDuplicateTopics) {
+  LiveSink sink;
+  EXPECT_EQ(sink.addChannel(1, "a"), 0);
+  const trace::SchemaId schema = sink.addSchema("servo::X", "module servo { struct X {}; };");
+  EXPECT_NE(sink.addChannel(schema, "a"), 0);
+  EXPECT_EQ(sink.addChannel(schema, "a"), 0);
+  const std::uint8_t byte = 0;
+  EXPECT_FALSE(sink.record(1, 0, 0, 0, &byte, 1));  // no listener
+  Collector collector;
+  sink.set_listener(&collector);
+  EXPECT_TRUE(sink.record(1, 0, 0, 0, &byte, 1));
+  EXPECT_FALSE(sink.record(2, 0, 0, 0, &byte, 1));
+}
+
+}  // namespace
+}  // namespace servo::live
