@@ -289,6 +289,7 @@ ServerCounters FoxgloveServer::counters() const {
   const Impl& s = *impl_;
   ServerCounters c = s.counters;
   c.clients = s.clients.size();
+  for (const auto& [hdl, client] : s.clients) c.queued_bytes += client->queue.queued_bytes();
   std::map<std::uint32_t, std::uint64_t> by_channel = s.dropped_by_closed;
   for (const auto& [hdl, client] : s.clients)
     for (const auto& [channel, count] : client->queue.drops()) by_channel[channel] += count;
@@ -299,9 +300,9 @@ ServerCounters FoxgloveServer::counters() const {
   return c;
 }
 
-std::vector<std::string> FoxgloveServer::take_new_drops() {
+std::vector<ClientDrops> FoxgloveServer::take_new_drops() {
   Impl& s = *impl_;
-  std::vector<std::string> lines;
+  std::vector<ClientDrops> lines;
   for (auto& [hdl, client] : s.clients) {
     std::uint64_t total = 0;
     std::string detail;
@@ -314,16 +315,9 @@ std::vector<std::string> FoxgloveServer::take_new_drops() {
       detail += (detail.empty() ? "" : ", ") + (ch ? ch->topic : std::to_string(channel)) + " " +
                 std::to_string(now);
     }
-    if (total > 0)
-      lines.push_back(client->name + ": " + std::to_string(total) + " (" + detail + ")");
+    if (total > 0) lines.push_back({client->name, std::to_string(total) + " (" + detail + ")"});
   }
   return lines;
-}
-
-std::size_t FoxgloveServer::queued_bytes() const {
-  std::size_t n = 0;
-  for (const auto& [hdl, client] : impl_->clients) n += client->queue.queued_bytes();
-  return n;
 }
 
 }  // namespace servo::foxglove

@@ -36,9 +36,15 @@ struct ServerCounters {
   std::uint64_t refused = 0;     // handshakes refused: subprotocol, too many clients
   std::uint64_t closed_bad = 0;  // connections closed for what the client sent
   std::uint64_t frames_sent = 0;
+  std::size_t queued_bytes = 0;  // waiting in every client's queues now
   // Samples lost in clients' queues, by topic, over every client since start.
   std::map<std::string, std::uint64_t> dropped;
   std::uint64_t dropped_total() const;
+};
+
+struct ClientDrops {
+  std::string client;  // its address:port
+  std::string detail;  // "N (topic n, ...)"
 };
 
 class FoxgloveServer final : public live::SampleListener {
@@ -60,10 +66,8 @@ class FoxgloveServer final : public live::SampleListener {
                  const std::uint8_t* bytes, std::size_t size) noexcept override;
 
   ServerCounters counters() const;
-  // Per client, the drops since the last call: "ADDRESS: N (topic N, ...)", one a client.
-  std::vector<std::string> take_new_drops();
-  // Bytes waiting in every client's queues.
-  std::size_t queued_bytes() const;
+  // Per client that dropped since the last call, what it dropped.
+  std::vector<ClientDrops> take_new_drops();
 
  private:
   struct Impl;

@@ -57,7 +57,8 @@ Options parse(int argc, char** argv) {
 
 std::string status_line(const ServerCounters& c, const recorder::BusCounters& bus) {
   std::string line = std::to_string(c.clients) + " clients, " + std::to_string(bus.received) +
-                     " samples, " + std::to_string(c.frames_sent) + " frames sent, dropped " +
+                     " samples, " + std::to_string(c.frames_sent) + " frames sent, " +
+                     std::to_string(c.queued_bytes / 1024) + " kB queued, dropped " +
                      std::to_string(c.dropped_total());
   std::string detail;
   for (const auto& [topic, count] : c.dropped)
@@ -114,9 +115,9 @@ int run(int argc, char** argv) {
       if (now - last_status >= seconds(1) ||
           (watchdog.count() > 0 && now - last_status >= watchdog / 2)) {
         last_status = now;
-        for (const std::string& drops : server.take_new_drops())
+        for (const ClientDrops& drops : server.take_new_drops())
           spdlog::warn("servo-foxglove: client {} reads slower than the bus, dropped {}",
-                       drops.substr(0, drops.find(':')), drops.substr(drops.find(':') + 2));
+                       drops.client, drops.detail);
         runtime::notify_status(status_line(server.counters(), bus.counters()));
         runtime::notify_watchdog();
       }
