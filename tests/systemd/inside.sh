@@ -225,7 +225,7 @@ check_verify() {
   out=$(cd /lib/systemd/system && systemd-analyze verify servo.target servo-processes.target \
     servo-rig-sim.service \
     servo-observer.service servo-controller@pid.service servo-supervisor.service \
-    servo-recorder.service servo-can0.service \
+    servo-recorder.service servo-foxglove.service servo-can0.service \
     $(ls servo-node.service servo-can-bridge.service 2>/dev/null) 2>&1) ||
     fail "systemd-analyze verify failed: $out"
   # Lines about units that are not ours come from the machine's own units.
@@ -249,6 +249,7 @@ check_verify() {
   done
   echo "exposure per unit (systemd-analyze security):"
   for u in servo-rig-sim servo-observer servo-controller@pid servo-supervisor servo-recorder \
+    servo-foxglove \
     $(cd /lib/systemd/system && ls servo-node.service servo-can-bridge.service 2>/dev/null | sed 's/.service$//') \
     "${security_units[@]}"; do
     local line args=("$u.service")
