@@ -38,3 +38,9 @@ foreach(kind subprotocol json channel big binary many)
 endforeach()
 # A client that stops reading for 5 s: drops in STATUS= and the log, memory bounded.
 add_live_test(stalled_client_costs_only_its_own_samples stalled_client.sh 197 180)
+# Under DDS Security: the monitor identity serves, and may not command.
+if(TARGET security_probe)
+  add_live_test(secure_monitor_reads_and_may_not_command secure_monitor.sh 198 900)
+  set_property(TEST live.secure_monitor_reads_and_may_not_command APPEND PROPERTY ENVIRONMENT
+               "SECURITY_PROBE=$<TARGET_FILE:security_probe>")
+endif()

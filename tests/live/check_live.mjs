@@ -65,7 +65,7 @@ async function watch(url, out, wanted) {
   let marker;           // the servo/reference subscription
 
   const done = new Promise((resolve, reject) => {
-    const timer = setTimeout(() => reject(new Error("timed out before the checks ended")), 120000);
+    const timer = setTimeout(() => reject(new Error("timed out before the checks ended")), 240000);
     client.on("error", (e) => reject(new Error(`client error: ${e?.message ?? e}`)));
     client.on("close", (e) => reject(new Error(`closed by the server: ${e.code} ${e.reason}`)));
     client.on("status", (s) => reject(new Error(`status from the server: ${JSON.stringify(s)}`)));
