@@ -55,23 +55,22 @@ TEST(Cdr, RoundTripRestoresTheSample) {
   EXPECT_EQ(decoded, output);
 }
 
-// encode() writes into the caller's buffer and nowhere past the size it returns. Fast CDR skips
-// alignment padding without writing it, so the padding keeps what the buffer held: a zeroed
-// buffer gives to_bytes' bytes exactly.
-TEST(Cdr, EncodesIntoTheCallersBuffer) {
+// encode() writes into the caller's buffer and nowhere past max_size(). Fast CDR skips alignment
+// padding (RigState: 7 bytes after truth_valid) without writing it, so encode() clears the region
+// first: a buffer's old bytes never show through, and one sample encodes the same in the trace
+// and in the live view.
+TEST(Cdr, EncodesIntoTheCallersBufferWithZeroPadding) {
   RigState state;
   state.cycle(2);
   state.truth_valid(true);
   state.motor_speed(-3.25);
   const std::vector<uint8_t> expected = CdrCodec<RigState>::to_bytes(state);
-  std::vector<uint8_t> zeroed(CdrCodec<RigState>::max_size() + 8, 0);
-  ASSERT_EQ(CdrCodec<RigState>::encode(state, zeroed.data(), zeroed.size()), expected.size());
-  EXPECT_EQ(std::vector<uint8_t>(zeroed.begin(), zeroed.begin() + expected.size()), expected);
-
-  std::vector<uint8_t> used(zeroed.size(), 0xEE);
+  std::vector<uint8_t> used(CdrCodec<RigState>::max_size() + 8, 0xEE);
   const std::size_t size = CdrCodec<RigState>::encode(state, used.data(), used.size());
   ASSERT_EQ(size, expected.size());
-  for (std::size_t i = size; i < used.size(); ++i) EXPECT_EQ(used[i], 0xEE) << "byte " << i;
+  EXPECT_EQ(std::vector<uint8_t>(used.begin(), used.begin() + size), expected);
+  for (std::size_t i = CdrCodec<RigState>::max_size(); i < used.size(); ++i)
+    EXPECT_EQ(used[i], 0xEE) << "byte " << i;
   RigState decoded;
   ASSERT_TRUE(CdrCodec<RigState>::decode(used.data(), size, decoded));
   EXPECT_EQ(decoded, state);
