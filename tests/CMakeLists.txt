@@ -39,7 +39,7 @@ endfunction()
 
 # One folder of tests an area; each folder owns its CMakeLists.txt.
 foreach(area control config experiment trace dds runtime supervision components services mcap_node
-        bridge plot recorder servoctl launch security style can systemd faults node shm live)
+        wire plot recorder servoctl launch security style can systemd faults node shm live)
   add_subdirectory(${area})
 endforeach()
 

@@ -11,7 +11,7 @@ namespace servo::components {
 
 // The samples the components exchange, one struct a topic, as plain data:
 // each carries its cycle and time, like the IDL message it maps onto
-// (common/bridge/component_conversions.h). Fixed size, so a cycle that
+// (common/wire/component_conversions.h). Fixed size, so a cycle that
 // passes them around never allocates.
 
 // servo::DisturbanceEstimate.

@@ -7,7 +7,7 @@ find_package(tinyxml2 REQUIRED)
 # Checks the DDS Security files before Fast DDS's plugins read them (libssl-dev).
 find_package(OpenSSL REQUIRED)
 
-# CdrCodec (cdr.h), header-only over the generated types: what common/bridge may use of this
+# CdrCodec (cdr.h), header-only over the generated types: what common/wire may use of this
 # folder without linking a participant's worth of DDS.
 add_library(servo_cdr INTERFACE)
 target_include_directories(servo_cdr INTERFACE ${SERVO_SOURCE_DIR}/common)

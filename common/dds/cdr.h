@@ -5,7 +5,7 @@
 //
 // It neither throws nor allocates per call (the caller's buffer is lent to the
 // SerializedPayload_t), so TraceSession can use it on the control path. Header-only and needing
-// only the generated types (CMake target servo_cdr), so common/bridge and common/dds both use it
+// only the generated types (CMake target servo_cdr), so common/wire and common/dds both use it
 // without either depending on the other.
 #pragma once
 

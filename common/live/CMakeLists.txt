@@ -1,4 +1,4 @@
-# The live view's pure parts (servo-foxglove): the channel table filled by a bridge::TraceSession,
+# The live view's pure parts (servo-foxglove): the channel table filled by a wire::TraceSession,
 # the foxglove.websocket.v1 messages, and each client's bounded queues. No sockets, no DDS.
 add_library(servo_live STATIC client_queue.cpp foxglove_protocol.cpp live_channel.cpp live_sink.cpp)
 target_include_directories(servo_live PUBLIC ${SERVO_SOURCE_DIR}/common)

@@ -1,10 +1,10 @@
-// The live view's side of trace::MessageSink: a bridge::TraceSession registers every servo schema
+// The live view's side of trace::MessageSink: a wire::TraceSession registers every servo schema
 // and channel here, as it does on a TraceRecorder, and then hands over each sample's wire CDR with
 // its log time. The sink keeps the channel table (what servo-foxglove advertises) and passes every
 // sample to its listener at once; it queues nothing and never blocks.
 //
 //   live::LiveSink sink;
-//   bridge::TraceSession session(sink, controllers);       // registers the channels
+//   wire::TraceSession session(sink, controllers);       // registers the channels
 //   sink.set_listener(&server);                            // on_sample() for every record()
 #pragma once
 

@@ -4,9 +4,9 @@
 #include <cstdint>
 #include <limits>
 
-#include "bridge/component_conversions.h"
 #include "components/cycle_samples.h"
 #include "idl/ControllerOutput.h"
+#include "wire/component_conversions.h"
 
 namespace servo::service {
 
@@ -53,9 +53,9 @@ bool collect_output(Reader& reader, OutputSlot& slot, std::uint64_t cycle,
   }
   auto keep = [&](const servo::ControllerOutput& o) {
     if (o.cycle() <= cycle)
-      slot.latest = bridge::to_sample(o);
+      slot.latest = wire::to_sample(o);
     else
-      slot.ahead = bridge::to_sample(o);
+      slot.ahead = wire::to_sample(o);
   };
   while (slot.latest.cycle != cycle) {
     const auto now = steady_clock::now();

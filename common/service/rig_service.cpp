@@ -6,7 +6,6 @@
 #include <cmath>
 #include <thread>
 
-#include "bridge/component_conversions.h"
 #include "components/simulated_rig.h"
 #include "config/config_node.h"
 #include "dds/reader.h"
@@ -22,6 +21,7 @@
 #include "service/component_configs.h"
 #include "service/service_process.h"
 #include "service/service_roster.h"
+#include "wire/component_conversions.h"
 
 namespace servo::service {
 
@@ -129,7 +129,7 @@ int run_rig_service(int argc, char** argv, const char* program, const char* usag
     bool have_early = false;
     auto exchange = [&](const RigSample& s, unsigned long misses, double latency_us,
                         nanoseconds until) {
-      state = bridge::to_idl(s, rig->drive_status(), static_cast<uint32_t>(misses), latency_us);
+      state = wire::to_idl(s, rig->drive_status(), static_cast<uint32_t>(misses), latency_us);
       state_writer.write(state);
       heartbeat.set_cycle(s.cycle);
       if (have_early && early.cycle() <= s.cycle) {
@@ -190,7 +190,7 @@ int run_rig_service(int argc, char** argv, const char* program, const char* usag
       if (exchange(s, 0, 0.0, began + wait)) {
         if (commands_lost) spdlog::info("{}: DriveCommand back at cycle {}", program, s.cycle);
         commands_lost = false;
-        const components::DriveCommandSample c = bridge::to_sample(command);
+        const components::DriveCommandSample c = wire::to_sample(command);
         rig->end_cycle(&c);
         note_drive(s.cycle);
         // Real time: a handshake cycle lasts a period at least. Faster, the
@@ -225,7 +225,7 @@ int run_rig_service(int argc, char** argv, const char* program, const char* usag
         heartbeat.set_deadline_misses(misses);
         if (exchange(s, misses, latency_us, timing.release + lo.period * 9 / 10)) {
           latency_us = runtime::to_microseconds(runtime::monotonic_now() - timing.release);
-          const components::DriveCommandSample c = bridge::to_sample(command);
+          const components::DriveCommandSample c = wire::to_sample(command);
           rig->end_cycle(&c);
         } else {
           ++misses;

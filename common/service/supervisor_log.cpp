@@ -2,7 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
-#include "bridge/enum_names.h"
+#include "wire/enum_names.h"
 
 namespace servo::service {
 
@@ -19,7 +19,7 @@ const char* SupervisorLog::id_of(int controller) const {
 
 void SupervisorLog::operator_command(const servo::OperatorCommand& op, unsigned long long cycle) {
   const std::string controller = op.controller_id().to_string();
-  spdlog::info("{}: operator {}{}{} at cycle {}", program_, bridge::name_of(op.action()),
+  spdlog::info("{}: operator {}{}{} at cycle {}", program_, wire::name_of(op.action()),
                controller.empty() ? "" : " ", controller, cycle);
 }
 

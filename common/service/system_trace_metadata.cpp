@@ -1,13 +1,13 @@
 #include "service/system_trace_metadata.h"
 
-#include "bridge/experiment_trace.h"
+#include "wire/experiment_trace.h"
 
 namespace servo::service {
 
-bridge::RunMetadata system_run_metadata(const SystemConfig& system,
-                                        const experiment::ExperimentConfig& e,
-                                        const std::string& recorder) {
-  bridge::RunMetadata metadata = bridge::run_metadata(e);
+wire::RunMetadata system_run_metadata(const SystemConfig& system,
+                                      const experiment::ExperimentConfig& e,
+                                      const std::string& recorder) {
+  wire::RunMetadata metadata = wire::run_metadata(e);
   metadata.config_files.push_back({"system", system.file});
   metadata.config_files.push_back({"rig_service", system.rig_config});
   metadata.config_files.push_back({"observer_service", system.observer_config});
@@ -20,8 +20,8 @@ bridge::RunMetadata system_run_metadata(const SystemConfig& system,
   const bool lockstep = system.mode == SystemConfig::Mode::kLockstep;
   metadata.run["mode"] = lockstep ? "lockstep" : "realtime";
   // Lockstep runs in simulated time (what run_metadata(e) says); real time on the wall clock,
-  // each writer saying how it takes the release (bridge::run_keys::kLogTime).
-  if (!lockstep) metadata.run[bridge::run_keys::kTimeBase] = bridge::time_bases::kWallClock;
+  // each writer saying how it takes the release (wire::run_keys::kLogTime).
+  if (!lockstep) metadata.run[wire::run_keys::kTimeBase] = wire::time_bases::kWallClock;
   return metadata;
 }
 

@@ -5,9 +5,9 @@
 
 #include <string>
 
-#include "bridge/trace_session.h"
 #include "experiment/experiment_config.h"
 #include "service/system_config.h"
+#include "wire/trace_session.h"
 
 namespace servo::service {
 
@@ -16,8 +16,8 @@ namespace servo::service {
 // "recorder" = `recorder` (the program writing the trace), "mode", and time_base "wall_clock" in
 // real time ("simulated", as servo-experiment's, in lockstep). A real-time writer says how it
 // takes its log and publish times (run_keys::kLogTime, kPublishTime).
-bridge::RunMetadata system_run_metadata(const SystemConfig& system,
-                                        const experiment::ExperimentConfig& e,
-                                        const std::string& recorder);
+wire::RunMetadata system_run_metadata(const SystemConfig& system,
+                                      const experiment::ExperimentConfig& e,
+                                      const std::string& recorder);
 
 }  // namespace servo::service

@@ -9,7 +9,7 @@
 namespace servo::supervision {
 
 // The drive side's status of one cycle, the one shape for every rig, servo-node's records, the
-// supervisor's inputs and RigState's drive fields (bridge::to_idl / drive_status_of convert).
+// supervisor's inputs and RigState's drive fields (wire::to_idl / drive_status_of convert).
 // Fixed size, no heap: it is copied whole every cycle.
 //
 // Every rig fills the first part (what RigState carries). A rig with a CiA 402 drive behind it

@@ -1,7 +1,7 @@
 // servo-can-bridge: the rig as a CiA 402 drive on a CAN bus. Publishes
 // RigState, takes DriveCommand, and is the system's clock: its release
 // sends SYNC.
-#include "can_bridge_rig.h"
+#include "can_bridge/can_bridge_rig.h"
 #include "service/rig_service.h"
 
 namespace {

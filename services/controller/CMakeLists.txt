@@ -1,2 +1,2 @@
 add_executable(servo-controller main.cpp)
-target_link_libraries(servo-controller PRIVATE servo_service servo_bridge servo_warnings)
+target_link_libraries(servo-controller PRIVATE servo_service servo_wire servo_warnings)

@@ -5,8 +5,6 @@
 #include <chrono>
 #include <limits>
 
-#include "bridge/component_conversions.h"
-#include "bridge/control_conversions.h"
 #include "components/controller_component.h"
 #include "dds/reader.h"
 #include "dds/topics.h"
@@ -22,6 +20,8 @@
 #include "service/component_configs.h"
 #include "service/cycle_wait.h"
 #include "service/service_main.h"
+#include "wire/component_conversions.h"
+#include "wire/control_conversions.h"
 
 namespace {
 
@@ -153,22 +153,22 @@ int run_controller(int argc, char** argv) {
           // The supervisor's word after the previous cycle says who is active now.
           if (k > 0) take_input(status_reader, status, k - 1, "SupervisorStatus", status_lost);
           components::ControllerCycleInputs in;
-          in.rig = bridge::from_idl(state);
-          reference_sample = bridge::to_sample(reference);
+          in.rig = wire::from_idl(state);
+          reference_sample = wire::to_sample(reference);
           in.reference = &reference_sample;
           if (estimate.cycle() != kNoCycle) {
-            estimate_sample = bridge::to_sample(estimate);
+            estimate_sample = wire::to_sample(estimate);
             in.estimate = &estimate_sample;
           }
           if (status.cycle() != kNoCycle) {
-            status_sample = bridge::to_sample(status);
+            status_sample = wire::to_sample(status);
             in.status = &status_sample;
           }
           if (!controller.step(in, output)) continue;
           if (controller.seeded_last_step())
             spdlog::info("{}: drives from cycle {}, seeded with {:.4f} A", name, k,
                          state.measured_current());
-          output_writer.write(bridge::to_idl(output));
+          output_writer.write(wire::to_idl(output));
           process.heartbeat().set_cycle(k);
         }
         return 0;

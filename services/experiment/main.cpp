@@ -15,7 +15,6 @@
 #include <thread>
 #include <vector>
 
-#include "bridge/experiment_trace.h"
 #include "config/config_node.h"
 #include "experiment/closed_loop_run.h"
 #include "experiment/comparisons.h"
@@ -28,6 +27,7 @@
 #include "service/command_line.h"
 #include "service/controller_ids.h"
 #include "sweep.h"
+#include "wire/experiment_trace.h"
 
 namespace {
 
@@ -83,7 +83,7 @@ Options parse(int argc, char** argv) {
       ->excludes("--compare");
   app.add_flag("--no-csv", o.no_csv,
                "writes no DIR/<controller>.csv, only metrics.json (the runs and the scores are "
-               "the same; bench/experiment/experiment_speed.sh times the CSV's cost with it)")
+               "the same; bench/experiment/experiment_speed.py times the CSV's cost with it)")
       ->excludes("--sweep");
   app.add_option("--jobs", o.jobs, "sweep cells run at once (default: the machine's cores)")
       ->type_name("N")
@@ -138,7 +138,7 @@ servo::experiment::Trace run_shown(const servo::experiment::ExperimentConfig& e,
 // run_closed_loop, recording every cycle to `path`.
 servo::experiment::Trace run_traced(const servo::experiment::ExperimentConfig& e,
                                     const servo::CascadeParameters& c, const std::string& path) {
-  servo::bridge::ControllerRunTrace recording(path, e, c);
+  servo::wire::ControllerRunTrace recording(path, e, c);
   servo::experiment::ClosedLoopRun run(e, c);
   servo::experiment::Trace trace;
   trace.reserve(static_cast<size_t>(e.cycles()));
@@ -228,7 +228,7 @@ int main(int argc, char** argv) {
         if (opt.trace.empty()) {
           trace = run_shown(e, c, progress);
         } else {
-          traces.push_back(servo::bridge::controller_trace_path(opt.trace, c.id));
+          traces.push_back(servo::wire::controller_trace_path(opt.trace, c.id));
           trace = run_traced(e, c, traces.back());
         }
         if (!opt.no_csv) write_csv(opt.out + "/" + c.id + ".csv", trace);

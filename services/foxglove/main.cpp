@@ -3,7 +3,7 @@
 //
 // It is one more subscriber on the bus, as servo-recorder is, and takes from DDS exactly as it
 // does (recorder::BusRecorder: the same readers, the same log times, the same wire CDR through a
-// bridge::TraceSession, here on a live::LiveSink instead of a TraceRecorder), so what Foxglove
+// wire::TraceSession, here on a live::LiveSink instead of a TraceRecorder), so what Foxglove
 // shows live is what the trace of the run holds. Its participant uses the tools' profile (UDP on
 // loopback, never another user's shared memory) and, under DDS Security, the "monitor" identity.
 //
@@ -87,7 +87,7 @@ int run(int argc, char** argv) {
   runtime::install_stop_signal_handlers();
   try {
     live::LiveSink sink;
-    bridge::TraceSession session(sink, system.controllers);
+    wire::TraceSession session(sink, system.controllers);
     dds::Participant participant(service::participant_options(system, "monitor", "foxglove"));
     recorder::BusRecorder bus(participant, system.mode, system.controllers, session,
                               "servo-foxglove");

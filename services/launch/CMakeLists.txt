@@ -5,7 +5,7 @@ add_library(servo_launch_core STATIC launch_options.cpp orchestration.cpp report
             run_collector.cpp)
 target_include_directories(servo_launch_core PUBLIC ${SERVO_SOURCE_DIR}/services)
 target_link_libraries(servo_launch_core
-  PUBLIC servo_service servo_bridge nlohmann_json::nlohmann_json
+  PUBLIC servo_service servo_wire nlohmann_json::nlohmann_json
   PRIVATE CLI11::CLI11 servo_warnings)
 
 add_executable(servo-launch main.cpp)

@@ -10,7 +10,6 @@
 #include <memory>
 #include <thread>
 
-#include "bridge/experiment_trace.h"
 #include "dds/participant.h"
 #include "dds/shm_cleanup.h"
 #include "launch/run_collector.h"
@@ -22,6 +21,7 @@
 #include "service/realtime_process.h"
 #include "service/security_config.h"
 #include "service/service_roster.h"
+#include "wire/experiment_trace.h"
 
 namespace servo::launch {
 
@@ -115,7 +115,7 @@ RunResult run_once(const service::SystemConfig& system, const experiment::Experi
   // rig waits for "launch", and launch is ready only once the recorder is: cycle 0 is recorded.
   ChildProcess* recorder = nullptr;
   const std::string trace_path =
-      opt.trace.empty() ? "" : bridge::controller_trace_path(opt.trace, active);
+      opt.trace.empty() ? "" : wire::controller_trace_path(opt.trace, active);
   std::vector<std::string> ready_names = system.service_names();
   if (!trace_path.empty()) {
     children.push_back(std::make_unique<ChildProcess>(

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "bridge/enum_names.h"
+#include "wire/enum_names.h"
 
 namespace servo::launch {
 
@@ -34,7 +34,7 @@ nlohmann::ordered_json status_document(const RunCollector& collector,
   nlohmann::ordered_json doc;
   doc["cycle"] = s.cycle();
   doc["state"] = static_cast<int>(s.state());
-  doc["state_name"] = bridge::name_of(s.state());
+  doc["state_name"] = wire::name_of(s.state());
   doc["active_controller"] = s.active_controller().to_string();
   doc["current_limit_hits"] = s.current_limit_hits();
   doc["speed_limit_hits"] = s.speed_limit_hits();

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "can_bridge_rig.h"
+#include "can_bridge/can_bridge_rig.h"
 #include "config/config_node.h"
 #include "service/rig_service.h"
 

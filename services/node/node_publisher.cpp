@@ -1,7 +1,7 @@
 #include "node_publisher.h"
 
-#include "bridge/component_conversions.h"
 #include "dds/topics.h"
+#include "wire/component_conversions.h"
 
 namespace servo::node {
 
@@ -19,12 +19,12 @@ NodePublisher::NodePublisher(dds::Participant& participant, const service::Syste
 
 void NodePublisher::publish(const components::NodeCycleRecord& r) {
   // Log time in a trace: the sample's own time, as servo-recorder stores it.
-  const std::uint64_t t = bridge::to_nanoseconds(r.rig.time);
-  const RigState state = bridge::to_idl(r.rig, r.drive, r.deadline_misses, r.command_latency_us);
+  const std::uint64_t t = wire::to_nanoseconds(r.rig.time);
+  const RigState state = wire::to_idl(r.rig, r.drive, r.deadline_misses, r.command_latency_us);
   rig_state_.write(state);
-  const Reference reference = bridge::to_idl(r.reference);
+  const Reference reference = wire::to_idl(r.reference);
   reference_.write(reference);
-  const DisturbanceEstimate estimate = bridge::to_idl(r.control.estimate);
+  const DisturbanceEstimate estimate = wire::to_idl(r.control.estimate);
   estimate_.write(estimate);
   if (trace_) {
     trace_->record(state, t);
@@ -33,13 +33,13 @@ void NodePublisher::publish(const components::NodeCycleRecord& r) {
   }
   for (int i = 0; i < r.controller_count; ++i) {
     if (!r.control.output_present[static_cast<std::size_t>(i)]) continue;
-    const ControllerOutput output = bridge::to_idl(r.control.outputs[static_cast<std::size_t>(i)]);
+    const ControllerOutput output = wire::to_idl(r.control.outputs[static_cast<std::size_t>(i)]);
     outputs_[static_cast<std::size_t>(i)]->write(output);
     if (trace_) trace_->record(output, t);
   }
-  const DriveCommand command = bridge::to_idl(r.command);
+  const DriveCommand command = wire::to_idl(r.command);
   command_.write(command);
-  const SupervisorStatus status = bridge::to_idl(r.status);
+  const SupervisorStatus status = wire::to_idl(r.status);
   status_.write(status);
   if (trace_) {
     trace_->record(command, t);

@@ -3,7 +3,6 @@
 #include <string>
 #include <vector>
 
-#include "bridge/trace_session.h"
 #include "components/node_cycle.h"
 #include "dds/participant.h"
 #include "dds/writer.h"
@@ -14,6 +13,7 @@
 #include "idl/RigState.h"
 #include "idl/SupervisorStatus.h"
 #include "service/system_config.h"
+#include "wire/trace_session.h"
 
 namespace servo::node {
 
@@ -27,7 +27,7 @@ class NodePublisher {
   NodePublisher(dds::Participant& participant, const service::SystemConfig& system,
                 const dds::EndpointQos& qos);
 
-  void set_trace(bridge::TraceSession* session) { trace_ = session; }
+  void set_trace(wire::TraceSession* session) { trace_ = session; }
   void publish(const components::NodeCycleRecord& record);
   // Reliable writers: true once every reader acknowledged what was written.
   bool wait_acknowledged(std::chrono::nanoseconds timeout);
@@ -41,7 +41,7 @@ class NodePublisher {
   std::vector<std::unique_ptr<dds::Writer<ControllerOutput>>> outputs_;
   dds::Writer<DriveCommand> command_;
   dds::Writer<SupervisorStatus> status_;
-  bridge::TraceSession* trace_ = nullptr;
+  wire::TraceSession* trace_ = nullptr;
 };
 
 }  // namespace servo::node

@@ -4,7 +4,6 @@
 
 #include <chrono>
 
-#include "bridge/component_conversions.h"
 #include "dds/topics.h"
 #include "runtime/latency_statistics.h"
 #include "runtime/monotonic_clock.h"
@@ -12,6 +11,7 @@
 #include "runtime/realtime.h"
 #include "runtime/stop_signals.h"
 #include "service/bus_qos.h"
+#include "wire/component_conversions.h"
 
 namespace servo::node {
 
@@ -143,7 +143,7 @@ void NodeRun::publish_records() {
     while (operator_reader_.take(op)) {
       log_.operator_command(op, last_cycle);
       OperatorMail mail;
-      mail.action = bridge::from_idl(op.action());
+      mail.action = wire::from_idl(op.action());
       mail.controller = supervision::ControllerId(
           std::string_view(op.controller_id().c_str(), op.controller_id().size()));
       if (!mailbox_.try_push(mail))

@@ -2,11 +2,11 @@
 #include <memory>
 #include <string>
 
-#include "bridge/release_clock.h"
-#include "bridge/trace_session.h"
 #include "experiment/experiment_config.h"
 #include "service/system_config.h"
 #include "trace/trace_recorder.h"
+#include "wire/release_clock.h"
+#include "wire/trace_session.h"
 
 namespace servo::node {
 
@@ -22,7 +22,7 @@ class NodeTrace {
   NodeTrace(const std::string& path, const service::SystemConfig& system,
             const experiment::ExperimentConfig& e);
   ~NodeTrace();
-  bridge::TraceSession& session() { return *session_; }
+  wire::TraceSession& session() { return *session_; }
   // Writes the complete servo.run (the measured duration), finishes the
   // file and gives it its requested name; false with a message.
   bool close(std::string* error);
@@ -37,8 +37,8 @@ class NodeTrace {
  private:
   std::string path_;
   std::unique_ptr<trace::TraceRecorder> recorder_;
-  std::unique_ptr<bridge::TraceSession> session_;
-  std::unique_ptr<bridge::ReleaseClock> clock_;  // real time only
+  std::unique_ptr<wire::TraceSession> session_;
+  std::unique_ptr<wire::ReleaseClock> clock_;  // real time only
   bool closed_ = false;
 };
 

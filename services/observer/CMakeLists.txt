@@ -1,2 +1,2 @@
 add_executable(servo-observer main.cpp)
-target_link_libraries(servo-observer PRIVATE servo_service servo_bridge servo_warnings)
+target_link_libraries(servo-observer PRIVATE servo_service servo_wire servo_warnings)

@@ -2,8 +2,6 @@
 // RigState; publishes DisturbanceEstimate with the compensation -z5/b0.
 #include <spdlog/spdlog.h>
 
-#include "bridge/component_conversions.h"
-#include "bridge/control_conversions.h"
 #include "components/observer_component.h"
 #include "dds/reader.h"
 #include "dds/topics.h"
@@ -15,6 +13,8 @@
 #include "service/bus_qos.h"
 #include "service/component_configs.h"
 #include "service/service_main.h"
+#include "wire/component_conversions.h"
+#include "wire/control_conversions.h"
 
 namespace {
 
@@ -68,7 +68,7 @@ int run_observer(int argc, char** argv) {
           }
           const unsigned long resets = observer.resets();
           const bool gap = have_previous && state.cycle() != previous + 1;
-          const components::EstimateSample estimate = observer.step(bridge::from_idl(state));
+          const components::EstimateSample estimate = observer.step(wire::from_idl(state));
           if (observer.resets() != resets && observer.last_gap() > 0)
             spdlog::warn("{}: {} cycles missing, observer reset", kProgram, observer.last_gap());
           else if (lockstep && gap)
@@ -78,7 +78,7 @@ int run_observer(int argc, char** argv) {
                          state.cycle(), previous);
           previous = state.cycle();
           have_previous = true;
-          estimate_writer.write(bridge::to_idl(estimate));
+          estimate_writer.write(wire::to_idl(estimate));
           process.heartbeat().set_cycle(state.cycle());
         }
         return 0;

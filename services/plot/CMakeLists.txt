@@ -3,7 +3,7 @@
 add_library(servo_plot STATIC trace_data.cpp trace_plots.cpp gnuplot.cpp)
 target_include_directories(servo_plot PUBLIC ${SERVO_SOURCE_DIR}/services)
 target_link_libraries(servo_plot
-  PUBLIC servo_bridge servo_mcap_reader
+  PUBLIC servo_wire servo_mcap_reader
   PRIVATE servo_warnings)
 
 add_executable(servo-plot main.cpp)

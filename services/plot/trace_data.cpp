@@ -6,8 +6,6 @@
 #include <stdexcept>
 #include <string_view>
 
-#include "bridge/topic_names.h"
-#include "bridge/trace_session.h"
 #include "config/config_node.h"
 #include "dds/cdr.h"
 #include "idl/ControllerOutput.h"
@@ -18,12 +16,14 @@
 #include "idl/SupervisorStatus.h"
 #include "trace/mcap_reader.h"
 #include "trace/mcap_writer.h"
+#include "wire/topic_names.h"
+#include "wire/trace_session.h"
 
 namespace servo::plot {
 namespace {
 
 std::optional<double> number_in(const trace::McapReadResult& file, const char* key) {
-  const std::optional<std::string> text = file.metadata_value(bridge::kRunMetadata, key);
+  const std::optional<std::string> text = file.metadata_value(wire::kRunMetadata, key);
   if (!text) return std::nullopt;
   char* end = nullptr;
   const double value = std::strtod(text->c_str(), &end);
@@ -35,8 +35,7 @@ std::optional<double> number_in(const trace::McapReadResult& file, const char* k
 // the text is not there or is not an experiment mapping (servo.config stores "<unreadable>" for a
 // file it could not read).
 std::optional<double> metrics_from_in(const trace::McapReadResult& file) {
-  const std::optional<std::string> text =
-      file.metadata_value(bridge::kConfigMetadata, "experiment");
+  const std::optional<std::string> text = file.metadata_value(wire::kConfigMetadata, "experiment");
   if (!text) return std::nullopt;
   try {
     const config::ConfigNode root =
@@ -55,32 +54,31 @@ class Decoder {
 
   void decode(const trace::McapChannelInfo& channel, const trace::McapMessage& message) {
     const std::string_view topic = channel.topic;
-    if (topic == bridge::topics::kRigState) {
+    if (topic == wire::topics::kRigState) {
       servo::RigState sample;
       if (!decode_as(message, sample)) return;
       data_.rig.push_back({sample.cycle(), sample.time_s(), sample.load_position(),
                            sample.motor_speed(), sample.truth_valid(),
                            sample.true_lumped_disturbance()});
-    } else if (topic == bridge::topics::kReference) {
+    } else if (topic == wire::topics::kReference) {
       servo::Reference sample;
       if (!decode_as(message, sample)) return;
       data_.reference.push_back({sample.cycle(), sample.time_s(), sample.position()});
-    } else if (topic == bridge::topics::kDisturbanceEstimate) {
+    } else if (topic == wire::topics::kDisturbanceEstimate) {
       servo::DisturbanceEstimate sample;
       if (!decode_as(message, sample)) return;
       data_.estimate.push_back({sample.time_s(), sample.z5()});
-    } else if (topic == bridge::topics::kDriveCommand) {
+    } else if (topic == wire::topics::kDriveCommand) {
       servo::DriveCommand sample;
       if (!decode_as(message, sample)) return;
       data_.drive.push_back({sample.time_s(), sample.current_command(), sample.enable()});
-    } else if (topic == bridge::topics::kSupervisorStatus) {
+    } else if (topic == wire::topics::kSupervisorStatus) {
       servo::SupervisorStatus sample;
       if (!decode_as(message, sample)) return;
       const std::string_view active = sample.active_controller().c_str();
       data_.status.push_back({sample.time_s(), static_cast<int>(sample.state()),
                               active.empty() ? -1 : controller_index(active)});
-    } else if (const std::string_view id = bridge::topics::controller_of_output(topic);
-               !id.empty()) {
+    } else if (const std::string_view id = wire::topics::controller_of_output(topic); !id.empty()) {
       servo::ControllerOutput sample;
       if (!decode_as(message, sample)) return;
       controller_index(id);
@@ -109,7 +107,7 @@ class Decoder {
 
 // The type each servo topic must carry; empty for topics servo-plot does not read.
 std::string_view expected_schema(std::string_view topic) {
-  using namespace bridge;
+  using namespace wire;
   if (topic == topics::kRigState) return type_names::kRigState;
   if (topic == topics::kReference) return type_names::kReference;
   if (topic == topics::kDisturbanceEstimate) return type_names::kDisturbanceEstimate;
@@ -147,15 +145,15 @@ TraceData load_trace(const std::string& path) {
   }
   data.truncated = file.truncated;
   if (const auto experiment =
-          file.metadata_value(bridge::kRunMetadata, bridge::run_keys::kExperiment)) {
+          file.metadata_value(wire::kRunMetadata, wire::run_keys::kExperiment)) {
     data.experiment = *experiment;
   }
-  if (const auto controller = file.metadata_value(bridge::kRunMetadata, "controller")) {
+  if (const auto controller = file.metadata_value(wire::kRunMetadata, "controller")) {
     data.run_controller = *controller;
   }
   data.metrics_from_s = metrics_from_in(file);
-  data.speed_limit_rpm = number_in(file, bridge::run_keys::kSpeedLimitRpm);
-  data.current_limit_a = number_in(file, bridge::run_keys::kCurrentLimitA);
+  data.speed_limit_rpm = number_in(file, wire::run_keys::kSpeedLimitRpm);
+  data.current_limit_a = number_in(file, wire::run_keys::kCurrentLimitA);
   return data;
 }
 

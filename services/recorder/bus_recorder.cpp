@@ -52,7 +52,7 @@ std::uint64_t ns_of(const eprosima::fastrtps::rtps::Time_t& t) {
 std::uint64_t own_wall_clock(const eprosima::fastdds::dds::SampleInfo& info) {
   if (const std::uint64_t source = ns_of(info.source_timestamp)) return source;
   if (const std::uint64_t received = ns_of(info.reception_timestamp)) return received;
-  return bridge::wall_clock_now_ns();
+  return wire::wall_clock_now_ns();
 }
 
 // A cycle's release kept as long as the readers' history: a cycle's other topics arrive within it.
@@ -61,7 +61,7 @@ constexpr std::size_t kReleases = 1024;
 }  // namespace
 
 BusRecorder::BusRecorder(dds::Participant& participant, service::SystemConfig::Mode mode,
-                         const std::vector<std::string>& controllers, bridge::TraceSession& session,
+                         const std::vector<std::string>& controllers, wire::TraceSession& session,
                          std::string log_name)
     : session_(session),
       log_name_(std::move(log_name)),
@@ -101,8 +101,8 @@ bool BusRecorder::take(Topic<T>& topic) {
   return false;
 }
 
-bridge::Stamp BusRecorder::release_stamp(unsigned long long cycle, double time_s,
-                                         std::uint64_t own_ns) const {
+wire::Stamp BusRecorder::release_stamp(unsigned long long cycle, double time_s,
+                                       std::uint64_t own_ns) const {
   if (!latest_.known) return {own_ns, own_ns};
   // A cycle past the latest RigState is a previous run's (a restarted rig counts from 0 again).
   const Release& exact = releases_[cycle % releases_.size()];
@@ -112,7 +112,7 @@ bridge::Stamp BusRecorder::release_stamp(unsigned long long cycle, double time_s
 }
 
 template <class T>
-void BusRecorder::record(Topic<T>& topic, const T& sample, bridge::Stamp stamp) {
+void BusRecorder::record(Topic<T>& topic, const T& sample, wire::Stamp stamp) {
   ++counters_.received;
   ++topic.samples;
   const auto cycle = static_cast<long long>(cycle_of(sample));
@@ -146,17 +146,17 @@ std::size_t BusRecorder::drain_topic(Topic<T>& topic) {
     if constexpr (std::is_same_v<T, OperatorCommand>) {
       if (wall_clock_) {
         const std::uint64_t own = own_wall_clock(topic.info);
-        record(topic, topic.sample, bridge::Stamp{own, own});
+        record(topic, topic.sample, wire::Stamp{own, own});
       } else {
-        record(topic, topic.sample, bridge::Stamp{now_ns_, now_ns_});
+        record(topic, topic.sample, wire::Stamp{now_ns_, now_ns_});
       }
     } else if (wall_clock_) {
       record(
           topic, topic.sample,
           release_stamp(topic.sample.cycle(), topic.sample.time_s(), own_wall_clock(topic.info)));
     } else {
-      const std::uint64_t t = bridge::to_nanoseconds(topic.sample.time_s());
-      record(topic, topic.sample, bridge::Stamp{t, t});
+      const std::uint64_t t = wire::to_nanoseconds(topic.sample.time_s());
+      record(topic, topic.sample, wire::Stamp{t, t});
     }
   }
   return taken;
@@ -168,14 +168,14 @@ std::size_t BusRecorder::drain() {
   while (take(*rig_)) {
     ++taken;
     const RigState& state = rig_->sample;
-    now_ns_ = bridge::to_nanoseconds(state.time_s());
+    now_ns_ = wire::to_nanoseconds(state.time_s());
     if (wall_clock_) {
       const std::uint64_t release = own_wall_clock(rig_->info);
       latest_ = Release{state.cycle(), state.time_s(), release, true};
       releases_[state.cycle() % releases_.size()] = latest_;
-      record(*rig_, state, bridge::Stamp{release, release});
+      record(*rig_, state, wire::Stamp{release, release});
     } else {
-      record(*rig_, state, bridge::Stamp{now_ns_, now_ns_});
+      record(*rig_, state, wire::Stamp{now_ns_, now_ns_});
     }
   }
   taken += drain_topic(*estimate_);

@@ -1,5 +1,5 @@
 // The DDS side of servo-recorder: one reader a servo topic, every received sample handed to a
-// bridge::TraceSession (its wire CDR) with its log and publish time:
+// wire::TraceSession (its wire CDR) with its log and publish time:
 //   lockstep   log = publish = the sample's own time_s (simulated time, from 0); OperatorCommand,
 //              which has none, the time_s of the latest RigState;
 //   real time  log = the wall clock at the release of the sample's cycle: the source timestamp
@@ -30,7 +30,6 @@
 #include <string>
 #include <vector>
 
-#include "bridge/trace_session.h"
 #include "dds/participant.h"
 #include "dds/reader.h"
 #include "idl/ControllerOutput.h"
@@ -41,6 +40,7 @@
 #include "idl/RigState.h"
 #include "idl/SupervisorStatus.h"
 #include "service/system_config.h"
+#include "wire/trace_session.h"
 
 namespace servo::recorder {
 
@@ -64,7 +64,7 @@ class BusRecorder {
   // Creates the readers (throws dds::DdsError). `session` must have a channel for every id.
   // `log_name` begins the warnings it logs (gaps, a late start).
   BusRecorder(dds::Participant& participant, service::SystemConfig::Mode mode,
-              const std::vector<std::string>& controllers, bridge::TraceSession& session,
+              const std::vector<std::string>& controllers, wire::TraceSession& session,
               std::string log_name = "servo-recorder");
   ~BusRecorder();
   BusRecorder(const BusRecorder&) = delete;
@@ -91,14 +91,14 @@ class BusRecorder {
   template <class T>
   std::size_t drain_topic(Topic<T>& topic);
   template <class T>
-  void record(Topic<T>& topic, const T& sample, bridge::Stamp stamp);
+  void record(Topic<T>& topic, const T& sample, wire::Stamp stamp);
   // Takes the oldest unread sample into topic.sample with its SampleInfo.
   template <class T>
   static bool take(Topic<T>& topic);
   // Real time: the stamp of a sample of `cycle` at `time_s`, its own wall clock `own_ns`.
-  bridge::Stamp release_stamp(unsigned long long cycle, double time_s, std::uint64_t own_ns) const;
+  wire::Stamp release_stamp(unsigned long long cycle, double time_s, std::uint64_t own_ns) const;
 
-  bridge::TraceSession& session_;
+  wire::TraceSession& session_;
   std::string log_name_;
   std::unique_ptr<Topic<RigState>> rig_;
   std::unique_ptr<Topic<DisturbanceEstimate>> estimate_;

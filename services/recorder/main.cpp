@@ -6,7 +6,7 @@
 // disk I/O, compression or a full queue. They publish as they always do; the recorder is one more
 // subscriber, at its own (non-real-time) pace, with deep keep-last readers.
 //
-// Each received sample is stored as its wire CDR through bridge::TraceSession. Lockstep: log and
+// Each received sample is stored as its wire CDR through wire::TraceSession. Lockstep: log and
 // publish time are the sample's own time_s (simulated time; OperatorCommand has none and takes
 // the time of the latest RigState). Real time: log time is the wall clock at the release of the
 // sample's cycle, the DDS source timestamp of that cycle's RigState, and publish time the
@@ -34,8 +34,6 @@
 #include <thread>
 #include <vector>
 
-#include "bridge/trace_file.h"
-#include "bridge/trace_session.h"
 #include "dds/participant.h"
 #include "experiment/experiment_config.h"
 #include "recorder/bus_recorder.h"
@@ -49,6 +47,8 @@
 #include "service/system_config.h"
 #include "service/system_trace_metadata.h"
 #include "trace/trace_recorder.h"
+#include "wire/trace_file.h"
+#include "wire/trace_session.h"
 
 namespace servo::recorder {
 namespace {
@@ -100,24 +100,24 @@ Options parse(int argc, char** argv) {
 
 // The shared servo trace file, with this command line's chunk size and rotation.
 trace::TraceRecorderOptions recorder_options(const Options& o) {
-  trace::TraceRecorderOptions options = bridge::trace_file_options(o.out);
+  trace::TraceRecorderOptions options = wire::trace_file_options(o.out);
   if (o.chunk_kb > 0.0)
     options.writer.chunk_size =
         std::max<std::size_t>(1024, static_cast<std::size_t>(o.chunk_kb * 1024));
   options.max_file_bytes = static_cast<std::uint64_t>(o.max_file_mb * 1024.0 * 1024.0);
-  options.max_file_duration_ns = bridge::to_nanoseconds(o.max_file_s);
+  options.max_file_duration_ns = wire::to_nanoseconds(o.max_file_s);
   return options;
 }
 
 // The system's run metadata, and how this recording rotates.
-bridge::RunMetadata metadata_for(const service::SystemConfig& system,
-                                 const experiment::ExperimentConfig& e, const Options& o) {
-  bridge::RunMetadata metadata = service::system_run_metadata(system, e, "servo-recorder");
+wire::RunMetadata metadata_for(const service::SystemConfig& system,
+                               const experiment::ExperimentConfig& e, const Options& o) {
+  wire::RunMetadata metadata = service::system_run_metadata(system, e, "servo-recorder");
   if (system.mode != service::SystemConfig::Mode::kLockstep) {
-    metadata.run[bridge::run_keys::kLogTime] =
+    metadata.run[wire::run_keys::kLogTime] =
         "the wall clock at the cycle's release: the DDS source timestamp of the cycle's RigState "
         "(the rig's CLOCK_REALTIME as it wrote it), the same for every topic of the cycle";
-    metadata.run[bridge::run_keys::kPublishTime] = "the sample's own DDS source timestamp";
+    metadata.run[wire::run_keys::kPublishTime] = "the sample's own DDS source timestamp";
   }
   metadata.run["max_file_mb"] = std::to_string(o.max_file_mb);
   metadata.run["max_file_s"] = std::to_string(o.max_file_s);
@@ -177,7 +177,7 @@ int run(int argc, char** argv) {
   trace::TraceCounters written;
   BusCounters bus_counters;
   try {
-    bridge::TraceSession session(recorder, controllers);
+    wire::TraceSession session(recorder, controllers);
     session.add_run_metadata(metadata_for(system, e, opt));
     if (!recorder.start()) {
       spdlog::error("servo-recorder: cannot record to {}: {}", opt.out, recorder.error());
@@ -265,7 +265,7 @@ int run(int argc, char** argv) {
     return 1;
   }
   try {
-    files = bridge::rename_first_file(recorder.files(), opt.out);
+    files = wire::rename_first_file(recorder.files(), opt.out);
   } catch (const std::exception& ex) {
     spdlog::error("servo-recorder: {}", ex.what());
     return 1;

@@ -13,7 +13,6 @@
 #include <optional>
 #include <string>
 
-#include "bridge/enum_names.h"
 #include "dds/participant.h"
 #include "dds/reader.h"
 #include "dds/topics.h"
@@ -25,6 +24,7 @@
 #include "service/system_config.h"
 #include "servoctl/operator_rules.h"
 #include "servoctl/text_format.h"
+#include "wire/enum_names.h"
 
 namespace servo::servoctl {
 
@@ -335,7 +335,7 @@ int command_operator(Session& s) {
                   sent, seconds_text(confirm_wait), explain_silence(s, heartbeats));
     return 1;
   }
-  std::string still = "the supervisor is still " + std::string(bridge::name_of(status.state())) +
+  std::string still = "the supervisor is still " + std::string(wire::name_of(status.state())) +
                       " at cycle " + std::to_string(status.cycle()) + ", controller " +
                       status.active_controller().to_string() + " active";
   if (status.state() == SUPERVISOR_FAULT && !status.fault_reason().to_string().empty())

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "bridge/enum_names.h"
 #include "servoctl/text_format.h"
+#include "wire/enum_names.h"
 
 namespace servo::servoctl {
 
@@ -61,7 +61,7 @@ OperatorGoal goal_of(Command command, const std::string& controller_id, bool coa
 Precheck precheck(const OperatorGoal& goal, const SupervisorStatus& status,
                   const std::vector<std::string>& controllers) {
   const SupervisorState state = status.state();
-  const std::string now = bridge::name_of(state);
+  const std::string now = wire::name_of(state);
   auto refused = [](std::string why) { return Precheck{Verdict::kRefused, std::move(why)}; };
   auto done = [](std::string why) { return Precheck{Verdict::kAlreadyDone, std::move(why)}; };
   if (goal.switch_controller) {
@@ -117,7 +117,7 @@ bool effect_seen(const OperatorGoal& goal, const SupervisorStatus& status) {
 
 std::string describe_effect(const OperatorGoal& goal) {
   if (goal.switch_controller) return "controller " + goal.controller_id + " active";
-  return bridge::name_of(goal.target_state);
+  return wire::name_of(goal.target_state);
 }
 
 }  // namespace servo::servoctl

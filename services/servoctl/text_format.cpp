@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <system_error>
 
-#include "bridge/enum_names.h"
+#include "wire/enum_names.h"
 
 namespace servo::servoctl {
 
@@ -109,7 +109,7 @@ std::string to_line(const DriveCommand& s) {
       .d("time_s", s.time_s())
       .d("current_command", s.current_command())
       .b("enable", s.enable())
-      .e("mode", bridge::idl_name_of(s.mode()))
+      .e("mode", wire::idl_name_of(s.mode()))
       .str();
 }
 
@@ -140,7 +140,7 @@ std::string to_line(const SupervisorStatus& s) {
   return Line()
       .u("cycle", s.cycle())
       .d("time_s", s.time_s())
-      .e("state", bridge::idl_name_of(s.state()))
+      .e("state", wire::idl_name_of(s.state()))
       .s("active_controller", view(s.active_controller()))
       .u("current_limit_hits", s.current_limit_hits())
       .u("speed_limit_hits", s.speed_limit_hits())
@@ -159,7 +159,7 @@ std::string to_line(const SupervisorStatus& s) {
 std::string to_line(const OperatorCommand& s) {
   return Line()
       .u("sequence", s.sequence())
-      .e("action", bridge::idl_name_of(s.action()))
+      .e("action", wire::idl_name_of(s.action()))
       .s("controller_id", view(s.controller_id()))
       .str();
 }
@@ -203,7 +203,7 @@ std::string status_block(const SupervisorStatus& s) {
   std::snprintf(buf, sizeof buf, "supervisor status at cycle %llu (t = %.3f s)\n",
                 static_cast<unsigned long long>(s.cycle()), s.time_s());
   out += buf;
-  row("state", bridge::name_of(s.state()));
+  row("state", wire::name_of(s.state()));
   row("active controller", s.active_controller().size() ? s.active_controller().to_string() : "-");
   row("limit hits",
       "current " + counts(s.current_limit_hits()) + ", speed " + counts(s.speed_limit_hits()));

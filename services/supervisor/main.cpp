@@ -7,7 +7,6 @@
 #include <limits>
 #include <memory>
 
-#include "bridge/component_conversions.h"
 #include "components/supervisor_component.h"
 #include "components/supervisor_cycle_inputs.h"
 #include "components/supervisor_cycle_sequence.h"
@@ -29,6 +28,7 @@
 #include "service/output_wait.h"
 #include "service/service_main.h"
 #include "service/supervisor_log.h"
+#include "wire/component_conversions.h"
 
 namespace {
 
@@ -67,7 +67,7 @@ servo::components::RigReport report_of(const servo::RigState& state) {
   r.load_position = state.load_position();
   r.deadline_misses = state.deadline_misses();
   r.command_latency_us = state.command_latency_us();
-  r.drive = servo::bridge::drive_status_of(state);
+  r.drive = servo::wire::drive_status_of(state);
   return r;
 }
 
@@ -148,7 +148,7 @@ int run_supervisor(int argc, char** argv) {
         // (then no controller is waited for: nothing new is coming for k).
         auto step_cycle = [&](unsigned long long cycle, bool rig_present) {
           if (rig_present && supervisor.reference_due(cycle, reference))
-            reference_writer.write(bridge::to_idl(reference));
+            reference_writer.write(wire::to_idl(reference));
           components::SupervisorSamples held;
           held.cycle = cycle;
           // Every controller's output for this cycle, until the deadline.
@@ -210,17 +210,17 @@ int run_supervisor(int argc, char** argv) {
           const components::RigReport rig = report_of(state);
           if (rig_present) held.rig = &rig;
           if (operator_reader.take(op)) {
-            held.request.action = bridge::from_idl(op.action());
+            held.request.action = wire::from_idl(op.action());
             op_controller = op.controller_id().to_string();
             held.request.controller_id = op_controller;
             log.operator_command(op, cycle);
           }
           supervisor.step(components::supervisor_cycle_inputs(held), out);
           sequence.stepped(cycle);
-          command_writer.write(bridge::to_idl(out.command));
-          reference_writer.write(bridge::to_idl(out.next_reference));
+          command_writer.write(wire::to_idl(out.command));
+          reference_writer.write(wire::to_idl(out.next_reference));
           log.decision(out.events, out.status.snapshot, cycle);
-          status_writer.write(bridge::to_idl(out.status));
+          status_writer.write(wire::to_idl(out.status));
           process.heartbeat().set_cycle(cycle);
         };
 

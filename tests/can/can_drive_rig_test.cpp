@@ -207,7 +207,7 @@ TEST(CanDriveRig, EmcyOvercurrentFaultsNamingTheCodeAndResetsOnlyOnEnable) {
   EXPECT_EQ(st.error_code, 0x2310);
   EXPECT_NE(st.reason_text().find("0x2310"), std::string::npos) << st.reason;
   EXPECT_EQ(rig->cia402_state(), canopen::cia402::State::kFault);
-  // What reaches the supervisor (through RigState, bridge::to_idl): the fault, its code and its
+  // What reaches the supervisor (through RigState, wire::to_idl): the fault, its code and its
   // whole cause, not cut to the sample's storage (RigState.drive_fault_reason was 64 characters).
   EXPECT_NE(st.reason_text().find("(continuous over current (device output side)), error register"),
             std::string::npos)

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "can_bridge_rig.h"
+#include "can_bridge/can_bridge_rig.h"
 #include "components/node_cycle.h"
 #include "components/simulated_rig.h"
 #include "experiment/closed_loop_run.h"

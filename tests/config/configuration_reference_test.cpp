@@ -14,7 +14,7 @@
 #include <set>
 #include <string>
 
-#include "can_bridge_rig.h"
+#include "can_bridge/can_bridge_rig.h"
 #include "config/config_node.h"
 #include "experiment/experiment_config.h"
 #include "service/component_configs.h"

@@ -9,11 +9,11 @@
 #include <utility>
 #include <vector>
 
-#include "bridge/enum_names.h"
 #include "experiment/scores.h"
 #include "launch/launch_options.h"
 #include "launch/orchestration.h"
 #include "launch/reporting.h"
+#include "wire/enum_names.h"
 
 namespace servo::launch {
 namespace {
@@ -164,24 +164,24 @@ TEST(Metrics, ARunThatSwitchedSaysWhoDroveIt) {
 }
 
 TEST(EnumNames, EveryEnumeratorHasBothNamesAndParsesBack) {
-  for (const auto& e : bridge::kSupervisorStateNames) {
+  for (const auto& e : wire::kSupervisorStateNames) {
     SupervisorState parsed = SUPERVISOR_IDLE;
-    EXPECT_TRUE(bridge::parse_name(e.name, parsed));
+    EXPECT_TRUE(wire::parse_name(e.name, parsed));
     EXPECT_EQ(parsed, e.value);
-    EXPECT_TRUE(bridge::parse_name(e.idl_name, parsed));
+    EXPECT_TRUE(wire::parse_name(e.idl_name, parsed));
     EXPECT_EQ(parsed, e.value);
-    EXPECT_EQ(std::string(bridge::idl_name_of(e.value)), std::string("SUPERVISOR_") + e.name);
+    EXPECT_EQ(std::string(wire::idl_name_of(e.value)), std::string("SUPERVISOR_") + e.name);
   }
-  EXPECT_STREQ(bridge::name_of(SUPERVISOR_FAULT), "FAULT");
-  EXPECT_STREQ(bridge::name_of(supervision::SupervisorState::kArmed), "ARMED");
-  EXPECT_STREQ(bridge::idl_name_of(DRIVE_CURRENT), "DRIVE_CURRENT");
-  EXPECT_STREQ(bridge::idl_name_of(OPERATOR_SWITCH_CONTROLLER), "OPERATOR_SWITCH_CONTROLLER");
-  EXPECT_STREQ(bridge::name_of(static_cast<DriveMode>(99)), "UNKNOWN");
+  EXPECT_STREQ(wire::name_of(SUPERVISOR_FAULT), "FAULT");
+  EXPECT_STREQ(wire::name_of(supervision::SupervisorState::kArmed), "ARMED");
+  EXPECT_STREQ(wire::idl_name_of(DRIVE_CURRENT), "DRIVE_CURRENT");
+  EXPECT_STREQ(wire::idl_name_of(OPERATOR_SWITCH_CONTROLLER), "OPERATOR_SWITCH_CONTROLLER");
+  EXPECT_STREQ(wire::name_of(static_cast<DriveMode>(99)), "UNKNOWN");
   OperatorAction a = OPERATOR_ARM;
-  EXPECT_FALSE(bridge::parse_name("FLY", a));
+  EXPECT_FALSE(wire::parse_name("FLY", a));
   EXPECT_EQ(a, OPERATOR_ARM);
-  EXPECT_EQ(std::size(bridge::kOperatorActionNames), 7u);
-  EXPECT_EQ(std::size(bridge::kDriveModeNames), 2u);
+  EXPECT_EQ(std::size(wire::kOperatorActionNames), 7u);
+  EXPECT_EQ(std::size(wire::kDriveModeNames), 2u);
 }
 
 }  // namespace

@@ -6,11 +6,11 @@
 
 #include <vector>
 
-#include "bridge/trace_session.h"
 #include "dds/cdr.h"
 #include "idl/RigState.h"
 #include "idl/SupervisorStatus.h"
 #include "idl/schema_text.h"
+#include "wire/trace_session.h"
 
 namespace servo::live {
 namespace {
@@ -32,7 +32,7 @@ class Collector : public SampleListener {
 
 TEST(LiveSink, TakesEveryChannelOfATraceSessionWithItsIdlText) {
   LiveSink sink;
-  bridge::TraceSession session(sink, {"pid", "dsc"});
+  wire::TraceSession session(sink, {"pid", "dsc"});
   std::vector<std::string> topics;
   for (const LiveChannel& c : sink.channels()) {
     topics.push_back(c.topic);
@@ -51,16 +51,16 @@ TEST(LiveSink, TakesEveryChannelOfATraceSessionWithItsIdlText) {
 TEST(LiveSink, PassesTheRecordersCdrBytesAndLogTime) {
   LiveSink sink;
   Collector collector;
-  bridge::TraceSession session(sink, {"pid"});
+  wire::TraceSession session(sink, {"pid"});
   sink.set_listener(&collector);
   RigState state;
   state.cycle(12);
   state.time_s(0.012);
   state.load_position(0.5);
-  ASSERT_TRUE(session.record(state, bridge::Stamp{12'000'000, 12'000'000}));
+  ASSERT_TRUE(session.record(state, wire::Stamp{12'000'000, 12'000'000}));
   SupervisorStatus status;
   status.cycle(12);
-  ASSERT_TRUE(session.record(status, bridge::Stamp{12'000'000, 12'000'000}));
+  ASSERT_TRUE(session.record(status, wire::Stamp{12'000'000, 12'000'000}));
   ASSERT_EQ(collector.received.size(), 2u);
   EXPECT_EQ(collector.received[0].topic, "servo/rig/state");
   EXPECT_EQ(collector.received[0].log_time_ns, 12'000'000u);
@@ -75,7 +75,7 @@ TEST(LiveSink, PassesTheRecordersCdrBytesAndLogTime) {
 TEST(LiveSink, BytesDoNotDependOnTheMessageEncodedBefore) {
   LiveSink sink;
   Collector collector;
-  bridge::TraceSession session(sink, {"pid"});
+  wire::TraceSession session(sink, {"pid"});
   sink.set_listener(&collector);
   SupervisorStatus status;
   status.cycle(0xFFFFFFFFFFFFFFFFull);
@@ -83,11 +83,11 @@ TEST(LiveSink, BytesDoNotDependOnTheMessageEncodedBefore) {
   // Body bytes 56..63: where RigState has its padding after truth_valid.
   status.current_limit_hits(0xFFFFFFFFu);
   status.speed_limit_hits(0xFFFFFFFFu);
-  ASSERT_TRUE(session.record(status, bridge::Stamp{1, 1}));
+  ASSERT_TRUE(session.record(status, wire::Stamp{1, 1}));
   RigState state;
   state.cycle(3);
   state.truth_valid(true);
-  ASSERT_TRUE(session.record(state, bridge::Stamp{2, 2}));
+  ASSERT_TRUE(session.record(state, wire::Stamp{2, 2}));
   ASSERT_EQ(collector.received.size(), 2u);
   EXPECT_EQ(collector.received[1].bytes, dds::CdrCodec<RigState>::to_bytes(state));
 }

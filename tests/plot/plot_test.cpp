@@ -18,21 +18,21 @@
 #include <utility>
 #include <vector>
 
-#include "bridge/control_conversions.h"
-#include "bridge/experiment_trace.h"
-#include "bridge/trace_session.h"
-#include "bridge_test_support.h"
 #include "control/units.h"
 #include "experiment/closed_loop_run.h"
 #include "experiment/experiment_config.h"
 #include "experiment/scores.h"
 #include "plot/trace_data.h"
 #include "plot/trace_plots.h"
+#include "wire/control_conversions.h"
+#include "wire/experiment_trace.h"
+#include "wire/trace_session.h"
+#include "wire_test_support.h"
 
 namespace servo::plot {
 namespace {
 
-using bridge::testing::TempDir;
+using wire::testing::TempDir;
 
 experiment::ExperimentConfig sine_experiment(double duration) {
   experiment::ExperimentConfig e =
@@ -56,8 +56,8 @@ std::string sine_trace(const TempDir& dir, const std::string& controller = "dsft
                        double duration = 0.3, experiment::Score* scores = nullptr) {
   const experiment::ExperimentConfig e = sine_experiment(duration);
   const CascadeParameters& c = controller_of(e, controller);
-  const std::string path = bridge::controller_trace_path(dir.file("sine.mcap"), c.id);
-  bridge::ControllerRunTrace recording(path, e, c);
+  const std::string path = wire::controller_trace_path(dir.file("sine.mcap"), c.id);
+  wire::ControllerRunTrace recording(path, e, c);
   experiment::ClosedLoopRun run(e, c);
   experiment::Trace rows;
   while (!run.done()) {
@@ -83,8 +83,8 @@ std::string launch_trace(const TempDir& dir, const std::string& driver = "dsc",
   options.output_stem = dir.file("run_" + driver);
   options.threading = trace::WriterThreading::kCallerDriven;
   trace::TraceRecorder recorder(options);
-  bridge::TraceSession session(recorder, ids);
-  bridge::RunMetadata metadata = bridge::run_metadata(e);
+  wire::TraceSession session(recorder, ids);
+  wire::RunMetadata metadata = wire::run_metadata(e);
   metadata.run["recorder"] = "servo-recorder";
   session.add_run_metadata(metadata);
   EXPECT_TRUE(recorder.start()) << recorder.error();
@@ -94,23 +94,22 @@ std::string launch_trace(const TempDir& dir, const std::string& driver = "dsc",
     const experiment::CycleSamples& cycle = run.last_cycle();
     const std::uint64_t k = cycle.rig.cycle;
     const double t = cycle.rig.time;
-    const std::uint64_t log_time = bridge::to_nanoseconds(t);
+    const std::uint64_t log_time = wire::to_nanoseconds(t);
     const bool armed = k < 50;
-    session.record(bridge::to_idl(cycle.rig), log_time);
-    session.record(bridge::to_idl(k, t, cycle.estimate, cycle.compensation_current), log_time);
-    session.record(bridge::to_idl(k, t, cycle.reference), log_time);
+    session.record(wire::to_idl(cycle.rig), log_time);
+    session.record(wire::to_idl(k, t, cycle.estimate, cycle.compensation_current), log_time);
+    session.record(wire::to_idl(k, t, cycle.reference), log_time);
     for (const std::string& id : ids) {
       ControlOutputs outputs = cycle.controller;
       if (id == "pid" && id != driver) outputs.current_command = 13.0;
-      session.record(bridge::to_idl(k, t, id, outputs), log_time);
+      session.record(wire::to_idl(k, t, id, outputs), log_time);
     }
-    session.record(bridge::to_idl(k, t, armed ? 0.0 : cycle.drive_current, !armed), log_time);
+    session.record(wire::to_idl(k, t, armed ? 0.0 : cycle.drive_current, !armed), log_time);
     if (with_status && !(silent_supervisor && k >= 150 && k < 250)) {
       const std::string& active = !fallback.empty() && k >= 150 ? fallback : driver;
-      session.record(
-          bridge::to_idl(k, t, armed ? servo::SUPERVISOR_ARMED : servo::SUPERVISOR_RUNNING, active,
-                         run.limiter().counters()),
-          log_time);
+      session.record(wire::to_idl(k, t, armed ? servo::SUPERVISOR_ARMED : servo::SUPERVISOR_RUNNING,
+                                  active, run.limiter().counters()),
+                     log_time);
     }
     recorder.pump();
   }
@@ -448,7 +447,7 @@ TEST(WritePlots, ATraceWithoutMessagesStillGivesSixPngs) {
   std::string path;
   {
     trace::TraceRecorder recorder(options);
-    bridge::TraceSession session(recorder, {"pid"});
+    wire::TraceSession session(recorder, {"pid"});
     ASSERT_TRUE(recorder.start());
     ASSERT_TRUE(recorder.close());
     path = recorder.files().front();

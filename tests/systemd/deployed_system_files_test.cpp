@@ -7,7 +7,7 @@
 #include <string>
 
 #include "../support/temp_dir.h"
-#include "can_bridge_rig.h"
+#include "can_bridge/can_bridge_rig.h"
 #include "canopen/drive_file.h"
 #include "config/config_node.h"
 #include "service/system_config.h"

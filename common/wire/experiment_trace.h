@@ -9,15 +9,15 @@
 #include <string>
 #include <string_view>
 
-#include "bridge/trace_session.h"
 #include "control/cascade_controller.h"
 #include "control/drive_limiter.h"
 #include "control/rig_model.h"
 #include "experiment/closed_loop_run.h"
 #include "experiment/experiment_config.h"
 #include "trace/trace_recorder.h"
+#include "wire/trace_session.h"
 
-namespace servo::bridge {
+namespace servo::wire {
 
 // The file of one controller's run: "_<id>" inserted before a ".mcap" suffix
 // ("out/sine.mcap" -> "out/sine_dsftsc_feso.mcap"), or "_<id>.mcap" appended to any other name.
@@ -63,4 +63,4 @@ class ControllerRunTrace {
   std::string error_;
 };
 
-}  // namespace servo::bridge
+}  // namespace servo::wire

@@ -5,15 +5,15 @@
 #include <string>
 #include <vector>
 
-#include "bridge/component_conversions.h"
-#include "bridge/control_conversions.h"
-#include "bridge/experiment_trace.h"
-#include "bridge/topic_names.h"
-#include "bridge/trace_session.h"
 #include "dds/cdr.h"
 #include "idl/pubsub_traits.h"
+#include "wire/component_conversions.h"
+#include "wire/control_conversions.h"
+#include "wire/experiment_trace.h"
+#include "wire/topic_names.h"
+#include "wire/trace_session.h"
 
-namespace servo::bridge {
+namespace servo::wire {
 namespace {
 
 using dds::CdrCodec;
@@ -273,4 +273,4 @@ TEST(TracePaths, ControllerIdGoesBeforeTheSuffix) {
 }
 
 }  // namespace
-}  // namespace servo::bridge
+}  // namespace servo::wire

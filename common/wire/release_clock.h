@@ -5,9 +5,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "bridge/trace_session.h"
+#include "wire/trace_session.h"
 
-namespace servo::bridge {
+namespace servo::wire {
 
 // The wall clock at each cycle's release, for a thread behind the real-time loop (servo-node's
 // publisher) that has the sample's time but not the release: cycle k's sample time is k periods,
@@ -42,4 +42,4 @@ class ReleaseClock : public SampleClock {
   bool any_ = false;
 };
 
-}  // namespace servo::bridge
+}  // namespace servo::wire

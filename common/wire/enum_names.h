@@ -9,7 +9,7 @@
 #include "idl/SupervisorStatus.h"
 #include "supervision/supervisor_state.h"
 
-namespace servo::bridge {
+namespace servo::wire {
 
 // One enumerator: its short name ("RUNNING") and its IDL name ("SUPERVISOR_RUNNING").
 template <typename Enum>
@@ -94,4 +94,4 @@ inline constexpr const char* idl_name_of(supervision::SupervisorState state) {
   return idl_name_of(static_cast<SupervisorState>(state));
 }
 
-}  // namespace servo::bridge
+}  // namespace servo::wire

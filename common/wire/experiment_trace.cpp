@@ -1,18 +1,18 @@
-#include "bridge/experiment_trace.h"
+#include "wire/experiment_trace.h"
 
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
 #include <system_error>
 
-#include "bridge/control_conversions.h"
 #include "control/units.h"
+#include "wire/control_conversions.h"
 
 #ifndef SERVO_VERSION
 #define SERVO_VERSION "0.0.0"
 #endif
 
-namespace servo::bridge {
+namespace servo::wire {
 namespace {
 
 constexpr char kMcapSuffix[] = ".mcap";
@@ -154,4 +154,4 @@ bool ControllerRunTrace::close() {
   return true;
 }
 
-}  // namespace servo::bridge
+}  // namespace servo::wire

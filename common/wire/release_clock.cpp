@@ -1,6 +1,6 @@
-#include "bridge/release_clock.h"
+#include "wire/release_clock.h"
 
-namespace servo::bridge {
+namespace servo::wire {
 
 ReleaseClock::ReleaseClock(std::size_t window)
     : queue_(window > 0 ? window : 1), window_(window > 0 ? window : 1) {}
@@ -32,4 +32,4 @@ Stamp ReleaseClock::stamp_at(std::uint64_t sample_time_ns, std::uint64_t wall_no
   return {log > 0 ? static_cast<std::uint64_t>(log) : 0, wall_now_ns};
 }
 
-}  // namespace servo::bridge
+}  // namespace servo::wire

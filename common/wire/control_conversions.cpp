@@ -1,6 +1,6 @@
-#include "bridge/control_conversions.h"
+#include "wire/control_conversions.h"
 
-namespace servo::bridge {
+namespace servo::wire {
 
 servo::RigState to_idl(const RigSample& sample, std::uint32_t rejected_commands) {
   servo::RigState message;
@@ -156,4 +156,4 @@ DriveRequest from_idl(const servo::DriveCommand& message) {
   return request;
 }
 
-}  // namespace servo::bridge
+}  // namespace servo::wire

@@ -3,13 +3,13 @@
 // calls that store each sample as its wire CDR.
 //
 //   trace::TraceRecorder recorder(options);
-//   bridge::TraceSession session(recorder, {"dsftsc_feso"});   // before recorder.start()
+//   wire::TraceSession session(recorder, {"dsftsc_feso"});   // before recorder.start()
 //   session.add_run_metadata(metadata);
 //   recorder.start();
-//   session.record(reference, bridge::to_nanoseconds(t));       // every cycle
+//   session.record(reference, wire::to_nanoseconds(t));       // every cycle
 //   recorder.close();
 //
-// Channels: the topics of bridge/topic_names.h, one ControllerOutput channel per controller id,
+// Channels: the topics of wire/topic_names.h, one ControllerOutput channel per controller id,
 // message encoding "cdr", schema encoding "omgidl" named by the scoped type ("servo::RigState")
 // with the IDL text of idl/schema_text.h. A message's sequence is its cycle (or OperatorCommand's
 // _sequence) cut to 32 bits.
@@ -48,7 +48,7 @@ class RigState;
 class SupervisorStatus;
 }  // namespace servo
 
-namespace servo::bridge {
+namespace servo::wire {
 
 // Metadata record names and keys servo traces use.
 inline constexpr char kRunMetadata[] = "servo.run";
@@ -201,4 +201,4 @@ class TraceSession {
   bool run_started_ = false, run_finished_ = false;
 };
 
-}  // namespace servo::bridge
+}  // namespace servo::wire

@@ -3,9 +3,9 @@
 // that, readable up to its last complete chunk; rotated files are <stem>_001.mcap, ...), and once
 // the recorder is closed the first file is renamed to FILE.
 //
-//   trace::TraceRecorder recorder(bridge::trace_file_options(path));  // creates path's folder
+//   trace::TraceRecorder recorder(wire::trace_file_options(path));  // creates path's folder
 //   ... TraceSession, start(), record(), close() ...
-//   const auto names = bridge::rename_first_file(recorder.files(), path);
+//   const auto names = wire::rename_first_file(recorder.files(), path);
 #pragma once
 
 #include <cstddef>
@@ -14,7 +14,7 @@
 
 #include "trace/trace_recorder.h"
 
-namespace servo::bridge {
+namespace servo::wire {
 
 // A second of every servo topic at 1 kHz, several times over: the writer thread may stall on the
 // disk that long before a sample is dropped (and counted).
@@ -33,4 +33,4 @@ trace::TraceRecorderOptions trace_file_options(const std::string& path);
 std::vector<std::string> rename_first_file(const std::vector<std::string>& files,
                                            const std::string& path);
 
-}  // namespace servo::bridge
+}  // namespace servo::wire

@@ -21,7 +21,7 @@
 #include "idl/RigState.h"
 #include "idl/SupervisorStatus.h"
 
-namespace servo::bridge {
+namespace servo::wire {
 
 // ---- to IDL ----
 // A simulated sample: the simulator knows the truth, so truth_valid is true and the true
@@ -74,4 +74,4 @@ ObserverEstimate from_idl(const servo::DisturbanceEstimate& message);
 // enable is true only with mode DRIVE_CURRENT and the enable flag both set.
 DriveRequest from_idl(const servo::DriveCommand& message);
 
-}  // namespace servo::bridge
+}  // namespace servo::wire

@@ -15,7 +15,7 @@
 #include "idl/SupervisorStatus.h"
 #include "supervision/supervisor_inputs.h"
 
-namespace servo::bridge {
+namespace servo::wire {
 
 // RigState: the sample, what the drive side reports, and the real-time
 // loop's timing (0 in lockstep). RigState carries the first part of
@@ -44,4 +44,4 @@ servo::SupervisorState to_idl(supervision::SupervisorState state);
 // kNone for a value outside the IDL enum (a newer or corrupt sender): the supervisor ignores it.
 supervision::OperatorAction from_idl(servo::OperatorAction action);
 
-}  // namespace servo::bridge
+}  // namespace servo::wire

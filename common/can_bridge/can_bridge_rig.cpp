@@ -1,4 +1,4 @@
-#include "can_bridge_rig.h"
+#include "can_bridge/can_bridge_rig.h"
 
 #include <spdlog/spdlog.h>
 #include <unistd.h>

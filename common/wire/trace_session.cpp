@@ -1,4 +1,4 @@
-#include "bridge/trace_session.h"
+#include "wire/trace_session.h"
 
 #include <time.h>
 
@@ -12,12 +12,12 @@
 #include <stdexcept>
 #include <utility>
 
-#include "bridge/topic_names.h"
 #include "dds/cdr.h"
 #include "idl/pubsub_traits.h"
 #include "idl/schema_text.h"
+#include "wire/topic_names.h"
 
-namespace servo::bridge {
+namespace servo::wire {
 
 using dds::CdrCodec;
 namespace {
@@ -225,4 +225,4 @@ bool TraceSession::record(const servo::OperatorCommand& sample, Stamp stamp) noe
                 CdrCodec<servo::OperatorCommand>::encode(sample, buffer_.data(), buffer_.size()));
 }
 
-}  // namespace servo::bridge
+}  // namespace servo::wire

@@ -4,12 +4,12 @@
 
 #include "dds/topics.h"
 
-namespace servo::bridge::topics {
+namespace servo::wire::topics {
 // The topics are those of the services: one list, in dds/topics.h.
 using namespace servo::dds::topics;
-}  // namespace servo::bridge::topics
+}  // namespace servo::wire::topics
 
-namespace servo::bridge::type_names {
+namespace servo::wire::type_names {
 
 // Fully scoped IDL type names: the MCAP schema names and the keys of idl/schema_text.h.
 inline constexpr char kRigState[] = "servo::RigState";
@@ -20,4 +20,4 @@ inline constexpr char kControllerOutput[] = "servo::ControllerOutput";
 inline constexpr char kSupervisorStatus[] = "servo::SupervisorStatus";
 inline constexpr char kOperatorCommand[] = "servo::OperatorCommand";
 
-}  // namespace servo::bridge::type_names
+}  // namespace servo::wire::type_names

@@ -2,13 +2,13 @@
 // files. Foxglove's reader checks the same writer independently (tests/mcap_node).
 #include <gtest/gtest.h>
 
-#include "bridge/control_conversions.h"
-#include "bridge/trace_session.h"
-#include "bridge_test_support.h"
 #include "trace/mcap_reader.h"
 #include "trace/trace_recorder.h"
+#include "wire/control_conversions.h"
+#include "wire/trace_session.h"
+#include "wire_test_support.h"
 
-namespace servo::bridge {
+namespace servo::wire {
 namespace {
 
 using test_support::read_back_checked;
@@ -201,4 +201,4 @@ TEST(McapReader, IndexCheckNeedsACompleteFile) {
 }
 
 }  // namespace
-}  // namespace servo::bridge
+}  // namespace servo::wire

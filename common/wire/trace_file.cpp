@@ -1,4 +1,4 @@
-#include "bridge/trace_file.h"
+#include "wire/trace_file.h"
 
 #include <algorithm>
 #include <chrono>
@@ -6,11 +6,11 @@
 #include <stdexcept>
 #include <system_error>
 
-#include "bridge/trace_session.h"
+#include "wire/trace_session.h"
 
-// SERVO_VERSION: the project's version, defined for servo_bridge by its CMakeLists.txt.
+// SERVO_VERSION: the project's version, defined for servo_wire by its CMakeLists.txt.
 
-namespace servo::bridge {
+namespace servo::wire {
 
 std::string trace_stem(const std::string& path) {
   const std::string suffix = ".mcap";
@@ -50,4 +50,4 @@ std::vector<std::string> rename_first_file(const std::vector<std::string>& files
   return names;
 }
 
-}  // namespace servo::bridge
+}  // namespace servo::wire

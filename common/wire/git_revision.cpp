@@ -7,11 +7,11 @@
 #include <cerrno>
 #include <string>
 
-#include "bridge/trace_session.h"
+#include "wire/trace_session.h"
 
 extern char** environ;
 
-namespace servo::bridge {
+namespace servo::wire {
 
 std::string git_revision(const std::string& directory) {
   int pipe_fds[2];
@@ -61,4 +61,4 @@ std::string git_revision(const std::string& directory) {
   return output;
 }
 
-}  // namespace servo::bridge
+}  // namespace servo::wire

@@ -1,10 +1,10 @@
-#include "bridge/component_conversions.h"
+#include "wire/component_conversions.h"
 
 #include <type_traits>
 
-#include "bridge/control_conversions.h"
+#include "wire/control_conversions.h"
 
-namespace servo::bridge {
+namespace servo::wire {
 
 // The fixed storage of the components holds what the IDL's bounded strings do, no more.
 static_assert(supervision::DriveStatus::kReasonCapacity - 1 ==
@@ -184,4 +184,4 @@ components::SupervisorStatusSample to_sample(const servo::SupervisorStatus& m) {
   return s;
 }
 
-}  // namespace servo::bridge
+}  // namespace servo::wire

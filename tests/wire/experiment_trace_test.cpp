@@ -3,15 +3,15 @@
 
 #include <filesystem>
 
-#include "bridge/control_conversions.h"
-#include "bridge/experiment_trace.h"
-#include "bridge/topic_names.h"
-#include "bridge_test_support.h"
 #include "dds/cdr.h"
 #include "experiment/closed_loop_run.h"
 #include "experiment/experiment_config.h"
+#include "wire/control_conversions.h"
+#include "wire/experiment_trace.h"
+#include "wire/topic_names.h"
+#include "wire_test_support.h"
 
-namespace servo::bridge {
+namespace servo::wire {
 namespace {
 
 using dds::CdrCodec;
@@ -135,4 +135,4 @@ TEST(ControllerRunTrace, RecordsEveryCycleOfTheRunUnderTheGivenName) {
 }
 
 }  // namespace
-}  // namespace servo::bridge
+}  // namespace servo::wire

@@ -9,15 +9,15 @@
 #include <thread>
 
 #include "allocation_counter.h"
-#include "bridge/control_conversions.h"
-#include "bridge/topic_names.h"
-#include "bridge/trace_session.h"
-#include "bridge_test_support.h"
 #include "dds/cdr.h"
 #include "idl/OperatorCommand.h"
 #include "idl/schema_text.h"
+#include "wire/control_conversions.h"
+#include "wire/topic_names.h"
+#include "wire/trace_session.h"
+#include "wire_test_support.h"
 
-namespace servo::bridge {
+namespace servo::wire {
 namespace {
 
 using dds::CdrCodec;
@@ -336,4 +336,4 @@ TEST(GitRevision, IsAHashOrUnknown) {
 }
 
 }  // namespace
-}  // namespace servo::bridge
+}  // namespace servo::wire

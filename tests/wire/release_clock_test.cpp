@@ -4,9 +4,9 @@
 
 #include <cstdint>
 
-#include "bridge/release_clock.h"
+#include "wire/release_clock.h"
 
-namespace servo::bridge {
+namespace servo::wire {
 namespace {
 
 constexpr std::uint64_t kPeriod = 1'000'000;                     // 1 ms
@@ -65,4 +65,4 @@ TEST(ReleaseClock, FollowsSkippedReleasesAWindowLater) {
 }
 
 }  // namespace
-}  // namespace servo::bridge
+}  // namespace servo::wire
