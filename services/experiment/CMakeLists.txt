@@ -2,7 +2,7 @@
 # can run it without the executable.
 add_library(servo_sweep STATIC sweep.cpp)
 target_include_directories(servo_sweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(servo_sweep PUBLIC servo_experiment PRIVATE servo_plot Threads::Threads
+target_link_libraries(servo_sweep PUBLIC servo_experiment PRIVATE servo_plot servo_runtime
   servo_warnings)
 
 add_executable(servo-experiment main.cpp)

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -23,6 +24,7 @@
 #include "experiment/scores.h"
 #include "plot/trace_plots.h"
 #include "runtime/logging.h"
+#include "runtime/parallel_tasks.h"
 #include "runtime/progress_line.h"
 #include "service/command_line.h"
 #include "service/controller_ids.h"
@@ -85,7 +87,9 @@ Options parse(int argc, char** argv) {
                "writes no DIR/<controller>.csv, only metrics.json (the runs and the scores are "
                "the same; bench/experiment/experiment_speed.py times the CSV's cost with it)")
       ->excludes("--sweep");
-  app.add_option("--jobs", o.jobs, "sweep cells run at once (default: the machine's cores)")
+  app.add_option("--jobs", o.jobs,
+                 "sweep cells, or a closed-loop experiment's controllers, run at once (default: "
+                 "the machine's cores; 1: one after the other, with a progress line for each)")
       ->type_name("N")
       ->check(CLI::PositiveNumber);
   app.add_option("--map-metric", o.map_metric,
@@ -221,19 +225,39 @@ int main(int argc, char** argv) {
       const int position_cycles = opt.position_period > 0.0
                                       ? position_period_cycles(opt.position_period, e.base_period)
                                       : 0;
-      for (servo::CascadeParameters c : chosen_controllers(e, opt.only)) {
+      std::vector<servo::CascadeParameters> chosen = chosen_controllers(e, opt.only);
+      for (servo::CascadeParameters& c : chosen) {
         if (position_cycles > 0 && c.law == "dsftsc") c.position_period_cycles = position_cycles;
         if (opt.speed_ki) c.speed_loop.ki = *opt.speed_ki;
-        Trace trace;
-        if (opt.trace.empty()) {
-          trace = run_shown(e, c, progress);
-        } else {
-          traces.push_back(servo::wire::controller_trace_path(opt.trace, c.id));
-          trace = run_traced(e, c, traces.back());
-        }
-        if (!opt.no_csv) write_csv(opt.out + "/" + c.id + ".csv", trace);
-        scores.push_back(score_tracking(e, c.id, trace));
       }
+      // Each controller's run is independent and deterministic and writes only its own CSV and
+      // score: on --jobs threads the results are the same bytes as one after the other. A
+      // recorded run (--trace) or a single job runs in turn, with the per-cycle progress line.
+      scores.resize(chosen.size());
+      const bool in_turn = !opt.trace.empty() || opt.jobs <= 1 || chosen.size() <= 1;
+      const std::string label = e.name + "  controllers";
+      servo::runtime::run_parallel_tasks(
+          chosen.size(), in_turn ? 1u : opt.jobs,
+          [&](std::size_t i) {
+            const servo::CascadeParameters& c = chosen[i];
+            Trace trace;
+            if (!in_turn) {
+              trace = run_closed_loop(e, c);
+            } else if (opt.trace.empty()) {
+              trace = run_shown(e, c, progress);
+            } else {
+              traces.push_back(servo::wire::controller_trace_path(opt.trace, c.id));
+              trace = run_traced(e, c, traces.back());
+            }
+            if (!opt.no_csv) write_csv(opt.out + "/" + c.id + ".csv", trace);
+            scores[i] = score_tracking(e, c.id, trace);
+          },
+          in_turn ? std::function<void(std::size_t, std::size_t)>{}
+                  : [&](std::size_t done, std::size_t total) {
+                      progress.update(label, "runs", static_cast<long>(done),
+                                      static_cast<long>(total), -1.0);
+                    });
+      if (!in_turn) progress.finish();
     } else if (e.kind == ExperimentConfig::Kind::kModeling) {
       for (const bool compensate : {false, true}) {
         const std::string id = compensate ? "cm_feso" : "cm";

@@ -1,20 +1,17 @@
 #include "sweep.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <exception>
 #include <filesystem>
 #include <fstream>
-#include <mutex>
 #include <sstream>
 #include <stdexcept>
-#include <thread>
 
 #include "experiment/closed_loop_run.h"
 #include "plot/gnuplot.h"
+#include "runtime/parallel_tasks.h"
 #include "service/controller_ids.h"
 
 namespace servo::experiment {
@@ -78,40 +75,19 @@ SweepResult run_sweep(const std::string& experiment_file, const std::vector<Swee
     }
   }
 
-  // A pool of `jobs` threads taking rows in turn; each writes only its row.
-  std::atomic<std::size_t> next{0};
-  std::atomic<std::size_t> finished{0};
-  std::exception_ptr failure;
-  std::mutex failure_mutex;
-  auto worker = [&] {
-    for (std::size_t i = next++; i < result.rows.size(); i = next++) {
-      SweepRow& row = result.rows[i];
-      try {
+  // Each row is written by its own task only.
+  runtime::run_parallel_tasks(
+      result.rows.size(), jobs,
+      [&](std::size_t i) {
+        SweepRow& row = result.rows[i];
         const ExperimentConfig& e = cells[row.cell];
         for (const CascadeParameters& law : e.controllers) {
           if (law.id != row.controller) continue;
           row.score = score_tracking(e, law.id, run_closed_loop(e, law));
           row.fault = row.score.get("fault_time_s") >= 0.0;
         }
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(failure_mutex);
-        if (!failure) failure = std::current_exception();
-      }
-      ++finished;
-    }
-  };
-  const unsigned n =
-      std::max(1u, std::min<unsigned>(jobs, static_cast<unsigned>(result.rows.size())));
-  std::vector<std::thread> pool;
-  for (unsigned t = 0; t < n; ++t) pool.emplace_back(worker);
-  if (on_progress) {
-    while (finished.load() < result.rows.size()) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
-      on_progress(finished.load(), result.rows.size());
-    }
-  }
-  for (std::thread& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
+      },
+      on_progress);
   return result;
 }
 

@@ -3,6 +3,7 @@
 add_executable(servo_runtime_tests
   child_process_test.cpp
   latency_statistics_test.cpp
+  parallel_tasks_test.cpp
   periodic_loop_test.cpp
   realtime_test.cpp
   spsc_ring_test.cpp
