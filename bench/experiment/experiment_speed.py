@@ -1,13 +1,14 @@
 #!/usr/bin/env python3
 """servo-experiment as a whole process (start-up, the runs, the files), timed:
 the sine's four controllers (4 x 10 s at 1 ms, issue 23's figure) N times
-with the CSVs and N times with --no-csv, interleaved so that the machine's
+with the CSVs (the controllers on the machine's cores, and with --jobs 1: one
+after the other) and N times with --no-csv, interleaved so that the machine's
 load falls on both alike. Prints the median and best wall time, x real time
 (simulated seconds / wall seconds), the CPU time (user + sys), and the CSV's
 cost on its own: the difference of the two medians.
 
     python3 bench/experiment/experiment_speed.py [--runs N] [--build DIR]
-        [--config FILE] [--before BIN]
+        [--config FILE] [--before BIN [--before-tree DIR]]
 
 --before BIN also times another servo-experiment (e.g. one built from an
 earlier commit, CSV on: it need not know --no-csv) in the same interleaving,
@@ -33,10 +34,10 @@ import time
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
-def timed(argv):
+def timed(argv, cwd=ROOT):
     """(wall s, CPU s) of one run of argv as a child process."""
     start = time.perf_counter()
-    proc = subprocess.Popen(argv, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    proc = subprocess.Popen(argv, cwd=cwd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     _, status, usage = os.wait4(proc.pid, 0)
     wall = time.perf_counter() - start
     proc.returncode = os.waitstatus_to_exitcode(status)
@@ -85,13 +86,18 @@ def main():
     parser.add_argument("--build", default=os.path.join(ROOT, "build"), help="the build directory")
     parser.add_argument("--config", default="config/experiments/sine.yaml")
     parser.add_argument("--before", help="another servo-experiment to time beside this build's")
+    parser.add_argument("--before-tree", default=ROOT,
+                        help="the checkout --before runs in, for its config files (default: this "
+                        "one); e.g. `git archive REV config | tar -x -C DIR`")
     args = parser.parse_args()
     binary = os.path.join(args.build, "bin", "servo-experiment")
     scratch = tempfile.mkdtemp(prefix="servo-experiment-speed.")
     try:
         # (key, label, program, extra arguments); each variant's first run is kept in
         # scratch/KEY to be compared, the later ones overwrite scratch/KEY.again.
-        variants = [("csv", "CSV on", binary, []), ("no_csv", "--no-csv", binary, ["--no-csv"])]
+        # The controllers run on the machine's cores unless --jobs 1 (one after the other).
+        variants = [("csv", "CSV on", binary, []), ("no_csv", "--no-csv", binary, ["--no-csv"]),
+                    ("jobs1", "CSV on, --jobs 1", binary, ["--jobs", "1"])]
         if args.before:
             variants.append(("before", f"before ({args.before}), CSV on", args.before, []))
         times = {key: [] for key, _, _, _ in variants}
@@ -100,8 +106,9 @@ def main():
             for key, label, program, extra in variants:
                 first = os.path.join(scratch, key)
                 out = first if run == 0 else first + ".again"
+                cwd = args.before_tree if key == "before" else ROOT
                 times[key].append(timed([program, "--config", args.config, "--out", out, "--quiet",
-                                         *extra]))
+                                         *extra], cwd))
                 if run > 0 and not filecmp.cmp(f"{out}/metrics.json", f"{first}/metrics.json",
                                                shallow=False):
                     sys.exit(f"{label}: run {run + 1}'s metrics.json differs from the first's")
