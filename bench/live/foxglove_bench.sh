@@ -6,15 +6,19 @@
 # the rig's wall clock) to receipt by the client, median and p99 over every message of every
 # client. Prints a table. Then PAIRS interleaved pairs of 10 s sines on servo-node in real time
 # with servo-foxglove running: one run with no client, one with two clients attached (one reading
-# every channel, one that stops reading for 6 s), the node's deadline misses and latency for
-# each. Prints a second table.
-#   bash bench/live/foxglove_bench.sh [BUILD_DIR] [SECONDS] [PAIRS]
+# every channel, one that stops reading for STALL seconds, 6 by default), the node's deadline
+# misses and latency for each. Prints a second table. A stall long enough to overflow the kernel's
+# socket buffers and the server's queue for that client needs a longer run: EXPERIMENT, e.g.
+# tests/node/configs/sine_30s.yaml with STALL 20.
+#   bash bench/live/foxglove_bench.sh [BUILD_DIR] [SECONDS] [PAIRS] [STALL] [EXPERIMENT]
 # Needs tests/live/node_modules (ctest -R live.setup, or npm ci there).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 bin=${1:-$root/build}/bin
 seconds=${2:-10}
 pairs=${3:-3}
+stall=${4:-6}
+experiment=${5:-config/experiments/sine.yaml}
 export SERVO_DDS_DOMAIN=${SERVO_DDS_DOMAIN:-199}
 export SERVO_LIVE_NODE_MODULES=$root/tests/live/node_modules
 [[ -d $SERVO_LIVE_NODE_MODULES/ws ]] || { echo "no $SERVO_LIVE_NODE_MODULES/ws: run ctest -R live.setup" >&2; exit 1; }
@@ -83,13 +87,13 @@ node_run() {  # node_run LABEL CLIENTS(0|2): one table row
   for _ in $(seq 1 100); do grep -q "ws://" "$out/fg_$label.log" && break; sleep 0.1; done
   local c=() p
   if ((clients > 0)); then
-    node bench/live/latency_client.mjs "ws://127.0.0.1:$port" 12 > "$out/lat_$label.json" &
+    node bench/live/latency_client.mjs "ws://127.0.0.1:$port" $((stall + 6)) > "$out/lat_$label.json" &
     c+=("$!")
-    node tests/live/stalled_client.mjs "ws://127.0.0.1:$port" 6 > "$out/stall_$label.log" 2>&1 &
+    node tests/live/stalled_client.mjs "ws://127.0.0.1:$port" "$stall" > "$out/stall_$label.log" 2>&1 &
     c+=("$!")
     sleep 1
   fi
-  "$bin/servo-node" --system "$system" --experiment config/experiments/sine.yaml \
+  "$bin/servo-node" --system "$system" --experiment "$experiment" \
     --id dsftsc_feso > "$out/node_$label.log" 2>&1 || true
   for p in "${c[@]}"; do wait "$p" || true; done
   kill -TERM "$server"

@@ -1,5 +1,5 @@
-# SIGTERM to servo-node while the motor turns (lockstep and real time, a
-# 600 s sine, dsftsc_feso driving): the supervisor stops the motor under
+# SIGTERM to servo-node while the motor turns (lockstep and real time, an
+# hour-long sine, dsftsc_feso driving): the supervisor stops the motor under
 # control before the node exits (STOPPING, then IDLE at standstill, within
 # StopOnExit's bound), and the node exits 0. Not a coast: the log shows the
 # stop's start speed and its end at standstill.
@@ -7,7 +7,7 @@ source "$(dirname "$0")/common.sh"
 for system in sim_node_lockstep sim_node_realtime; do
   log="$scratch/$system.log"
   "$SERVO_BIN/servo-node" --system "config/system/$system.yaml" \
-    --experiment tests/servoctl/configs/sine_long.yaml --id dsftsc_feso > "$log" 2>&1 &
+    --experiment tests/node/configs/sine_hour.yaml --id dsftsc_feso > "$log" 2>&1 &
   pid=$!
   started+=($pid)
   # Into the run: the sine turns the motor from its first second on.
