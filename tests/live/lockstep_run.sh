@@ -1,4 +1,5 @@
-# servo-foxglove beside servo-node in lockstep (120 s sine, dsftsc_feso), read by Foxglove's own
+# servo-foxglove beside servo-node in lockstep (an hour-long sine, dsftsc_feso, stopped by
+# SIGTERM), read by Foxglove's own
 # client: every channel advertised with a schema that parses; servo/rig/state and
 # servo/supervisor/status decoded for N consecutive cycles, each sample byte for byte and in log
 # time the node's own MCAP trace's; unsubscribe stops their data while the clock goes on.
@@ -17,15 +18,17 @@ for _ in $(seq 1 100); do
   sleep 0.1
 done
 [ "$(grep -c "subscribed to" "$scratch/foxglove.log")" -ge 2 ] || fail "the client did not subscribe"
-"$SERVO_BIN/servo-node" --system "$system" --experiment tests/live/configs/sine_120s.yaml \
+"$SERVO_BIN/servo-node" --system "$system" --experiment tests/live/configs/sine_hour.yaml \
   --id dsftsc_feso --trace "$scratch/node.mcap" > "$scratch/node.log" 2>&1 &
 node_pid=$!
 started+=("$node_pid")
 wait_exit "$client_pid" 150 || fail "the client still runs after 150 s"
 wait "$client_pid" || fail "the client's checks failed"
 cat "$scratch/client.log"
-# The run goes on to its end; its trace is then complete.
-wait_exit "$node_pid" 150 || fail "servo-node still runs after 150 s"
+# The run is long (its readers may match late): stopped by SIGTERM, under control, its trace
+# then complete up to the stop.
+kill -TERM "$node_pid"
+wait_exit "$node_pid" 60 || fail "servo-node still runs 60 s after SIGTERM"
 wait "$node_pid" || fail "servo-node failed"
 stop_foxglove
 grep -q "error" "$scratch/foxglove.log" && fail "servo-foxglove logged an error"
