@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "config/config_node.h"
+#include "foxglove/tls_context.h"
 
 namespace servo::foxglove {
 namespace {
@@ -42,7 +43,26 @@ FoxgloveConfig load_foxglove_config(const std::string& path) {
       static_cast<std::size_t>(node.integer_in("stream_queue_depth", 1, 100000, 1000));
   c.send_buffer_bytes =
       static_cast<std::size_t>(node.integer_in("send_buffer_kb", 16, 64 * 1024, 1024)) * 1024;
+  if (node.has("tls_certificate")) c.tls_certificate = node.input_file("tls_certificate");
+  if (node.has("tls_private_key")) c.tls_private_key = node.input_file("tls_private_key");
+  if (node.has("tls_client_ca")) c.tls_client_ca = node.input_file("tls_client_ca");
+  if (c.tls_certificate.empty() != c.tls_private_key.empty())
+    node.fail(c.tls_certificate.empty() ? "tls_certificate" : "tls_private_key",
+              "TLS needs both tls_certificate and tls_private_key");
+  if (!c.tls_client_ca.empty() && !c.tls())
+    node.fail("tls_client_ca", "a client CA needs TLS: set tls_certificate and tls_private_key");
+  if (!c.tls() && !is_loopback(c.bind_address))
+    node.fail("bind_address",
+              "'" + c.bind_address +
+                  "' is not loopback: whoever reaches it would read every topic in clear; set "
+                  "tls_certificate and tls_private_key (wss://), or bind 127.0.0.1 and tunnel "
+                  "(ssh -L 8765:127.0.0.1:8765)");
   node.finish();
+  try {
+    check_tls_files(c);
+  } catch (const TlsError& ex) {
+    node.fail(ex.key(), ex.what());
+  }
   return c;
 }
 

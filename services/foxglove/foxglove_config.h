@@ -1,11 +1,16 @@
 // servo-foxglove's own YAML (config/foxglove/foxglove.yaml), every key optional:
-//   bind_address: 127.0.0.1     where clients connect; another address exposes every topic of the
-//                               system, read-only, to whoever can reach it (no TLS, no login)
+//   bind_address: 127.0.0.1     where clients connect. Any other address needs TLS (below): it
+//                               exposes every topic of the system, read-only, to whoever can
+//                               reach it and, without tls_client_ca, holds no login
 //   port: 8765
 //   max_clients: 16             connections beyond it are refused (HTTP 503)
 //   max_message_kb: 64          a larger client frame closes its connection (1009)
 //   stream_queue_depth: 1000    frames a client may lag per stream topic before the oldest go
 //   send_buffer_kb: 1024        bytes handed to a client's socket and not yet sent, at most
+//   tls_certificate: FILE       PEM: the server's certificate (then its chain); with
+//   tls_private_key: FILE       PEM: its key, the server speaks wss:// (TLS 1.2 or later) only
+//   tls_client_ca: FILE         PEM: when set, a client must present a certificate this CA signed
+// Relative paths are the config file's directory's.
 #pragma once
 
 #include <cstddef>
@@ -22,10 +27,18 @@ struct FoxgloveConfig {
   std::size_t max_message_bytes = 64 * 1024;
   std::size_t stream_queue_depth = 1000;
   std::size_t send_buffer_bytes = 1024 * 1024;
+  std::string tls_certificate;  // empty: plain ws:// (loopback only)
+  std::string tls_private_key;
+  std::string tls_client_ca;  // empty: any client that completes the TLS handshake
+  bool tls() const { return !tls_certificate.empty(); }
+  // "ws" or "wss".
+  const char* scheme() const { return tls() ? "wss" : "ws"; }
 };
 
 // The defaults when `path` is empty; else the file, refused (config::ConfigError) for an unknown
-// key, a value out of range or a bind_address that is not an IPv4 or IPv6 address.
+// key, a value out of range, a bind_address that is not an IPv4 or IPv6 address, a non-loopback
+// bind_address without TLS, one TLS file without the other, a file that does not exist, or
+// (tls_context.h) a certificate, key or CA that OpenSSL does not accept.
 FoxgloveConfig load_foxglove_config(const std::string& path);
 
 // True for 127.0.0.0/8 and ::1: only this host's programs can connect.

@@ -7,17 +7,19 @@
 #include <algorithm>
 #include <cstdio>
 #include <stdexcept>
+#include <type_traits>
 #include <utility>
+#include <websocketpp/config/asio.hpp>
 #include <websocketpp/config/asio_no_tls.hpp>
 #include <websocketpp/server.hpp>
 
+#include "foxglove/tls_context.h"
 #include "live/client_queue.h"
 #include "live/foxglove_protocol.h"
 
 namespace servo::foxglove {
 namespace {
 
-using WsServer = websocketpp::server<websocketpp::config::asio>;
 using websocketpp::connection_hdl;
 namespace close_code = websocketpp::close::status;
 
@@ -42,12 +44,18 @@ std::uint64_t ServerCounters::dropped_total() const {
   return n;
 }
 
-struct FoxgloveServer::Impl {
-  Impl(const live::LiveSink& s, const FoxgloveConfig& c) : sink(s), config(c) {}
+// What every server has, whether it speaks ws:// or wss://: the clients and their queues, the
+// counters, the clock. The socket work is the transport's (ServerOn below).
+struct ServerCore {
+  ServerCore(const live::LiveSink& s, const FoxgloveConfig& c) : sink(s), config(c) {}
+  virtual ~ServerCore() = default;
+  virtual void listen() = 0;
+  virtual void poll_for(std::chrono::milliseconds duration) = 0;
+  virtual void flush_client(connection_hdl hdl, Client& client) = 0;
+  virtual void stop() = 0;
 
   const live::LiveSink& sink;
   FoxgloveConfig config;
-  WsServer ws;
   std::map<connection_hdl, std::unique_ptr<Client>, std::owner_less<connection_hdl>> clients;
   ServerCounters counters;
   // Drops of clients gone, by channel id.
@@ -56,6 +64,46 @@ struct FoxgloveServer::Impl {
   bool clock_known = false;
   std::vector<std::uint8_t> frame;
   std::string session_id;
+
+  void forget(connection_hdl hdl, const char* how) {
+    const auto it = clients.find(hdl);
+    if (it == clients.end()) return;
+    for (const auto& [channel, count] : it->second->queue.drops())
+      dropped_by_closed[channel] += count;
+    spdlog::info("servo-foxglove: client {} {} ({} dropped in its queues)", it->second->name, how,
+                 it->second->queue.total_drops());
+    clients.erase(it);
+  }
+};
+
+namespace {
+
+template <class WsConfig>
+struct ServerOn final : ServerCore {
+  using WsServer = websocketpp::server<WsConfig>;
+  using MessagePtr = typename WsServer::message_ptr;
+
+  ServerOn(const live::LiveSink& s, const FoxgloveConfig& c) : ServerCore(s, c) {
+    // websocketpp logs to stdout by default; what matters is logged here, through spdlog.
+    ws.clear_access_channels(websocketpp::log::alevel::all);
+    ws.clear_error_channels(websocketpp::log::elevel::all);
+    ws.init_asio();
+    ws.set_reuse_addr(true);
+    ws.set_max_message_size(config.max_message_bytes);
+    ws.set_validate_handler([this](connection_hdl hdl) { return validate(hdl); });
+    ws.set_open_handler([this](connection_hdl hdl) { on_open(hdl); });
+    ws.set_close_handler([this](connection_hdl hdl) { on_close(hdl); });
+    ws.set_fail_handler([this](connection_hdl hdl) { on_fail(hdl); });
+    ws.set_message_handler(
+        [this](connection_hdl hdl, MessagePtr message) { on_message(hdl, message); });
+    if constexpr (std::is_same_v<WsConfig, websocketpp::config::asio_tls>) {
+      tls = make_tls_context(config);
+      ws.set_tls_init_handler([this](connection_hdl) { return tls; });
+    }
+  }
+
+  WsServer ws;
+  std::shared_ptr<asio::ssl::context> tls;
 
   bool validate(connection_hdl hdl) {
     auto con = ws.get_con_from_hdl(hdl);
@@ -106,14 +154,39 @@ struct FoxgloveServer::Impl {
     }
   }
 
-  void forget(connection_hdl hdl, const char* how) {
-    const auto it = clients.find(hdl);
-    if (it == clients.end()) return;
-    for (const auto& [channel, count] : it->second->queue.drops())
-      dropped_by_closed[channel] += count;
-    spdlog::info("servo-foxglove: client {} {} ({} dropped in its queues)", it->second->name, how,
-                 it->second->queue.total_drops());
-    clients.erase(it);
+  void on_close(connection_hdl hdl) {
+    std::error_code failure;
+    auto con = ws.get_con_from_hdl(hdl, failure);
+    if (!failure && con->get_remote_close_code() == close_code::message_too_big) {
+      ++counters.closed_bad;
+      spdlog::warn("servo-foxglove: client {} closed: a frame over max_message_kb ({} bytes)",
+                   con->get_remote_endpoint(), config.max_message_bytes);
+    } else if (!failure && con->get_local_close_code() == close_code::message_too_big) {
+      ++counters.closed_bad;
+      spdlog::warn("servo-foxglove: closing client {}: a frame over max_message_kb ({} bytes)",
+                   con->get_remote_endpoint(), config.max_message_bytes);
+    }
+    forget(hdl, "disconnected");
+  }
+
+  // A connection that never opened (a failed TLS handshake: plain ws:// to wss://, a client
+  // that does not trust the certificate or presents none) is told only in the log.
+  void on_fail(connection_hdl hdl) {
+    if (clients.count(hdl) == 0) {
+      std::error_code failure;
+      auto con = ws.get_con_from_hdl(hdl, failure);
+      if (!failure) {
+        ++counters.refused;
+        std::string endpoint;
+        try {
+          endpoint = con->get_remote_endpoint();
+        } catch (const std::exception&) {
+          endpoint = "a client";
+        }
+        spdlog::warn("servo-foxglove: refused {}: {}", endpoint, con->get_ec().message());
+      }
+    }
+    forget(hdl, "failed");
   }
 
   // The client broke the protocol: told why, then closed; the others go on.
@@ -127,7 +200,7 @@ struct FoxgloveServer::Impl {
     ws.close(hdl, code, close_reason(why), failure);
   }
 
-  void on_message(connection_hdl hdl, WsServer::message_ptr message) {
+  void on_message(connection_hdl hdl, MessagePtr message) {
     const auto it = clients.find(hdl);
     if (it == clients.end()) return;
     Client& client = *it->second;
@@ -173,7 +246,7 @@ struct FoxgloveServer::Impl {
     }
   }
 
-  void flush_client(connection_hdl hdl, Client& client) {
+  void flush_client(connection_hdl hdl, Client& client) override {
     if (client.closing) return;
     std::error_code failure;
     auto con = ws.get_con_from_hdl(hdl, failure);
@@ -184,67 +257,63 @@ struct FoxgloveServer::Impl {
       ++counters.frames_sent;
     }
   }
+
+  void listen() override {
+    std::error_code failure;
+    const asio::ip::address address = asio::ip::make_address(config.bind_address, failure);
+    if (failure)
+      throw std::runtime_error("bind_address '" + config.bind_address + "': " + failure.message());
+    ws.listen(asio::ip::tcp::endpoint(address, config.port), failure);
+    if (failure)
+      throw std::runtime_error("cannot listen on " + config.bind_address + ":" +
+                               std::to_string(config.port) + ": " + failure.message());
+    ws.start_accept(failure);
+    if (failure) throw std::runtime_error("cannot accept connections: " + failure.message());
+  }
+
+  void poll_for(std::chrono::milliseconds duration) override {
+    auto& io = ws.get_io_service();
+    if (io.stopped()) io.restart();
+    io.run_for(duration);
+  }
+
+  void stop() override {
+    std::error_code failure;
+    ws.stop_listening(failure);
+    for (auto& [hdl, client] : clients) {
+      client->closing = true;
+      ws.close(hdl, close_code::going_away, "servo-foxglove is stopping", failure);
+    }
+    // The close handshakes, a moment at most.
+    const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(500);
+    while (!clients.empty() && std::chrono::steady_clock::now() < until)
+      poll_for(std::chrono::milliseconds(10));
+    ws.stop();
+  }
 };
 
-FoxgloveServer::FoxgloveServer(const live::LiveSink& sink, const FoxgloveConfig& config)
-    : impl_(std::make_unique<Impl>(sink, config)) {
-  Impl& s = *impl_;
+}  // namespace
+
+FoxgloveServer::FoxgloveServer(const live::LiveSink& sink, const FoxgloveConfig& config) {
+  if (config.tls())
+    impl_ = std::make_unique<ServerOn<websocketpp::config::asio_tls>>(sink, config);
+  else
+    impl_ = std::make_unique<ServerOn<websocketpp::config::asio>>(sink, config);
   char id[32];
   std::snprintf(
       id, sizeof(id), "%lld",
       static_cast<long long>(std::chrono::system_clock::now().time_since_epoch().count()));
-  s.session_id = id;
-  // websocketpp logs to stdout by default; what matters is logged here, through spdlog.
-  s.ws.clear_access_channels(websocketpp::log::alevel::all);
-  s.ws.clear_error_channels(websocketpp::log::elevel::all);
-  s.ws.init_asio();
-  s.ws.set_reuse_addr(true);
-  s.ws.set_max_message_size(config.max_message_bytes);
-  s.ws.set_validate_handler([&s](connection_hdl hdl) { return s.validate(hdl); });
-  s.ws.set_open_handler([&s](connection_hdl hdl) { s.on_open(hdl); });
-  s.ws.set_close_handler([&s](connection_hdl hdl) {
-    std::error_code failure;
-    auto con = s.ws.get_con_from_hdl(hdl, failure);
-    if (!failure && con->get_remote_close_code() == close_code::message_too_big) {
-      ++s.counters.closed_bad;
-      spdlog::warn("servo-foxglove: client {} closed: a frame over max_message_kb ({} bytes)",
-                   con->get_remote_endpoint(), s.config.max_message_bytes);
-    } else if (!failure && con->get_local_close_code() == close_code::message_too_big) {
-      ++s.counters.closed_bad;
-      spdlog::warn("servo-foxglove: closing client {}: a frame over max_message_kb ({} bytes)",
-                   con->get_remote_endpoint(), s.config.max_message_bytes);
-    }
-    s.forget(hdl, "disconnected");
-  });
-  s.ws.set_fail_handler([&s](connection_hdl hdl) { s.forget(hdl, "failed"); });
-  s.ws.set_message_handler(
-      [&s](connection_hdl hdl, WsServer::message_ptr message) { s.on_message(hdl, message); });
+  impl_->session_id = id;
 }
 
 FoxgloveServer::~FoxgloveServer() = default;
 
-void FoxgloveServer::listen() {
-  Impl& s = *impl_;
-  std::error_code failure;
-  const asio::ip::address address = asio::ip::make_address(s.config.bind_address, failure);
-  if (failure)
-    throw std::runtime_error("bind_address '" + s.config.bind_address + "': " + failure.message());
-  s.ws.listen(asio::ip::tcp::endpoint(address, s.config.port), failure);
-  if (failure)
-    throw std::runtime_error("cannot listen on " + s.config.bind_address + ":" +
-                             std::to_string(s.config.port) + ": " + failure.message());
-  s.ws.start_accept(failure);
-  if (failure) throw std::runtime_error("cannot accept connections: " + failure.message());
-}
+void FoxgloveServer::listen() { impl_->listen(); }
 
-void FoxgloveServer::poll_for(std::chrono::milliseconds duration) {
-  auto& io = impl_->ws.get_io_service();
-  if (io.stopped()) io.restart();
-  io.run_for(duration);
-}
+void FoxgloveServer::poll_for(std::chrono::milliseconds duration) { impl_->poll_for(duration); }
 
 void FoxgloveServer::flush() {
-  Impl& s = *impl_;
+  ServerCore& s = *impl_;
   const std::uint64_t now = s.sink.latest_log_time_ns();
   if (now != 0 && (!s.clock_known || now != s.clock_sent_ns)) {
     s.clock_known = true;
@@ -254,20 +323,7 @@ void FoxgloveServer::flush() {
   for (auto& [hdl, client] : s.clients) s.flush_client(hdl, *client);
 }
 
-void FoxgloveServer::stop() {
-  Impl& s = *impl_;
-  std::error_code failure;
-  s.ws.stop_listening(failure);
-  for (auto& [hdl, client] : s.clients) {
-    client->closing = true;
-    s.ws.close(hdl, close_code::going_away, "servo-foxglove is stopping", failure);
-  }
-  // The close handshakes, a moment at most.
-  const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(500);
-  while (!s.clients.empty() && std::chrono::steady_clock::now() < until)
-    poll_for(std::chrono::milliseconds(10));
-  s.ws.stop();
-}
+void FoxgloveServer::stop() { impl_->stop(); }
 
 void FoxgloveServer::on_sample(const live::LiveChannel& channel, std::uint64_t log_time_ns,
                                const std::uint8_t* bytes, std::size_t size) noexcept {
@@ -286,7 +342,7 @@ void FoxgloveServer::on_sample(const live::LiveChannel& channel, std::uint64_t l
 }
 
 ServerCounters FoxgloveServer::counters() const {
-  const Impl& s = *impl_;
+  const ServerCore& s = *impl_;
   ServerCounters c = s.counters;
   c.clients = s.clients.size();
   for (const auto& [hdl, client] : s.clients) c.queued_bytes += client->queue.queued_bytes();
@@ -301,7 +357,7 @@ ServerCounters FoxgloveServer::counters() const {
 }
 
 std::vector<ClientDrops> FoxgloveServer::take_new_drops() {
-  Impl& s = *impl_;
+  ServerCore& s = *impl_;
   std::vector<ClientDrops> lines;
   for (auto& [hdl, client] : s.clients) {
     std::uint64_t total = 0;

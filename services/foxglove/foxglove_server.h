@@ -7,7 +7,8 @@
 //   while (!stop) { server.poll_for(5ms); bus.drain(); server.flush(); }
 //   server.stop();
 //
-// A client is accepted only with the subprotocol foxglove.websocket.v1 (HTTP 400 otherwise) and
+// With tls_certificate set it speaks wss:// only (TLS 1.2 or later, tls_context.h). A client is
+// accepted only with the subprotocol foxglove.websocket.v1 (HTTP 400 otherwise) and
 // while fewer than max_clients are connected (HTTP 503). It is sent serverInfo (capabilities
 // "time" only) and one advertise of every channel. It may subscribe and unsubscribe; anything
 // else (malformed JSON, an unknown channel, another op, a binary frame, a frame over
@@ -47,6 +48,9 @@ struct ClientDrops {
   std::string detail;  // "N (topic n, ...)"
 };
 
+// The clients, their queues and the counters, over ws:// or wss:// (foxglove_server.cpp).
+struct ServerCore;
+
 class FoxgloveServer final : public live::SampleListener {
  public:
   FoxgloveServer(const live::LiveSink& sink, const FoxgloveConfig& config);
@@ -70,8 +74,7 @@ class FoxgloveServer final : public live::SampleListener {
   std::vector<ClientDrops> take_new_drops();
 
  private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  std::unique_ptr<ServerCore> impl_;
 };
 
 }  // namespace servo::foxglove

@@ -42,7 +42,7 @@ Options parse(int argc, char** argv) {
       "Serves every servo topic of the running system to Foxglove (WebSocket, subprotocol\n"
       "foxglove.websocket.v1, read-only: no publishing, no services), each sample as its wire\n"
       "CDR with its OMG IDL schema from idl/, timed by the loop's clock as the traces are.\n"
-      "Listens on 127.0.0.1:8765 unless the config file names another address.",
+      "Listens on 127.0.0.1:8765 unless the config file names another address, which needs TLS.",
       "servo-foxglove"};
   app.add_option("--system", o.system, "the system file (mode, controllers, DDS)")
       ->type_name("SYSTEM.yaml")
@@ -81,7 +81,8 @@ int run(int argc, char** argv) {
     return 2;
   }
   if (opt.check) {
-    spdlog::info("servo-foxglove: configuration good ({}:{})", config.bind_address, config.port);
+    spdlog::info("servo-foxglove: configuration good ({}://{}:{})", config.scheme(),
+                 config.bind_address, config.port);
     return 0;
   }
   runtime::install_stop_signal_handlers();
@@ -97,11 +98,15 @@ int run(int argc, char** argv) {
     server.listen();
     if (!is_loopback(config.bind_address))
       spdlog::warn(
-          "servo-foxglove: listening on {}:{}, not loopback: whoever reaches it reads "
-          "every topic (no TLS, no login)",
-          config.bind_address, config.port);
-    spdlog::info("servo-foxglove: ws://{}:{}, {} channels, domain {}", config.bind_address,
-                 config.port, sink.channels().size(), participant.domain_id());
+          "servo-foxglove: listening on {}:{}, not loopback: whoever reaches it and completes "
+          "the TLS handshake reads every topic{}",
+          config.bind_address, config.port,
+          config.tls_client_ca.empty() ? " (no client certificate asked: tls_client_ca)" : "");
+    spdlog::info("servo-foxglove: {}://{}:{}, {} channels, domain {}{}", config.scheme(),
+                 config.bind_address, config.port, sink.channels().size(), participant.domain_id(),
+                 config.tls()
+                     ? (config.tls_client_ca.empty() ? ", TLS" : ", TLS with client certificates")
+                     : "");
     runtime::notify_ready();
 
     auto last_status = steady_clock::now();

@@ -38,6 +38,8 @@ foreach(kind subprotocol json channel big binary many)
 endforeach()
 # A client that stops reading for 5 s: drops in STATUS= and the log, memory bounded.
 add_live_test(stalled_client_costs_only_its_own_samples stalled_client.sh 197 180)
+# On an address that is not loopback: TLS only, checked from another network namespace.
+add_live_test(tls_serves_another_host tls_remote.sh 189 300)
 # Under DDS Security: the monitor identity serves, and may not command.
 if(TARGET security_probe)
   add_live_test(secure_monitor_reads_and_may_not_command secure_monitor.sh 198 900)

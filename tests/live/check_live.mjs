@@ -9,6 +9,8 @@
 //     server handles a client's messages in order, so once a reference sample has come, none of
 //     the two unsubscribed may follow; the clock (time messages) goes on meanwhile. Writes what
 //     it received.
+//     For wss://, SERVO_LIVE_TLS_CA names the CA to trust (PEM), and SERVO_LIVE_TLS_CERT with
+//     SERVO_LIVE_TLS_KEY a client certificate to present.
 //   node check_live.mjs compare OUT.json TRACE.mcap
 //     every received sample is, byte for byte and in log time, the trace's message of the same
 //     topic and cycle; decoded, their values are equal.
@@ -53,8 +55,14 @@ function longestRun(cycles) {
   return best;
 }
 
+// wss://: the CA to trust, and a client certificate, from SERVO_LIVE_TLS_CA, _CERT and _KEY.
+function tlsOptions() {
+  const file = (name) => (process.env[name] ? readFileSync(process.env[name]) : undefined);
+  return { ca: file("SERVO_LIVE_TLS_CA"), cert: file("SERVO_LIVE_TLS_CERT"), key: file("SERVO_LIVE_TLS_KEY") };
+}
+
 async function watch(url, out, wanted) {
-  const ws = new WebSocket(url, [FoxgloveClient.SUPPORTED_SUBPROTOCOL]);
+  const ws = new WebSocket(url, [FoxgloveClient.SUPPORTED_SUBPROTOCOL], tlsOptions());
   const client = new FoxgloveClient({ ws });
   const state = { info: undefined, channels: new Map(), subs: new Map(), samples: {}, times: [] };
   for (const topic of WATCHED) state.samples[topic] = [];
