@@ -2,9 +2,9 @@
 # the defaults.
 #
 # Where clients connect. 127.0.0.1: only programs on this machine (Foxglove on the rig's own
-# desktop, or through `ssh -L 8765:127.0.0.1:8765 rig`). Any other address lets whoever reaches
-# it read every topic of the system, live, with no TLS and no login; under systemd the unit's
-# IPAddressAllow= must allow them too.
+# desktop, or through `ssh -L 8765:127.0.0.1:8765 rig`). Any other address needs TLS (the tls_
+# keys below), or the file is refused: whoever reaches it reads every topic of the system, live;
+# under systemd the unit's IPAddressAllow= must allow them too (docs/live-view.md).
 bind_address: 127.0.0.1
 port: 8765
 # Connections beyond this are refused (HTTP 503).
@@ -18,3 +18,10 @@ max_message_kb: 64
 stream_queue_depth: 1000
 # Per client, bytes handed to its socket and not yet sent, at most.
 send_buffer_kb: 1024
+# TLS (wss:// only, TLS 1.2 or later): the server's certificate chain and its key, PEM, both or
+# neither; relative paths are this file's directory's. Under systemd the service runs as a user
+# of its own in group servo: make the key readable by that group (root:servo, 0640).
+# tls_certificate: tls/server.crt
+# tls_private_key: tls/server.key
+# With it, a client must present a certificate this CA signed (the only login there is).
+# tls_client_ca: tls/clients-ca.crt
