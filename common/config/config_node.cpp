@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <sstream>
 
 #include "config/closest_name.h"
@@ -47,6 +48,35 @@ ConfigNode ConfigNode::load(const std::string& path) {
   return from_string(buffer.str(), path);
 }
 
+namespace {
+
+// yaml-cpp keeps both of a key given twice and node[key] answers the first, so the second (a
+// value added lower down to override one above) would be silently ignored: refused instead.
+void refuse_duplicate_keys(const YAML::Node& node, const std::string& file,
+                           const std::string& path) {
+  if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i)
+      refuse_duplicate_keys(node[i], file, path + "[" + std::to_string(i) + "]");
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::map<std::string, int> first_line;
+  for (const auto& entry : node) {
+    if (!entry.first.IsScalar()) continue;
+    const std::string key = entry.first.Scalar();
+    const std::string key_path = path.empty() ? key : path + "." + key;
+    const int line = entry.first.Mark().line + 1;
+    const auto [it, fresh] = first_line.emplace(key, line);
+    if (!fresh)
+      throw ConfigError(file, key_path,
+                        "given twice (lines " + std::to_string(it->second) + " and " +
+                            std::to_string(line) + "): only the first would count");
+    refuse_duplicate_keys(entry.second, file, key_path);
+  }
+}
+
+}  // namespace
+
 ConfigNode ConfigNode::from_string(const std::string& text, const std::string& name) {
   YAML::Node root;
   try {
@@ -55,6 +85,7 @@ ConfigNode ConfigNode::from_string(const std::string& text, const std::string& n
     throw ConfigError(name, "", std::string("not valid YAML: ") + e.what());
   }
   if (!root.IsMap()) throw ConfigError(name, "", "the top level must be a mapping");
+  refuse_duplicate_keys(root, name, "");
   auto state = std::make_shared<Shared>();
   state->file = name;
   return ConfigNode(root, state, "");

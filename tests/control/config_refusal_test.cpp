@@ -179,5 +179,19 @@ TEST_F(ConfigRefusal, MissingFileIsRefused) {
   EXPECT_NE(refusal().find("nope.yaml"), std::string::npos);
 }
 
+// yaml-cpp answers a key given twice with its first value: an override added lower down would be
+// silently ignored, so the file is refused, naming the key and both lines.
+TEST_F(ConfigRefusal, KeyGivenTwiceIsRefused) {
+  replace("experiments/sine.yaml", "duration_s: 10\n", "duration_s: 10\nduration_s: 20\n");
+  std::string why = refusal();
+  EXPECT_NE(why.find("sine.yaml: key 'duration_s': given twice (lines 8 and 9)"), std::string::npos)
+      << why;
+  // In a nested mapping of another file, by its full path.
+  fs::copy(kConfig, dir_, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+  replace("observer/paper_6_1.yaml", "  b0: 1.15e6\n", "  b0: 1.15e6\n  b0: 2.0e6\n");
+  why = refusal();
+  EXPECT_NE(why.find("paper_6_1.yaml: key 'feso.b0': given twice"), std::string::npos) << why;
+}
+
 }  // namespace
 }  // namespace servo::experiment
