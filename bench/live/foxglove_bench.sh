@@ -98,23 +98,34 @@ node_run() {  # node_run LABEL CLIENTS(0|2): one table row
   for p in "${c[@]}"; do wait "$p" || true; done
   kill -TERM "$server"
   wait "$server" || true
-  python3 - "$out/node_$label.log" "$out/fg_$label.log" "$label" "$clients" <<'PY'
-import re, sys
-node, fg, label, clients = open(sys.argv[1]).read(), open(sys.argv[2]).read(), sys.argv[3], sys.argv[4]
+  python3 - "$out" "$label" "$clients" <<'PY'
+import json, re, sys
+out, label, clients = sys.argv[1:4]
+node, fg = open(f"{out}/node_{label}.log").read(), open(f"{out}/fg_{label}.log").read()
 m = re.findall(r"(\d+) deadline misses in (\d+) cycles, (\d+) loop overruns; release-to-command latency "
                r"min ([\d.]+) median ([\d.]+) p99 ([\d.]+) p99.9 ([\d.]+) max ([\d.]+) us", node)
 d = re.findall(r"dropped (\d+)", fg)
+# Each client's own drops, from the server's line as it leaves: "client ADDRESS:PORT
+# disconnected (N dropped in its queues)", told apart by the port each client printed.
+own = {p: int(n) for p, n in re.findall(r"client [\d.]+:(\d+) \w+ \((\d+) dropped in its queues\)", fg)}
+def drops_of(port):
+    return str(own.get(str(port), "?")) if port else "-"
+stalled_port = reader_port = None
+if clients != "0":
+    stalled_port = next((l.split()[1] for l in open(f"{out}/stall_{label}.log") if l.startswith("port ")), None)
+    reader_port = json.loads(open(f"{out}/lat_{label}.json").read()).get("local_port")
 if not m:
-    print(f"| {label} | {clients} | no latency line in the node's log | | |")
+    print(f"| {label} | {clients} | no latency line in the node's log | | | | |")
 else:
     misses, cycles, _, lo, med, p99, p999, hi = m[-1]
-    print(f"| {label} | {clients} | {misses} of {cycles} | {med} / {p99} / {hi} | {d[-1] if d else '-'} |")
+    print(f"| {label} | {clients} | {misses} of {cycles} | {med} / {p99} / {hi} | {d[-1] if d else '-'} | "
+          f"{drops_of(stalled_port)} | {drops_of(reader_port)} |")
 PY
 }
 
 echo
-echo "| run | clients | node deadline misses | node latency median / p99 / max (us) | server drops |"
-echo "|---|---|---|---|---|"
+echo "| run | clients | node deadline misses | node latency median / p99 / max (us) | server drops | the stalled client's | the reading client's |"
+echo "|---|---|---|---|---|---|---|"
 for i in $(seq 1 "$pairs"); do
   if ((i % 2)); then
     node_run "pair$i-none" 0

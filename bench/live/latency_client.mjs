@@ -2,7 +2,8 @@
 // One bench client of servo-foxglove: subscribes to every channel, and for SECONDS records, per
 // message, the wall clock at receipt minus the message's log time. In real time a log time is the
 // wall clock at the release of the sample's cycle (the rig's CLOCK_REALTIME, this host), so the
-// difference is release -> client receipt. Prints one JSON line: messages, median and p99 (us).
+// difference is release -> client receipt. Prints one JSON line: messages, median and p99 (us),
+// and its own port (the server's log names clients by address:port).
 //
 //   node latency_client.mjs URL SECONDS    (ws from $SERVO_LIVE_NODE_MODULES)
 import { createRequire } from "node:module";
@@ -46,6 +47,7 @@ function finish() {
     median_us: at(0.5),
     p99_us: at(0.99),
     max_us: latencies.at(-1),
+    local_port: ws._socket?.localPort,
   }));
   ws.close();
   process.exit(0);

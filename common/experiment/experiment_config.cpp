@@ -93,6 +93,8 @@ void set_key(YAML::Node root, const std::string& path, const std::string& key,
 
 ConfigNode load_with_settings(const std::string& path, const std::vector<Setting>& settings) {
   if (settings.empty()) return ConfigNode::load(path);
+  // The file's own refusals first (a key given twice, with the file's line numbers).
+  ConfigNode::load(path);
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);

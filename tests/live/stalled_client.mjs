@@ -37,6 +37,7 @@ ws.send(JSON.stringify({
   subscriptions: channels.map((c, i) => ({ id: i + 1, channelId: c.id })),
 }));
 await sleep(2000);
+console.log(`port ${ws._socket.localPort}`);
 console.log(`reading ${Date.now()} ${frames}`);
 if (frames === 0) fail("nothing came before the stall");
 ws._socket.pause();
