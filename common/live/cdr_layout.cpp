@@ -354,18 +354,13 @@ class IdlParser {
       throw IdlError(line, "expected a member type, found " + describe(token));
     }
     const std::string word = at("::") ? "" : next().text;
-    if (word == "boolean") {
-      field.kind = CdrKind::kBoolean;
-    } else if (word == "octet") {
-      field.kind = CdrKind::kOctet;
-    } else if (word == "char") {
-      field.kind = CdrKind::kChar;
-    } else if (word == "short") {
-      field.kind = CdrKind::kInt16;
-    } else if (word == "float") {
-      field.kind = CdrKind::kFloat32;
-    } else if (word == "double") {
-      field.kind = CdrKind::kFloat64;
+    static const std::map<std::string, CdrKind> one_word_types = {
+        {"boolean", CdrKind::kBoolean}, {"octet", CdrKind::kOctet},   {"char", CdrKind::kChar},
+        {"short", CdrKind::kInt16},     {"float", CdrKind::kFloat32}, {"double", CdrKind::kFloat64},
+    };
+    const auto one_word = one_word_types.find(word);
+    if (one_word != one_word_types.end()) {
+      field.kind = one_word->second;
     } else if (word == "long") {
       if (at("double")) throw IdlError(line, "long double is not supported");
       field.kind = at("long") ? (next(), CdrKind::kInt64) : CdrKind::kInt32;
