@@ -48,6 +48,8 @@ class MinMaxDecimator {
   void flush();
 
   // The oldest ready message, into `out` (whose buffer is swapped in for reuse). False when none.
+  // Ready messages wait until popped, without bound: a push yields at most two, so a caller that
+  // pops after each push never holds more than two.
   bool pop(DecimatedMessage& out);
   std::size_t ready() const { return ready_count_ - ready_head_; }
 
