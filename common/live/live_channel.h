@@ -25,8 +25,9 @@ const char* policy_name(QueuePolicy policy);
 struct LiveChannel {
   std::uint32_t id = 0;
   std::string topic;
-  std::string schema_name;  // "servo::RigState"
-  std::string schema_text;  // the IDL file, verbatim
+  std::uint16_t schema_id = 0;  // the sink's, as add_channel takes it
+  std::string schema_name;      // "servo::RigState"
+  std::string schema_text;      // the IDL file, verbatim
   QueuePolicy policy = QueuePolicy::kDropOldest;
 };
 

@@ -21,6 +21,7 @@ trace::ChannelId LiveSink::add_channel(trace::SchemaId schema_id, const std::str
   LiveChannel channel;
   channel.id = static_cast<std::uint32_t>(channels_.size() + 1);
   channel.topic = topic;
+  channel.schema_id = schema_id;
   channel.schema_name = schema.name;
   channel.schema_text = schema.text;
   channel.policy = queue_policy_for(topic);

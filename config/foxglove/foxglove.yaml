@@ -1,5 +1,5 @@
 # servo-foxglove (the live view for Foxglove: docs/live-view.md). Every key is optional; these are
-# the defaults.
+# the defaults, except decimate (none when absent).
 #
 # Where clients connect. 127.0.0.1: only programs on this machine (Foxglove on the rig's own
 # desktop, or through `ssh -L 8765:127.0.0.1:8765 rig`). Any other address needs TLS (the tls_
@@ -25,3 +25,10 @@ send_buffer_kb: 1024
 # tls_private_key: tls/server.key
 # With it, a client must present a certificate this CA signed (the only login there is).
 # tls_client_ca: tls/clients-ca.crt
+# Stream topics also served decimated for plotting over a slow link, as TOPIC/minmax_RATEhz:
+# every 1/RATE s, two messages of the topic's own type, the first with each field's minimum over
+# the interval, the second with its maximum (booleans: all / any; strings: the last value; a NaN
+# shows in both), so no spike disappears. Each lags its topic by up to one interval.
+decimate:
+  - {topic: servo/rig/state, rate_hz: 50}
+  - {topic: servo/rig/command, rate_hz: 50}

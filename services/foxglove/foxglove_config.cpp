@@ -46,6 +46,10 @@ FoxgloveConfig load_foxglove_config(const std::string& path) {
   if (node.has("tls_certificate")) c.tls_certificate = node.input_file("tls_certificate");
   if (node.has("tls_private_key")) c.tls_private_key = node.input_file("tls_private_key");
   if (node.has("tls_client_ca")) c.tls_client_ca = node.input_file("tls_client_ca");
+  if (node.has("decimate")) {
+    for (const config::ConfigNode& d : node.children("decimate"))
+      c.decimate.push_back({d.text("topic"), d.number_in("rate_hz", 0.001, 1000.0)});
+  }
   if (c.tls_certificate.empty() != c.tls_private_key.empty())
     node.fail(c.tls_certificate.empty() ? "tls_certificate" : "tls_private_key",
               "TLS needs both tls_certificate and tls_private_key");

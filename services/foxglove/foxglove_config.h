@@ -10,12 +10,17 @@
 //   tls_certificate: FILE       PEM: the server's certificate (then its chain); with
 //   tls_private_key: FILE       PEM: its key, the server speaks wss:// (TLS 1.2 or later) only
 //   tls_client_ca: FILE         PEM: when set, a client must present a certificate this CA signed
+//   decimate:                   stream topics also served min/max decimated (decimated_channels.h)
+//     - {topic: servo/rig/state, rate_hz: 50}      as servo/rig/state/minmax_50hz
 // Relative paths are the config file's directory's.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
+
+#include "live/decimated_channels.h"
 
 namespace servo::foxglove {
 
@@ -30,6 +35,8 @@ struct FoxgloveConfig {
   std::string tls_certificate;  // empty: plain ws:// (loopback only)
   std::string tls_private_key;
   std::string tls_client_ca;  // empty: any client that completes the TLS handshake
+  // Checked against the channel table when the server builds it (live::DecimatedChannels).
+  std::vector<live::Decimation> decimate;
   bool tls() const { return !tls_certificate.empty(); }
   // "ws" or "wss".
   const char* scheme() const { return tls() ? "wss" : "ws"; }

@@ -14,12 +14,16 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <memory>
+#include <stdexcept>
 #include <string>
 
+#include "config/config_node.h"
 #include "dds/participant.h"
 #include "foxglove/foxglove_config.h"
 #include "foxglove/foxglove_server.h"
 #include "foxglove/service_status_feed.h"
+#include "live/decimated_channels.h"
 #include "live/live_sink.h"
 #include "recorder/bus_recorder.h"
 #include "runtime/logging.h"
@@ -73,9 +77,20 @@ int run(int argc, char** argv) {
   const Options opt = parse(argc, argv);
   service::SystemConfig system;
   FoxgloveConfig config;
+  // The channel table is the system's (its controllers) and the config's (its decimations): built
+  // here, so that --check refuses a decimation of a topic the system does not have.
+  live::LiveSink sink;
+  std::unique_ptr<wire::TraceSession> session;
+  std::unique_ptr<live::DecimatedChannels> decimated;
   try {
     system = service::load_system(opt.system);
     config = load_foxglove_config(opt.config);
+    session = std::make_unique<wire::TraceSession>(sink, system.controllers);
+    try {
+      decimated = std::make_unique<live::DecimatedChannels>(sink, config.decimate);
+    } catch (const std::invalid_argument& ex) {
+      throw config::ConfigError(config.file, "decimate", ex.what());
+    }
   } catch (const std::exception& ex) {
     spdlog::error("servo-foxglove: refused configuration: {}", ex.what());
     return 2;
@@ -87,14 +102,13 @@ int run(int argc, char** argv) {
   }
   runtime::install_stop_signal_handlers();
   try {
-    live::LiveSink sink;
-    wire::TraceSession session(sink, system.controllers);
     dds::Participant participant(service::participant_options(system, "monitor", "foxglove"));
-    recorder::BusRecorder bus(participant, system.mode, system.controllers, session,
+    recorder::BusRecorder bus(participant, system.mode, system.controllers, *session,
                               "servo-foxglove");
     ServiceStatusFeed heartbeats(participant, sink);
     FoxgloveServer server(sink, config);
-    sink.set_listener(&server);
+    decimated->set_listener(&server);
+    sink.set_listener(decimated.get());
     server.listen();
     if (!is_loopback(config.bind_address))
       spdlog::warn(
@@ -107,6 +121,10 @@ int run(int argc, char** argv) {
                  config.tls()
                      ? (config.tls_client_ca.empty() ? ", TLS" : ", TLS with client certificates")
                      : "");
+    for (const live::DecimatedChannels::Derived& d : decimated->derived())
+      spdlog::info("servo-foxglove: {} decimated as {}: each field's min and max every {} ms",
+                   sink.find(static_cast<trace::ChannelId>(d.source_id))->topic, d.topic,
+                   d.decimator.interval_ns() / 1e6);
     runtime::notify_ready();
 
     auto last_status = steady_clock::now();

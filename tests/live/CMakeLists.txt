@@ -1,6 +1,7 @@
 # servo-foxglove: its pure parts (common/live) as unit tests, and the server itself checked by
 # Foxglove's own client library (npm) against a lockstep run.
-add_executable(servo_live_tests cdr_layout_test.cpp client_queue_test.cpp foxglove_protocol_test.cpp
+add_executable(servo_live_tests cdr_layout_test.cpp client_queue_test.cpp decimated_channels_test.cpp
+               foxglove_protocol_test.cpp
                live_sink_test.cpp minmax_decimator_test.cpp)
 target_link_libraries(servo_live_tests
   PRIVATE servo_live servo_wire servo_cdr servo_allocation_counter nlohmann_json::nlohmann_json
@@ -39,6 +40,8 @@ foreach(kind subprotocol json channel big binary many)
 endforeach()
 # A client that stops reading for 5 s: drops in STATUS= and the log, memory bounded.
 add_live_test(stalled_client_costs_only_its_own_samples stalled_client.sh 197 180)
+# servo/rig/state decimated to 50 Hz: each interval's min and max of every field, as the trace's.
+add_live_test(minmax_decimation_keeps_every_extreme minmax_run.sh 188 300)
 # On an address that is not loopback: TLS only, checked from another network namespace.
 add_live_test(tls_serves_another_host tls_remote.sh 189 300)
 # Under DDS Security: the monitor identity serves, and may not command.
