@@ -1,4 +1,4 @@
 find_package(benchmark REQUIRED)
-foreach(area control trace runtime can)
+foreach(area control trace runtime can live)
   add_subdirectory(${area})
 endforeach()
