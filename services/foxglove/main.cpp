@@ -14,6 +14,7 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <cstdint>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -59,7 +60,8 @@ Options parse(int argc, char** argv) {
   return o;
 }
 
-std::string status_line(const ServerCounters& c, const recorder::BusCounters& bus) {
+std::string status_line(const ServerCounters& c, const recorder::BusCounters& bus,
+                        std::uint64_t undecimated) {
   std::string line = std::to_string(c.clients) + " clients, " + std::to_string(bus.received) +
                      " samples, " + std::to_string(c.frames_sent) + " frames sent, " +
                      std::to_string(c.queued_bytes / 1024) + " kB queued, dropped " +
@@ -67,7 +69,10 @@ std::string status_line(const ServerCounters& c, const recorder::BusCounters& bu
   std::string detail;
   for (const auto& [topic, count] : c.dropped)
     if (count > 0) detail += (detail.empty() ? "" : ", ") + topic + " " + std::to_string(count);
-  return detail.empty() ? line : line + " (" + detail + ")";
+  if (!detail.empty()) line += " (" + detail + ")";
+  // Samples a decimator could not read field by field: nothing else here decodes them.
+  if (undecimated > 0) line += ", " + std::to_string(undecimated) + " not decimated (bad CDR)";
+  return line;
 }
 
 }  // namespace
@@ -141,13 +146,15 @@ int run(int argc, char** argv) {
         for (const ClientDrops& drops : server.take_new_drops())
           spdlog::warn("servo-foxglove: client {} reads slower than the bus, dropped {}",
                        drops.client, drops.detail);
-        runtime::notify_status(status_line(server.counters(), bus.counters()));
+        runtime::notify_status(
+            status_line(server.counters(), bus.counters(), decimated->rejected()));
         runtime::notify_watchdog();
       }
     }
     runtime::notify_stopping();
     server.stop();
-    spdlog::info("servo-foxglove: stopping; {}", status_line(server.counters(), bus.counters()));
+    spdlog::info("servo-foxglove: stopping; {}",
+                 status_line(server.counters(), bus.counters(), decimated->rejected()));
   } catch (const std::exception& ex) {
     spdlog::error("servo-foxglove: {}", ex.what());
     return 1;
