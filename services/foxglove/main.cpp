@@ -109,7 +109,7 @@ int run(int argc, char** argv) {
   try {
     dds::Participant participant(service::participant_options(system, "monitor", "foxglove"));
     recorder::BusRecorder bus(participant, system.mode, system.controllers, *session,
-                              "servo-foxglove");
+                              "servo-foxglove", recorder::BusRecorder::LateStart::kInfo);
     ServiceStatusFeed heartbeats(participant, sink);
     FoxgloveServer server(sink, config);
     decimated->set_listener(&server);

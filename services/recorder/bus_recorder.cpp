@@ -62,9 +62,10 @@ constexpr std::size_t kReleases = 1024;
 
 BusRecorder::BusRecorder(dds::Participant& participant, service::SystemConfig::Mode mode,
                          const std::vector<std::string>& controllers, wire::TraceSession& session,
-                         std::string log_name)
+                         std::string log_name, LateStart late_start)
     : session_(session),
       log_name_(std::move(log_name)),
+      late_start_(late_start),
       wall_clock_(mode != service::SystemConfig::Mode::kLockstep),
       releases_(wall_clock_ ? kReleases : 0) {
   const dds::EndpointQos qos = service::bus_qos(mode, kReaderDepth);
@@ -119,7 +120,8 @@ void BusRecorder::record(Topic<T>& topic, const T& sample, wire::Stamp stamp) {
   if (topic.first_cycle < 0) {
     topic.first_cycle = cycle;
     if (topic.required && cycle > 0)
-      spdlog::warn("{}: {} starts at cycle {}", log_name_, topic.name, cycle);
+      spdlog::log(late_start_ == LateStart::kWarn ? spdlog::level::warn : spdlog::level::info,
+                  "{}: {} starts at cycle {}", log_name_, topic.name, cycle);
   } else if (topic.required && cycle > topic.last_cycle + 1) {
     const auto missed = static_cast<std::uint64_t>(cycle - topic.last_cycle - 1);
     topic.missed += missed;

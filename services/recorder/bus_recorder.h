@@ -62,10 +62,13 @@ struct BusCounters {
 class BusRecorder {
  public:
   // Creates the readers (throws dds::DdsError). `session` must have a channel for every id.
-  // `log_name` begins the warnings it logs (gaps, a late start).
+  // `log_name` begins the warnings it logs (gaps, a late start). A late start is a warning for
+  // a recording (its trace misses the run's beginning) and only news for a live view, which
+  // joins running systems as a matter of course (kInfo).
+  enum class LateStart { kWarn, kInfo };
   BusRecorder(dds::Participant& participant, service::SystemConfig::Mode mode,
               const std::vector<std::string>& controllers, wire::TraceSession& session,
-              std::string log_name = "servo-recorder");
+              std::string log_name = "servo-recorder", LateStart late_start = LateStart::kWarn);
   ~BusRecorder();
   BusRecorder(const BusRecorder&) = delete;
   BusRecorder& operator=(const BusRecorder&) = delete;
@@ -100,6 +103,7 @@ class BusRecorder {
 
   wire::TraceSession& session_;
   std::string log_name_;
+  LateStart late_start_;
   std::unique_ptr<Topic<RigState>> rig_;
   std::unique_ptr<Topic<DisturbanceEstimate>> estimate_;
   std::unique_ptr<Topic<Reference>> reference_;
