@@ -30,3 +30,34 @@ stop_foxglove() {
   wait_exit "$foxglove_pid" 10 || fail "servo-foxglove still runs 10 s after SIGTERM"
   wait "$foxglove_pid" || fail "servo-foxglove exited with $?"
 }
+
+# wait_subscribed CLIENT_PID COUNT [TOPIC [LOG]]: until the server's log (LOG, by default
+# $scratch/foxglove.log) has COUNT subscriptions (to TOPIC, when not empty), 10 s at most; fails
+# if the client ends first.
+wait_subscribed() {
+  local client_pid=$1 count=$2 pattern="subscribed to ${3:-}" log=${4:-$scratch/foxglove.log}
+  for _ in $(seq 1 100); do
+    [ "$(grep -c "$pattern" "$log")" -ge "$count" ] && return 0
+    kill -0 "$client_pid" 2>/dev/null || fail "the client exited before it subscribed"
+    sleep 0.1
+  done
+  fail "the client did not subscribe ($count x '$pattern')"
+}
+
+# node_for_client SYSTEM CLIENT_PID: servo-node in lockstep on an hour-long sine (dsftsc_feso),
+# its trace in $scratch/node.mcap, until the client (started with its output in
+# $scratch/client.log) ends, which must pass; then SIGTERM, and the node must end under control,
+# its trace complete up to the stop. The run is long because the node's readers may match late.
+node_for_client() {
+  local system=$1 client_pid=$2 node_pid
+  "$SERVO_BIN/servo-node" --system "$system" --experiment tests/live/configs/sine_hour.yaml \
+    --id dsftsc_feso --trace "$scratch/node.mcap" > "$scratch/node.log" 2>&1 &
+  node_pid=$!
+  started+=("$node_pid")
+  wait_exit "$client_pid" 150 || fail "the client still runs after 150 s"
+  wait "$client_pid" || fail "the client's checks failed"
+  cat "$scratch/client.log"
+  kill -TERM "$node_pid"
+  wait_exit "$node_pid" 60 || fail "servo-node still runs 60 s after SIGTERM"
+  wait "$node_pid" || fail "servo-node failed"
+}

@@ -11,25 +11,11 @@
 
 #include "dds/cdr.h"
 #include "idl/RigState.h"
+#include "sample_collector.h"
 #include "wire/trace_session.h"
 
 namespace servo::live {
 namespace {
-
-struct Received {
-  std::string topic;
-  std::uint64_t log_time_ns;
-  std::vector<std::uint8_t> bytes;
-};
-
-class Collector : public SampleListener {
- public:
-  void on_sample(const LiveChannel& channel, std::uint64_t log_time_ns, const std::uint8_t* bytes,
-                 std::size_t size) noexcept override {
-    received.push_back({channel.topic, log_time_ns, {bytes, bytes + size}});
-  }
-  std::vector<Received> received;
-};
 
 RigState decode_rig(const std::vector<std::uint8_t>& bytes) {
   RigState s;
@@ -72,7 +58,7 @@ TEST(DecimatedChannels, PassesEverySampleAndAddsEachIntervalsExtremes) {
   LiveSink sink;
   wire::TraceSession session(sink, {"pid"});
   DecimatedChannels decimated(sink, {{"servo/rig/state", 100.0}});
-  Collector collector;
+  SampleCollector collector;
   decimated.set_listener(&collector);
   sink.set_listener(&decimated);
   // 25 cycles at 1 kHz: intervals of 10 ms, a current spike at cycle 13.
@@ -84,13 +70,13 @@ TEST(DecimatedChannels, PassesEverySampleAndAddsEachIntervalsExtremes) {
     s.motor_speed(-0.1 * k);
     ASSERT_TRUE(session.record(s, wire::Stamp{k * 1'000'000ull, k * 1'000'000ull}));
   }
-  std::vector<Received> source, derived;
-  for (const Received& r : collector.received)
+  std::vector<ReceivedSample> source, derived;
+  for (const ReceivedSample& r : collector.received)
     (r.topic == "servo/rig/state" ? source : derived).push_back(r);
   EXPECT_EQ(source.size(), 25u);
   // Two intervals closed (cycles 0-9, 10-19); the third is open.
   ASSERT_EQ(derived.size(), 4u);
-  for (const Received& r : derived) EXPECT_EQ(r.topic, "servo/rig/state/minmax_100hz");
+  for (const ReceivedSample& r : derived) EXPECT_EQ(r.topic, "servo/rig/state/minmax_100hz");
   EXPECT_EQ(derived[0].log_time_ns, 0u);
   EXPECT_EQ(derived[1].log_time_ns, 9'000'000u);
   EXPECT_EQ(derived[2].log_time_ns, 10'000'000u);

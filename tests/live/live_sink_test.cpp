@@ -10,25 +10,11 @@
 #include "idl/RigState.h"
 #include "idl/SupervisorStatus.h"
 #include "idl/schema_text.h"
+#include "sample_collector.h"
 #include "wire/trace_session.h"
 
 namespace servo::live {
 namespace {
-
-struct Received {
-  std::string topic;
-  std::uint64_t log_time_ns;
-  std::vector<std::uint8_t> bytes;
-};
-
-class Collector : public SampleListener {
- public:
-  void on_sample(const LiveChannel& channel, std::uint64_t log_time_ns, const std::uint8_t* bytes,
-                 std::size_t size) noexcept override {
-    received.push_back({channel.topic, log_time_ns, {bytes, bytes + size}});
-  }
-  std::vector<Received> received;
-};
 
 TEST(LiveSink, TakesEveryChannelOfATraceSessionWithItsIdlText) {
   LiveSink sink;
@@ -50,7 +36,7 @@ TEST(LiveSink, TakesEveryChannelOfATraceSessionWithItsIdlText) {
 
 TEST(LiveSink, PassesTheRecordersCdrBytesAndLogTime) {
   LiveSink sink;
-  Collector collector;
+  SampleCollector collector;
   wire::TraceSession session(sink, {"pid"});
   sink.set_listener(&collector);
   RigState state;
@@ -74,7 +60,7 @@ TEST(LiveSink, PassesTheRecordersCdrBytesAndLogTime) {
 // show through, or the live view and the trace of the same sample would differ.
 TEST(LiveSink, BytesDoNotDependOnTheMessageEncodedBefore) {
   LiveSink sink;
-  Collector collector;
+  SampleCollector collector;
   wire::TraceSession session(sink, {"pid"});
   sink.set_listener(&collector);
   SupervisorStatus status;
@@ -100,7 +86,7 @@ TEST(LiveSink, RefusesUnknownSchemasChannelsAndDuplicateTopics) {
   EXPECT_EQ(sink.add_channel(schema, "a"), 0);
   const std::uint8_t byte = 0;
   EXPECT_FALSE(sink.record(1, 0, 0, 0, &byte, 1));  // no listener
-  Collector collector;
+  SampleCollector collector;
   sink.set_listener(&collector);
   EXPECT_TRUE(sink.record(1, 0, 0, 0, &byte, 1));
   EXPECT_FALSE(sink.record(2, 0, 0, 0, &byte, 1));

@@ -12,22 +12,8 @@ node "$here/check_minmax.mjs" watch "$url" "$topic" "$messages" "$scratch/receiv
   > "$scratch/client.log" 2>&1 &
 client_pid=$!
 started+=("$client_pid")
-for _ in $(seq 1 100); do
-  grep -q "subscribed to $topic" "$scratch/foxglove.log" && break
-  kill -0 "$client_pid" 2>/dev/null || fail "the client exited before it subscribed"
-  sleep 0.1
-done
-grep -q "subscribed to $topic" "$scratch/foxglove.log" || fail "the client did not subscribe"
-"$SERVO_BIN/servo-node" --system "$system" --experiment tests/live/configs/sine_hour.yaml \
-  --id dsftsc_feso --trace "$scratch/node.mcap" > "$scratch/node.log" 2>&1 &
-node_pid=$!
-started+=("$node_pid")
-wait_exit "$client_pid" 150 || fail "the client still runs after 150 s"
-wait "$client_pid" || fail "the client's checks failed"
-cat "$scratch/client.log"
-kill -TERM "$node_pid"
-wait_exit "$node_pid" 60 || fail "servo-node still runs 60 s after SIGTERM"
-wait "$node_pid" || fail "servo-node failed"
+wait_subscribed "$client_pid" 1 "$topic"
+node_for_client "$system" "$client_pid"
 stop_foxglove
 grep -q "error" "$scratch/foxglove.log" && fail "servo-foxglove logged an error"
 node "$here/check_minmax.mjs" compare "$scratch/received.json" "$scratch/node.mcap" \

@@ -66,34 +66,9 @@ expect_refusal_of "$fg" "expired.yaml: key 'tls_certificate': $pki/expired.crt h
 # --- The two hosts.
 ns_rig=servo-fg-rig-$$
 ns_viewer=servo-fg-view-$$
-veth_rig=sfr$$
 veth_viewer=sfv$$
-remove_namespaces() {
-  ip netns del "$ns_rig" 2> /dev/null || true
-  ip netns del "$ns_viewer" 2> /dev/null || true
-}
-cleanup_hooks+=(remove_namespaces)
-ip netns add "$ns_rig"
-ip netns add "$ns_viewer"
-ip link add "$veth_rig" type veth peer name "$veth_viewer"
-ip link set "$veth_rig" netns "$ns_rig"
-ip link set "$veth_viewer" netns "$ns_viewer"
-for host in "$ns_rig:$veth_rig:$server_ip" "$ns_viewer:$veth_viewer:$viewer_ip"; do
-  IFS=: read -r ns dev address <<< "$host"
-  # No IPv6 (router solicitations, MLD): only the test's IPv4 traffic on the pair.
-  ip netns exec "$ns" sysctl -qw net.ipv6.conf.all.disable_ipv6=1 net.ipv6.conf.default.disable_ipv6=1
-  ip -n "$ns" addr add "$address/24" dev "$dev"
-  ip -n "$ns" link set "$dev" up
-  ip -n "$ns" link set lo up
-done
+two_hosts "$ns_rig" "sfr$$" "$server_ip" "$ns_viewer" "$veth_viewer" "$viewer_ip"
 
-# in NS NAME COMMAND...: a process of the test in namespace NS, its output in NAME.log.
-in_ns() {
-  local ns=$1 name=$2
-  shift 2
-  ip netns exec "$ns" env SERVO_DDS_DOMAIN="$SERVO_DDS_DOMAIN" "$@" > "$scratch/$name.log" 2>&1 &
-  started+=($!)
-}
 # serve NAME CONFIG: servo-foxglove in the rig's namespace; its PID in server_pid once it listens.
 serve() {
   in_ns "$ns_rig" "$1" "$fg" --system "$system" --config "$scratch/$2.yaml"
@@ -142,12 +117,7 @@ ip netns exec "$ns_viewer" env SERVO_LIVE_TLS_CA="$pki/ca.crt" \
   > "$scratch/watch.log" 2>&1 &
 watch_pid=$!
 started+=("$watch_pid")
-for _ in $(seq 1 100); do
-  [ "$(grep -c "subscribed to" "$scratch/server_tls.log")" -ge 2 ] && break
-  kill -0 "$watch_pid" 2> /dev/null || fail "Foxglove's client exited before it subscribed"
-  sleep 0.1
-done
-[ "$(grep -c "subscribed to" "$scratch/server_tls.log")" -ge 2 ] || fail "Foxglove's client did not subscribe"
+wait_subscribed "$watch_pid" 2 "" "$scratch/server_tls.log"
 client "$ns_viewer" plain refused "ws://$server_ip:$port"
 client "$ns_viewer" untrusted refused "$wss"
 client "$ns_viewer" other_ca refused "$wss" --ca "$pki/other_ca.crt"

@@ -19,25 +19,7 @@ ns_rig=servo-rig-$$
 ns_ctl=servo-ctl-$$
 veth_rig=svr$$
 veth_ctl=svc$$
-remove_namespaces() {
-  ip netns del "$ns_rig" 2> /dev/null || true
-  ip netns del "$ns_ctl" 2> /dev/null || true
-}
-cleanup_hooks+=(remove_namespaces)
-ip netns add "$ns_rig"
-ip netns add "$ns_ctl"
-ip link add "$veth_rig" type veth peer name "$veth_ctl"
-ip link set "$veth_rig" netns "$ns_rig"
-ip link set "$veth_ctl" netns "$ns_ctl"
-for pair in "$ns_rig:$veth_rig:10.231.0.1" "$ns_ctl:$veth_ctl:10.231.0.2"; do
-  IFS=: read -r ns dev address <<< "$pair"
-  # No IPv6 (router solicitations, MLD): only the test's IPv4 traffic on the pair.
-  ip netns exec "$ns" sysctl -qw net.ipv6.conf.all.disable_ipv6=1 net.ipv6.conf.default.disable_ipv6=1
-  ip -n "$ns" addr add "$address/24" dev "$dev"
-  ip -n "$ns" link set "$dev" up
-  ip -n "$ns" link set lo up
-done
-ip -n "$ns_rig" -4 addr show dev "$veth_rig" | grep -q "inet 10.231.0.1/24" || fail "the rig namespace has no address"
+two_hosts "$ns_rig" "$veth_rig" 10.231.0.1 "$ns_ctl" "$veth_ctl" 10.231.0.2
 
 # host_system HOST PROTECTION OUT: config/system/lan_HOST_host.yaml with this
 # test's credentials.
@@ -46,14 +28,6 @@ host_system() {
     -e "s#^  directory: .*#  directory: $scratch/cred#" -e "s#^  protection: .*#  protection: $2#" \
     -e "s#^startup_timeout_s: .*#startup_timeout_s: 300#" -e "s#^lockstep_timeout_s: .*#lockstep_timeout_s: 60#" \
     "config/system/lan_$1_host.yaml" > "$3"
-}
-
-# in NS NAME PROGRAM ARGS...: a process of the test in namespace NS.
-in_ns() {
-  local ns=$1 name=$2
-  shift 2
-  ip netns exec "$ns" env SERVO_DDS_DOMAIN="$SERVO_DDS_DOMAIN" "$@" > "$scratch/$name.log" 2>&1 &
-  started+=($!)
 }
 
 # run PROTECTION: one lockstep run across the namespaces, captured on the veth.

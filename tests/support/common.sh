@@ -86,6 +86,45 @@ expect_refusal_of() {
   echo "refused: $* ($reason)"
 }
 
+# two_hosts NS_A DEV_A ADDRESS_A NS_B DEV_B ADDRESS_B: two network namespaces of
+# the test's own (root), joined by a veth pair (DEV_A in NS_A, DEV_B in NS_B),
+# each with its address/24, loopback up and IPv6 off (no router solicitations
+# or MLD: only the test's traffic on the pair); removed at exit, always.
+two_hosts() {
+  local a=$1 dev_a=$2 address_a=$3 b=$4 dev_b=$5 address_b=$6
+  two_hosts_namespaces+=("$a" "$b")
+  ip netns add "$a"
+  ip netns add "$b"
+  ip link add "$dev_a" type veth peer name "$dev_b"
+  ip link set "$dev_a" netns "$a"
+  ip link set "$dev_b" netns "$b"
+  local host ns dev address
+  for host in "$a:$dev_a:$address_a" "$b:$dev_b:$address_b"; do
+    IFS=: read -r ns dev address <<< "$host"
+    ip netns exec "$ns" sysctl -qw net.ipv6.conf.all.disable_ipv6=1 net.ipv6.conf.default.disable_ipv6=1
+    ip -n "$ns" addr add "$address/24" dev "$dev"
+    ip -n "$ns" link set "$dev" up
+    ip -n "$ns" link set lo up
+  done
+  ip -n "$a" -4 addr show dev "$dev_a" | grep -q "inet $address_a/24" || fail "namespace $a has no address"
+}
+two_hosts_namespaces=()
+remove_two_hosts() {
+  local ns
+  for ns in "${two_hosts_namespaces[@]}"; do ip netns del "$ns" 2>/dev/null || true; done
+}
+cleanup_hooks+=(remove_two_hosts)
+
+# in_ns NS NAME COMMAND...: a process of the test in namespace NS, with this
+# test's DDS domain, its output in $scratch/NAME.log, its PID added to started
+# (and in $!).
+in_ns() {
+  local ns=$1 name=$2
+  shift 2
+  ip netns exec "$ns" env SERVO_DDS_DOMAIN="${SERVO_DDS_DOMAIN:-}" "$@" >"$scratch/$name.log" 2>&1 &
+  started+=($!)
+}
+
 # json FILE EXPR: a value out of a JSON file (python3 is on every machine here).
 json() { python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print(eval(sys.argv[2]))" "$1" "$2"; }
 
