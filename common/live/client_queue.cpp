@@ -55,7 +55,10 @@ void ClientQueue::push(const LiveChannel& channel, std::uint64_t log_time_ns,
       // Full: the oldest goes (for keep-latest, the one waiting), counted.
       frame = std::move(q.frames.front());
       q.frames.pop_front();
-      ++drops_[channel.id];
+      if (channel.policy == QueuePolicy::kKeepLatest)
+        ++superseded_;
+      else
+        ++drops_[channel.id];
     } else if (!spare_.empty()) {
       frame = std::move(spare_.back());
       spare_.pop_back();

@@ -42,10 +42,13 @@ class ClientQueue {
 
   std::size_t queued_frames() const;
   std::size_t queued_bytes() const;
-  // Samples pushed out of a full queue (or replaced before they were sent), by channel id; a
-  // channel's count survives its unsubscribe.
+  // Stream samples pushed out of a full queue, by channel id: lost to this client. A channel's
+  // count survives its unsubscribe.
   const std::map<std::uint32_t, std::uint64_t>& drops() const { return drops_; }
   std::uint64_t total_drops() const;
+  // State samples replaced by a newer one before they were sent: not lost, since the client
+  // gets the newer, but a sign that its link was full for a moment.
+  std::uint64_t superseded() const { return superseded_; }
 
  private:
   struct Queue {
@@ -60,6 +63,7 @@ class ClientQueue {
   std::vector<std::uint8_t> time_;
   bool time_waiting_ = false;
   std::map<std::uint32_t, std::uint64_t> drops_;
+  std::uint64_t superseded_ = 0;
   void keep_spare(std::vector<std::uint8_t>&& frame);
   // Buffers of sent and unsubscribed frames, reused (at most stream_depth of them).
   std::vector<std::vector<std::uint8_t>> spare_;

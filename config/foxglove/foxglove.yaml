@@ -16,8 +16,13 @@ max_message_kb: 64
 # are dropped and counted; state topics (supervisor and service status, operator commands) keep
 # only their newest sample.
 stream_queue_depth: 1000
-# Per client, bytes handed to its socket and not yet sent, at most.
-send_buffer_kb: 1024
+# Per client, bytes in front of its link at most: websocketpp's buffer and the kernel's bytes not
+# yet sent (bytes in flight do not count, so a long fast link keeps its throughput). Beyond, frames
+# wait in the queues above, where a state topic keeps its newest. Small keeps a slow link's view
+# fresh: over 1 Mbit/s, 16 kB showed the supervisor's state 0.2 s old, 1024 kB 5 s
+# (bench/live/slow_link.sh). To watch every sample of a lockstep run, which goes faster than real
+# time, raise it (the tests use 1024).
+send_buffer_kb: 16
 # TLS (wss:// only, TLS 1.2 or later): the server's certificate chain and its key, PEM, both or
 # neither; relative paths are this file's directory's. Under systemd the service runs as a user
 # of its own in group servo: make the key readable by that group (root:servo, 0640).

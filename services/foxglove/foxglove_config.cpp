@@ -42,7 +42,7 @@ FoxgloveConfig load_foxglove_config(const std::string& path) {
   c.stream_queue_depth =
       static_cast<std::size_t>(node.integer_in("stream_queue_depth", 1, 100000, 1000));
   c.send_buffer_bytes =
-      static_cast<std::size_t>(node.integer_in("send_buffer_kb", 16, 64 * 1024, 1024)) * 1024;
+      static_cast<std::size_t>(node.integer_in("send_buffer_kb", 4, 64 * 1024, 16)) * 1024;
   if (node.has("tls_certificate")) c.tls_certificate = node.input_file("tls_certificate");
   if (node.has("tls_private_key")) c.tls_private_key = node.input_file("tls_private_key");
   if (node.has("tls_client_ca")) c.tls_client_ca = node.input_file("tls_client_ca");

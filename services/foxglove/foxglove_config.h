@@ -6,7 +6,8 @@
 //   max_clients: 16             connections beyond it are refused (HTTP 503)
 //   max_message_kb: 64          a larger client frame closes its connection (1009)
 //   stream_queue_depth: 1000    frames a client may lag per stream topic before the oldest go
-//   send_buffer_kb: 1024        bytes handed to a client's socket and not yet sent, at most
+//   send_buffer_kb: 16          bytes in front of a client's link at most (websocketpp's buffer and
+//                               the kernel's unsent bytes): beyond, frames wait in the queues
 //   tls_certificate: FILE       PEM: the server's certificate (then its chain); with
 //   tls_private_key: FILE       PEM: its key, the server speaks wss:// (TLS 1.2 or later) only
 //   tls_client_ca: FILE         PEM: when set, a client must present a certificate this CA signed
@@ -31,7 +32,7 @@ struct FoxgloveConfig {
   std::size_t max_clients = 16;
   std::size_t max_message_bytes = 64 * 1024;
   std::size_t stream_queue_depth = 1000;
-  std::size_t send_buffer_bytes = 1024 * 1024;
+  std::size_t send_buffer_bytes = 16 * 1024;
   std::string tls_certificate;  // empty: plain ws:// (loopback only)
   std::string tls_private_key;
   std::string tls_client_ca;  // empty: any client that completes the TLS handshake

@@ -4,6 +4,9 @@
 #define ASIO_STANDALONE
 #include <spdlog/spdlog.h>
 
+#include <linux/sockios.h>
+#include <sys/ioctl.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <stdexcept>
@@ -34,6 +37,7 @@ struct Client {
   live::ClientQueue queue;
   bool closing = false;
   std::map<std::uint32_t, std::uint64_t> drops_reported;  // by channel
+  std::size_t kernel_unsent = 0;  // the socket's bytes not yet sent, as last asked
 };
 
 }  // namespace
@@ -52,6 +56,7 @@ struct ServerCore {
   virtual void listen() = 0;
   virtual void poll_for(std::chrono::milliseconds duration) = 0;
   virtual void flush_client(connection_hdl hdl, Client& client) = 0;
+  virtual void refresh_unsent(connection_hdl hdl, Client& client) = 0;
   virtual void stop() = 0;
 
   const live::LiveSink& sink;
@@ -60,6 +65,7 @@ struct ServerCore {
   ServerCounters counters;
   // Drops of clients gone, by channel id.
   std::map<std::uint32_t, std::uint64_t> dropped_by_closed;
+  std::uint64_t superseded_by_closed = 0;
   std::uint64_t clock_sent_ns = 0;
   bool clock_known = false;
   std::vector<std::uint8_t> frame;
@@ -70,6 +76,7 @@ struct ServerCore {
     if (it == clients.end()) return;
     for (const auto& [channel, count] : it->second->queue.drops())
       dropped_by_closed[channel] += count;
+    superseded_by_closed += it->second->queue.superseded();
     spdlog::info("servo-foxglove: client {} {} ({} dropped in its queues)", it->second->name, how,
                  it->second->queue.total_drops());
     clients.erase(it);
@@ -251,11 +258,30 @@ struct ServerOn final : ServerCore {
     std::error_code failure;
     auto con = ws.get_con_from_hdl(hdl, failure);
     if (failure || con->get_state() != websocketpp::session::state::open) return;
-    while (con->get_buffered_amount() < config.send_buffer_bytes && client.queue.pop(frame)) {
+    // What waits in front of the client's link: websocketpp's buffer and the kernel's bytes not
+    // yet sent, as of the last refresh_unsent. Beyond send_buffer_bytes, frames stay in the
+    // queues, where state topics keep their newest and streams drop their oldest; bytes in a
+    // socket's buffer could only grow stale (on a slow link autotuned kernel buffers held
+    // seconds of them: bench/live/slow_link.sh).
+    std::size_t waiting = con->get_buffered_amount() + client.kernel_unsent;
+    while (waiting < config.send_buffer_bytes && client.queue.pop(frame)) {
       ws.send(hdl, frame.data(), frame.size(), websocketpp::frame::opcode::binary, failure);
       if (failure) return;
+      waiting += frame.size();
       ++counters.frames_sent;
     }
+  }
+
+  // The kernel's bytes not yet sent (SIOCOUTQNSD; bytes in flight do not count, so a long fat
+  // link keeps its throughput), once a loop rather than a system call a frame.
+  void refresh_unsent(connection_hdl hdl, Client& client) override {
+    std::error_code failure;
+    auto con = ws.get_con_from_hdl(hdl, failure);
+    int unsent = 0;
+    if (failure || con->get_state() != websocketpp::session::state::open ||
+        ioctl(con->get_socket().lowest_layer().native_handle(), SIOCOUTQNSD, &unsent) != 0)
+      unsent = 0;
+    client.kernel_unsent = static_cast<std::size_t>(unsent);
   }
 
   void listen() override {
@@ -320,7 +346,10 @@ void FoxgloveServer::flush() {
     s.clock_sent_ns = now;
     for (auto& [hdl, client] : s.clients) client->queue.push_time(now);
   }
-  for (auto& [hdl, client] : s.clients) s.flush_client(hdl, *client);
+  for (auto& [hdl, client] : s.clients) {
+    s.refresh_unsent(hdl, *client);
+    s.flush_client(hdl, *client);
+  }
 }
 
 void FoxgloveServer::stop() { impl_->stop(); }
@@ -345,7 +374,11 @@ ServerCounters FoxgloveServer::counters() const {
   const ServerCore& s = *impl_;
   ServerCounters c = s.counters;
   c.clients = s.clients.size();
-  for (const auto& [hdl, client] : s.clients) c.queued_bytes += client->queue.queued_bytes();
+  c.superseded += s.superseded_by_closed;
+  for (const auto& [hdl, client] : s.clients) {
+    c.queued_bytes += client->queue.queued_bytes();
+    c.superseded += client->queue.superseded();
+  }
   std::map<std::uint32_t, std::uint64_t> by_channel = s.dropped_by_closed;
   for (const auto& [hdl, client] : s.clients)
     for (const auto& [channel, count] : client->queue.drops()) by_channel[channel] += count;

@@ -15,8 +15,9 @@
 // max_message_bytes) gets a status error and its connection closed with the reason, and the
 // other clients go on. Each sample goes into the bounded live::ClientQueue of each subscriber
 // and sent on at once (on_sample never waits for a socket); frames go to a client's socket only
-// while less than send_buffer_bytes wait there, so a stalled client costs its queues, not memory
-// without bound, and never the DDS readers any time.
+// while less than send_buffer_bytes wait in front of its link (websocketpp's buffer and the
+// kernel's unsent bytes), so a stalled client costs its queues, not memory without bound, and
+// never the DDS readers any time, and a slow link's newest state is never far behind.
 #pragma once
 
 #include <chrono>
@@ -38,8 +39,10 @@ struct ServerCounters {
   std::uint64_t closed_bad = 0;  // connections closed for what the client sent
   std::uint64_t frames_sent = 0;
   std::size_t queued_bytes = 0;  // waiting in every client's queues now
-  // Samples lost in clients' queues, by topic, over every client since start.
+  // Stream samples lost in clients' queues, by topic, over every client since start.
   std::map<std::string, std::uint64_t> dropped;
+  // State samples replaced by a newer one before they went out (not lost), every client.
+  std::uint64_t superseded = 0;
   std::uint64_t dropped_total() const;
 };
 

@@ -70,6 +70,7 @@ std::string status_line(const ServerCounters& c, const recorder::BusCounters& bu
   for (const auto& [topic, count] : c.dropped)
     if (count > 0) detail += (detail.empty() ? "" : ", ") + topic + " " + std::to_string(count);
   if (!detail.empty()) line += " (" + detail + ")";
+  if (c.superseded > 0) line += ", " + std::to_string(c.superseded) + " state samples superseded";
   // Samples a decimator could not read field by field: nothing else here decodes them.
   if (undecimated > 0) line += ", " + std::to_string(undecimated) + " not decimated (bad CDR)";
   return line;

@@ -78,9 +78,10 @@ TEST(ClientQueue, AFullStreamNeverPushesOutTheNewestState) {
   ASSERT_EQ(q.subscribe(10, rig), "");
   ASSERT_EQ(q.subscribe(11, status), "");
   push(q, status, 100);
-  push(q, status, 200);  // replaces 100: keep-latest, counted
+  push(q, status, 200);  // replaces 100: keep-latest, superseded and not lost
   for (std::uint64_t t = 1; t <= 1000; ++t) push(q, rig, t);
-  EXPECT_EQ(q.drops().at(2), 1u);
+  EXPECT_EQ(q.drops().count(2), 0u);
+  EXPECT_EQ(q.superseded(), 1u);
   EXPECT_EQ(q.drops().at(1), 998u);
   std::vector<std::uint8_t> frame;
   bool saw_status = false;
@@ -145,7 +146,8 @@ TEST(ClientQueue, MemoryStaysBoundedWhileTheClientNeverReads) {
   }
   EXPECT_EQ(q.queued_frames(), 101u);
   EXPECT_EQ(q.queued_bytes(), 101u * (kMessageDataHeaderSize + 4));
-  EXPECT_EQ(q.total_drops(), 200000u - 101u);
+  EXPECT_EQ(q.total_drops(), 100000u - 100u);
+  EXPECT_EQ(q.superseded(), 100000u - 1u);
 }
 
 TEST(ClientQueue, RefusesAZeroDepth) { EXPECT_THROW(ClientQueue(0), std::invalid_argument); }

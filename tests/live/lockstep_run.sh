@@ -6,7 +6,9 @@
 source "$(dirname "$0")/common.sh"
 samples=${1:-1000}
 system=config/system/sim_node_lockstep.yaml
-start_foxglove "$system"
+# Every sample of a run faster than real time: a buffer for it (the default keeps a slow
+# link's state fresh instead, superseding state samples when the link is full).
+start_foxglove "$system" "send_buffer_kb: 1024"
 node "$here/check_live.mjs" watch "$url" "$scratch/received.json" --samples "$samples" \
   > "$scratch/client.log" 2>&1 &
 client_pid=$!

@@ -6,7 +6,8 @@ source "$(dirname "$0")/common.sh"
 messages=${1:-200}
 system=config/system/sim_node_lockstep.yaml
 topic=servo/rig/state/minmax_50hz
-start_foxglove "$system" "decimate:" "  - {topic: servo/rig/state, rate_hz: 50}"
+# Every interval of a run faster than real time: a buffer for it.
+start_foxglove "$system" "send_buffer_kb: 1024" "decimate:" "  - {topic: servo/rig/state, rate_hz: 50}"
 grep -q "$topic" "$scratch/foxglove.log" || fail "the server did not say it decimates to $topic"
 node "$here/check_minmax.mjs" watch "$url" "$topic" "$messages" "$scratch/received.json" \
   > "$scratch/client.log" 2>&1 &

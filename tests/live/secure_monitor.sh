@@ -9,7 +9,7 @@ port=$((28000 + SERVO_DDS_DOMAIN))
 : "${SECURITY_PROBE:?}"
 credentials "$scratch/cred"
 secure_system config/system/sim_node_lockstep.yaml "$scratch/system.yaml" "$scratch/cred" encrypt
-echo "port: $port" > "$scratch/foxglove.yaml"
+printf "port: %s\nsend_buffer_kb: 1024\n" "$port" > "$scratch/foxglove.yaml"
 "$SERVO_BIN/servo-foxglove" --system "$scratch/system.yaml" --config "$scratch/foxglove.yaml" \
   > "$scratch/foxglove.log" 2>&1 &
 foxglove_pid=$!

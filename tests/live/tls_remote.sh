@@ -50,7 +50,7 @@ config wrong_key "bind_address: $server_ip" "tls_certificate: $pki/server.crt" \
   "tls_private_key: $pki/client.key"
 config expired "bind_address: $server_ip" "tls_certificate: $pki/expired.crt" \
   "tls_private_key: $pki/expired.key"
-config tls "bind_address: $server_ip" "tls_certificate: $pki/server.crt" \
+config tls "send_buffer_kb: 1024" "bind_address: $server_ip" "tls_certificate: $pki/server.crt" \
   "tls_private_key: $pki/server.key"
 config mutual "bind_address: $server_ip" "tls_certificate: $pki/server.crt" \
   "tls_private_key: $pki/server.key" "tls_client_ca: $pki/ca.crt"
