@@ -16,20 +16,23 @@ start_foxglove() {
     > "$scratch/foxglove.log" 2>&1 &
   foxglove_pid=$!
   started+=("$foxglove_pid")
+  wait_listening "$foxglove_pid" "$scratch/foxglove.log"
+}
+
+# wait_listening PID LOG: until servo-foxglove (PID) says in LOG that it listens (ws:// or
+# wss://), 10 s at most; fails if it ends first.
+wait_listening() {
+  local pid=$1 log=$2
   for _ in $(seq 1 100); do
-    grep -q "servo-foxglove: ws://" "$scratch/foxglove.log" && return 0
-    kill -0 "$foxglove_pid" 2>/dev/null || fail "servo-foxglove exited at start"
+    grep -q "servo-foxglove: wss\?://" "$log" && return 0
+    kill -0 "$pid" 2>/dev/null || fail "servo-foxglove exited at start ($(basename "$log"))"
     sleep 0.1
   done
-  fail "servo-foxglove did not listen within 10 s"
+  fail "servo-foxglove did not listen within 10 s ($(basename "$log"))"
 }
 
 # stop_foxglove: SIGTERM, a bounded wait, exit status 0.
-stop_foxglove() {
-  kill -TERM "$foxglove_pid"
-  wait_exit "$foxglove_pid" 10 || fail "servo-foxglove still runs 10 s after SIGTERM"
-  wait "$foxglove_pid" || fail "servo-foxglove exited with $?"
-}
+stop_foxglove() { stop_cleanly "$foxglove_pid" servo-foxglove 10; }
 
 # wait_subscribed CLIENT_PID COUNT [TOPIC [LOG]]: until the server's log (LOG, by default
 # $scratch/foxglove.log) has COUNT subscriptions (to TOPIC, when not empty), 10 s at most; fails
@@ -57,7 +60,5 @@ node_for_client() {
   wait_exit "$client_pid" 150 || fail "the client still runs after 150 s"
   wait "$client_pid" || fail "the client's checks failed"
   cat "$scratch/client.log"
-  kill -TERM "$node_pid"
-  wait_exit "$node_pid" 60 || fail "servo-node still runs 60 s after SIGTERM"
-  wait "$node_pid" || fail "servo-node failed"
+  stop_cleanly "$node_pid" servo-node 60
 }

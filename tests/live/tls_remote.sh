@@ -73,18 +73,7 @@ two_hosts "$ns_rig" "sfr$$" "$server_ip" "$ns_viewer" "$veth_viewer" "$viewer_ip
 serve() {
   in_ns "$ns_rig" "$1" "$fg" --system "$system" --config "$scratch/$2.yaml"
   server_pid=$!
-  for _ in $(seq 1 100); do
-    grep -q "servo-foxglove: wss\?://" "$scratch/$1.log" && return 0
-    kill -0 "$server_pid" 2> /dev/null || fail "servo-foxglove ($2) exited at start"
-    sleep 0.1
-  done
-  fail "servo-foxglove ($2) did not listen within 10 s"
-}
-# stop PID NAME: SIGTERM, a bounded wait, exit status 0.
-stop() {
-  kill -TERM "$1"
-  wait_exit "$1" 20 || fail "$2 still runs 20 s after SIGTERM"
-  wait "$1" || fail "$2 exited with $?"
+  wait_listening "$server_pid" "$scratch/$1.log"
 }
 # client NS NAME served|refused URL [OPTIONS]: one connection, its outcome checked.
 client() {
@@ -127,9 +116,9 @@ node_pid=$!
 wait_exit "$watch_pid" 150 || fail "Foxglove's client still runs after 150 s"
 wait "$watch_pid" || fail "Foxglove's client's checks failed over wss://"
 cat "$scratch/watch.log"
-stop "$node_pid" servo-node
-stop "$server_pid" servo-foxglove
-stop "$tcpdump_pid" tcpdump
+stop_cleanly "$node_pid" servo-node 20
+stop_cleanly "$server_pid" servo-foxglove 20
+stop_cleanly "$tcpdump_pid" tcpdump 20
 [ "$(grep -c "refused $viewer_ip" "$scratch/server_tls.log")" -ge 3 ] ||
   fail "the server did not log the three refused handshakes"
 grep "refused $viewer_ip" "$scratch/server_tls.log" | sed 's/^.*servo-foxglove: //'
@@ -149,8 +138,8 @@ sleep 1
 serve server_plain plain_local
 client "$ns_rig" plain_local served "ws://127.0.0.1:$((port + 1000))"
 sleep 1
-stop "$server_pid" servo-foxglove
-stop "$tcpdump_pid" tcpdump
+stop_cleanly "$server_pid" servo-foxglove 20
+stop_cleanly "$tcpdump_pid" tcpdump 20
 if clear_words "$scratch/lo.pcap" "${server_words[@]}"; then fail "the control: a plain session's capture without the words"; fi
 
 # --- tls_client_ca: only the CA's client certificates.
@@ -160,7 +149,7 @@ client "$ns_viewer" stranger refused "$wss" --ca "$pki/ca.crt" --cert "$pki/stra
   --key "$pki/stranger.key"
 client "$ns_viewer" with_certificate served "$wss" --ca "$pki/ca.crt" --cert "$pki/client.crt" \
   --key "$pki/client.key"
-stop "$server_pid" servo-foxglove
+stop_cleanly "$server_pid" servo-foxglove 20
 [ "$(grep -c "refused $viewer_ip" "$scratch/server_mutual.log")" -ge 2 ] ||
   fail "the server did not log the two clients without a certificate of its CA"
 grep -q "error" "$scratch/server_tls.log" "$scratch/server_mutual.log" &&

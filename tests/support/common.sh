@@ -75,6 +75,14 @@ wait_exit() {
   return 1
 }
 
+# stop_cleanly PID NAME SECONDS: SIGTERM to a process this test started, a
+# bounded wait for it to end, and its exit status 0.
+stop_cleanly() {
+  kill -TERM "$1"
+  wait_exit "$1" "$3" || fail "$2 still runs $3 s after SIGTERM"
+  wait "$1" || fail "$2 exited with $?"
+}
+
 # expect_refusal_of PROGRAM REASON ARGS...: PROGRAM ARGS exits with status 2
 # (bounded to 60 s) and its output contains REASON (fixed string).
 expect_refusal_of() {
