@@ -63,7 +63,7 @@ FoxgloveConfig load_foxglove_config(const std::string& path) {
                   "(ssh -L 8765:127.0.0.1:8765)");
   node.finish();
   try {
-    check_tls_files(c);
+    if (c.tls()) c.tls_context = make_tls_context(c);
   } catch (const TlsError& ex) {
     node.fail(ex.key(), ex.what());
   }

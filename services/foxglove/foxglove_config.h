@@ -18,10 +18,15 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "live/decimated_channels.h"
+
+namespace asio::ssl {
+class context;
+}
 
 namespace servo::foxglove {
 
@@ -36,6 +41,9 @@ struct FoxgloveConfig {
   std::string tls_certificate;  // empty: plain ws:// (loopback only)
   std::string tls_private_key;
   std::string tls_client_ca;  // empty: any client that completes the TLS handshake
+  // Built from the three files by load_foxglove_config (tls_context.h), once: checking them is
+  // building it.
+  std::shared_ptr<asio::ssl::context> tls_context;
   // Checked against the channel table when the server builds it (live::DecimatedChannels).
   std::vector<live::Decimation> decimate;
   bool tls() const { return !tls_certificate.empty(); }

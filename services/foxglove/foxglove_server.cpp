@@ -104,7 +104,8 @@ struct ServerOn final : ServerCore {
     ws.set_message_handler(
         [this](connection_hdl hdl, MessagePtr message) { on_message(hdl, message); });
     if constexpr (std::is_same_v<WsConfig, websocketpp::config::asio_tls>) {
-      tls = make_tls_context(config);
+      // The loader's, or built here for a config made in code.
+      tls = config.tls_context ? config.tls_context : make_tls_context(config);
       ws.set_tls_init_handler([this](connection_hdl) { return tls; });
     }
   }

@@ -72,8 +72,4 @@ std::shared_ptr<asio::ssl::context> make_tls_context(const FoxgloveConfig& confi
   return ctx;
 }
 
-void check_tls_files(const FoxgloveConfig& config) {
-  if (config.tls()) make_tls_context(config);
-}
-
 }  // namespace servo::foxglove

@@ -9,11 +9,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "foxglove/foxglove_config.h"
-
-namespace asio::ssl {
-class context;
-}
+#include "foxglove/foxglove_config.h"  // declares asio::ssl::context
 
 namespace servo::foxglove {
 
@@ -29,7 +25,5 @@ class TlsError : public std::runtime_error {
 
 // The context for config's files; config.tls() must be true. Throws TlsError.
 std::shared_ptr<asio::ssl::context> make_tls_context(const FoxgloveConfig& config);
-// make_tls_context's checks when config.tls(), nothing otherwise. Throws TlsError.
-void check_tls_files(const FoxgloveConfig& config);
 
 }  // namespace servo::foxglove
